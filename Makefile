@@ -1,0 +1,27 @@
+# The two commands of the README: `make train` (the main job) and `make test` (the suite).
+# Both set everything up from a bare Python 3.10+ on first use.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed-stamp
+
+.PHONY: setup train test bench clean
+
+$(STAMP): pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test,fast]'
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+train: $(STAMP)
+	$(VENV)/bin/marketsoccer match chaser idle --seed 0 --minutes 1
+
+test: $(STAMP)
+	SDL_VIDEODRIVER=dummy $(PY) -m pytest -n 2 -q
+
+bench: $(STAMP)
+	for b in benchmarks/*.py; do SDL_VIDEODRIVER=dummy $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) .pytest_cache build *.egg-info
