@@ -1,0 +1,95 @@
+"""``play_match``: two scripted teams, one game, a result. Every evaluation goes through here."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.field import EAST, SIDES, WEST, Field
+from soccer_env.sensing import team_view
+from soccer_env.teams import Team, make_team
+
+
+@dataclass
+class MatchResult:
+    """The outcome of one game, from the home team's point of view."""
+
+    home: str
+    away: str
+    seed: int
+    home_side: str
+    steps: int
+    score: tuple[int, int]
+    """(home goals, away goals)."""
+    goal_times: list[tuple[float, str]] = field(default_factory=list)
+    """(seconds, "home" or "away") for every goal."""
+    kicks: tuple[int, int] = (0, 0)
+    shot_clock_resets: int = 0
+    stalled_resets: int = 0
+
+    @property
+    def goal_difference(self) -> int:
+        return self.score[0] - self.score[1]
+
+    @property
+    def outcome(self) -> str:
+        """"W", "T" or "L" for the home team."""
+        return "W" if self.goal_difference > 0 else "L" if self.goal_difference < 0 else "T"
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def kickoff_side(rng: np.random.Generator) -> int:
+    """The side that kicks off the game, drawn from the game's generator so neither end is favoured."""
+    return int(rng.integers(2))
+
+
+def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: int | None = None,
+               home_side: str = "west", config: FieldConfig | None = None,
+               home_kwargs: dict | None = None, away_kwargs: dict | None = None) -> MatchResult:
+    """Play one game between two scripted teams and return the result.
+
+    ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
+    the config's (12,000 steps: ten minutes). The same seed gives the same game.
+    """
+    if home_side not in SIDES:
+        raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
+    config = config or FieldConfig()
+    steps = config.max_cycles if max_cycles is None else int(max_cycles)
+    if steps < 1:
+        raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
+    home_team = make_team(home, **(home_kwargs or {}))
+    away_team = make_team(away, **(away_kwargs or {}))
+    rng = np.random.default_rng(seed)
+    field_rng, home_rng, away_rng = rng.spawn(3)
+    home_team.reset(config, home_rng)
+    away_team.reset(config, away_rng)
+    h = SIDES.index(home_side)
+    teams = {h: home_team, 1 - h: away_team}
+
+    pitch = Field(config)
+    pitch.reset(field_rng, kickoff_side(field_rng))
+    kicks = [0, 0]
+    result = MatchResult(home=getattr(home_team, "name", str(home)),
+                         away=getattr(away_team, "name", str(away)),
+                         seed=seed, home_side=home_side, steps=steps, score=(0, 0))
+    just_scored = False
+    for _ in range(steps):
+        west = teams[WEST].act(team_view(pitch, WEST, just_scored))
+        east = teams[EAST].act(team_view(pitch, EAST, just_scored))
+        events = pitch.step_teams(west, east)
+        just_scored = events.goal is not None
+        if events.kicker is not None:
+            kicks[events.kicker // pitch.n] += 1
+        if just_scored:
+            result.goal_times.append((pitch.cycle * config.dt, "home" if events.goal == h else "away"))
+        if events.ball_reset == "shot_clock":
+            result.shot_clock_resets += 1
+        elif events.ball_reset == "stalled":
+            result.stalled_resets += 1
+    result.score = (int(pitch.score[h]), int(pitch.score[1 - h]))
+    result.kicks = (kicks[h], kicks[1 - h])
+    return result

@@ -1,0 +1,117 @@
+"""What a SoccerBots robot senses, from its own team's point of view.
+
+A team's *own frame* puts its own goal at -x and the goal it attacks at +x. The west team's frame is
+the absolute frame; the east team's is its mirror image (x -> -x), so the kick-off spots, and any
+strategy, read the same from either end. Headings map as theta -> pi - theta.
+
+``TeamView`` is what a scripted team gets each step. ``perception`` computes the paper's 24
+perceptual variables for every player of a team at once; the market wrapper reuses it.
+
+Perceptual layout (index: variable), r in metres, theta in radians in [-pi, pi), measured from the
+team's +x axis (the line towards the opponents' goal, the paper's "normal line"):
+
+| index | object |
+| --- | --- |
+| 0, 1 | ball (r, theta) |
+| 2, 3 | opponents' goal centre |
+| 4, 5 | own goal centre |
+| 6..13 | the 4 teammates in player-number order, skipping oneself; r to the nearest point of the rim |
+| 14..23 | the 5 opponents in player-number order; r to the nearest point of the rim |
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.field import SIDE_SIGN, Field, wrap_angle
+
+N_PERCEPTUAL = 24
+PERCEPTUAL_NAMES = tuple(
+    f"{obj}_{q}"
+    for obj in ["ball", "opp_goal", "own_goal"] + [f"mate{k}" for k in range(1, 5)]
+    + [f"opp{k}" for k in range(5)]
+    for q in ("r", "theta")
+)
+
+
+@dataclass
+class TeamView:
+    """One team's sensing for one step, in its own frame. Arrays are indexed by player number."""
+
+    config: FieldConfig
+    own_pos: np.ndarray
+    """(n, 2) own players' positions."""
+    own_heading: np.ndarray
+    """(n,) own players' headings."""
+    own_speed: np.ndarray
+    """(n,) own players' speeds, m/s."""
+    opp_pos: np.ndarray
+    """(n, 2) opponents' positions."""
+    ball: np.ndarray
+    """(2,) the ball's position."""
+    can_kick: np.ndarray
+    """(n,) bool: each own player can kick now."""
+    active: np.ndarray
+    """(n,) bool: own players still playing (a disabled robot stands as an obstacle)."""
+    time: float
+    """Seconds since the start of the game."""
+    score: tuple[int, int]
+    """(own, opponents')."""
+    just_scored: bool
+    """A goal was scored in the previous step (the robots are back on their kick-off spots)."""
+
+
+def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:
+    """Absolute points (..., 2) into the own frame of ``side`` (its own inverse too)."""
+    return points * np.array([SIDE_SIGN[side], 1.0])
+
+
+def heading_to_own_frame(theta: np.ndarray, side: int) -> np.ndarray:
+    """Absolute headings into ``side``'s own frame (its own inverse too)."""
+    return theta if side == 0 else wrap_angle(np.pi - theta)
+
+
+def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
+    n = field.n
+    own, opp = slice(side * n, (side + 1) * n), slice((1 - side) * n, (2 - side) * n)
+    return TeamView(
+        config=field.config,
+        own_pos=to_own_frame(field.robot_pos[own], side),
+        own_heading=heading_to_own_frame(field.heading[own], side),
+        own_speed=field.speed[own].copy(),
+        opp_pos=to_own_frame(field.robot_pos[opp], side),
+        ball=to_own_frame(field.ball_pos, side),
+        can_kick=field.kickable[own],
+        active=field.active[own].copy(),
+        time=field.cycle * field.config.dt,
+        score=(int(field.score[side]), int(field.score[1 - side])),
+        just_scored=just_scored,
+    )
+
+
+@lru_cache(maxsize=None)
+def _mates_index(n: int) -> np.ndarray:
+    """(n, n-1): for each player, its teammates' numbers in order, skipping itself."""
+    return np.array([[j for j in range(n) if j != i] for i in range(n)])
+
+
+def perception(view: TeamView) -> np.ndarray:
+    """(n, 24) the paper's perceptual variables for every player of the team (layout above)."""
+    c = view.config
+    p = view.own_pos
+    n = p.shape[0]
+    goals = np.stack([c.opponents_goal, c.own_goal])
+    vec = np.concatenate([
+        (view.ball - p)[:, None, :],
+        goals[None, :, :] - p[:, None, :],
+        (p[None, :, :] - p[:, None, :])[np.arange(n)[:, None], _mates_index(n)],
+        view.opp_pos[None, :, :] - p[:, None, :],
+    ], axis=1)  # (n, 12, 2)
+    r = np.hypot(vec[..., 0], vec[..., 1])
+    r[:, 3:] = np.maximum(r[:, 3:] - c.robot_radius, 0.0)  # robots: to the nearest point of the rim
+    theta = np.arctan2(vec[..., 1], vec[..., 0])
+    return np.stack([r, theta], axis=-1).reshape(n, 2 * vec.shape[1])

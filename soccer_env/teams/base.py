@@ -1,0 +1,46 @@
+"""The team protocol: what a scripted team receives and what it returns.
+
+A team sees exactly what SoccerBots robots sense (``TeamView``, in its own frame, so it plays
+either end unchanged) and returns one motor command per player, in the same form as the env's
+action (see docs/env.md):
+
+| column | meaning | range |
+| --- | --- | --- |
+| 0 | commanded heading / pi, in the team's own frame (0 = towards the opponents' goal) | [-1, 1] |
+| 1 | speed as a fraction of the top speed | [0, 1] |
+| 2 | kick: the robot kicks if it can and this is at least 0.5 | [0, 1] |
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import TeamView
+
+N_MOTOR = 3
+
+
+def motor(heading, speed, kick) -> np.ndarray:
+    """(n, 3) motor commands from headings (rad, own frame), speed fractions and kick flags."""
+    heading = np.asarray(heading, dtype=np.float64)
+    out = np.empty(heading.shape + (N_MOTOR,), dtype=np.float32)
+    out[..., 0] = (heading + np.pi) % (2 * np.pi) / np.pi - 1.0
+    out[..., 1] = np.clip(speed, 0.0, 1.0)
+    out[..., 2] = np.asarray(kick, dtype=np.float32)
+    return out
+
+
+class Team:
+    """Base class of scripted teams. Subclasses set ``name`` and implement ``act``."""
+
+    name = "team"
+
+    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
+        """Called at the start of every game with the field and the team's own generator."""
+        self.config = config
+        self.rng = rng
+
+    def act(self, view: TeamView) -> np.ndarray:
+        """(n, 3) motor commands for the team's players; see the module docstring."""
+        raise NotImplementedError
