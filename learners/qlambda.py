@@ -1,0 +1,210 @@
+"""Q(lambda) over tile-coded features: Watkins's and Peng's versions with sparse replacing traces."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from learners import checkpoint, kernels
+from learners.tiles import TileCoder, TileCoderConfig
+
+ALGORITHMS = ("watkins", "peng")
+
+
+@dataclass(frozen=True)
+class QLambdaConfig:
+    """Hyperparameters of Q(lambda). Defaults follow keepaway's published settings where it has one."""
+
+    algorithm: str = "watkins"  # "watkins" (traces cut after exploring) or "peng" (Peng and Williams 1996)
+    alpha: float = 0.125  # step size, divided by the number of active features
+    gamma: float = 0.99  # discount per step (per unit of duration in semi-MDP steps)
+    lambda_: float = 0.9  # trace decay
+    epsilon: float = 0.01  # exploration rate at the first decision
+    epsilon_final: float | None = None  # None: constant epsilon; else reached after epsilon_decay_decisions
+    epsilon_decay_decisions: int = 0  # decisions over which epsilon moves linearly to epsilon_final
+    trace_cutoff: float = 0.01  # traces below this are dropped
+
+    def __post_init__(self):
+        if self.algorithm not in ALGORITHMS:
+            raise ValueError(f"algorithm: expected one of {ALGORITHMS}, got {self.algorithm!r}")
+        for name in ("gamma", "lambda_", "epsilon"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"{name}: expected a number in [0, 1], got {getattr(self, name)}")
+        if not self.alpha > 0:
+            raise ValueError(f"alpha: expected a positive number, got {self.alpha}")
+        if not 0.0 < self.trace_cutoff < 1.0:
+            raise ValueError(f"trace_cutoff: expected a number in (0, 1), got {self.trace_cutoff}")
+        if self.epsilon_final is not None and not (0.0 <= self.epsilon_final <= 1.0 and self.epsilon_decay_decisions > 0):
+            raise ValueError("epsilon_final: expected a number in [0, 1] with epsilon_decay_decisions > 0, "
+                             f"got {self.epsilon_final} over {self.epsilon_decay_decisions} decisions")
+
+
+class QLambdaAgent:
+    """One learning agent: a tile coder, a weight table (its own or shared) and its own traces.
+
+    Call `begin_episode(obs)` for the first action, then `step(reward, next_obs, ...)` after every
+    decision; it learns from the transition and returns the next action (None once the episode is over).
+    The weight table has shape (n_features, n_actions); pass another agent's `weights` (or use
+    `teammate`) to let several agents learn one table together.
+    """
+
+    def __init__(self, coder: TileCoder, n_actions: int, config: QLambdaConfig = QLambdaConfig(), *,
+                 rng: np.random.Generator | int, weights: np.ndarray | None = None, backend: str = "auto"):
+        self.coder, self.n_actions, self.config, self.backend = coder, int(n_actions), config, backend
+        self.rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+        shape = (coder.n_features, self.n_actions)
+        if weights is None:
+            weights = np.zeros(shape)
+        elif weights.shape != shape or weights.dtype != np.float64 or not weights.flags.c_contiguous:
+            raise ValueError(f"weights: expected a C-contiguous float64 array of shape {shape}, "
+                             f"got {weights.dtype} {weights.shape}")
+        self.weights = weights
+        self._w = weights.reshape(-1)  # a view: updates reach every agent sharing the table
+        self._k = kernels.kernels(backend)
+        self._e = np.zeros(self._w.size)
+        self._live = np.empty(self._w.size, dtype=np.int64)
+        self._n_live = 0
+        self._step_size = config.alpha / coder.n_active
+        self._all_actions = list(range(self.n_actions))
+        self._idx = self._action = self._allowed = None
+        self.decisions = 0
+
+    def teammate(self, rng: np.random.Generator | int) -> QLambdaAgent:
+        """A new agent learning into this agent's weight table, with its own traces."""
+        return QLambdaAgent(self.coder, self.n_actions, self.config, rng=rng, weights=self.weights,
+                            backend=self.backend)
+
+    @property
+    def epsilon(self) -> float:
+        c = self.config
+        if c.epsilon_final is None:
+            return c.epsilon
+        return c.epsilon + min(self.decisions / c.epsilon_decay_decisions, 1.0) * (c.epsilon_final - c.epsilon)
+
+    @property
+    def traces(self) -> dict[int, float]:
+        """The live eligibility traces, {flat weight index (feature * n_actions + action): trace}."""
+        on = self._live[:self._n_live]
+        return dict(zip(on.tolist(), self._e[on].tolist()))
+
+    def features(self, obs) -> np.ndarray:
+        obs = np.asarray(obs, dtype=np.float64)
+        if obs.shape != (self.coder.n_inputs,):
+            raise ValueError(f"observation: expected shape ({self.coder.n_inputs},), got {obs.shape}")
+        return self.coder.indices(obs)
+
+    def q_values(self, obs) -> np.ndarray:
+        return self._k["q"](self.weights, self.features(obs))
+
+    def greedy_action(self, obs, mask=None) -> int:
+        """The best allowed action, without learning or exploring (ties broken at random)."""
+        return self._greedy(self.q_values(obs).tolist(), self._allowed_actions(mask))
+
+    def begin_episode(self, obs, mask=None) -> int:
+        self._n_live = self._k["clear"](self._e, self._live, self._n_live)
+        self._idx, self._allowed = self.features(obs), self._allowed_actions(mask)
+        self._action = self._choose(self._k["q"](self.weights, self._idx).tolist(), self._allowed)
+        return self._action
+
+    def step(self, reward: float, next_obs, terminated: bool = False, truncated: bool = False,
+             mask=None, duration: float = 1) -> int | None:
+        """Learn from the last decision's outcome and return the next action (None when the episode ends).
+
+        For a semi-MDP step, `reward` is the discounted sum over the decision's `duration` steps, and the
+        bootstrap and the traces are discounted by gamma ** duration. A terminal state's value is 0;
+        after a truncation the next state is bootstrapped from and the episode then ends.
+        """
+        if self._idx is None:
+            raise ValueError("step: expected begin_episode(obs) to start the episode first")
+        if not duration > 0:
+            raise ValueError(f"duration: expected a positive number of steps, got {duration}")
+        c, k, idx, a = self.config, self._k, self._idx, self._action
+        q = k["q"](self.weights, idx).tolist()
+        discount = c.gamma ** duration
+        if terminated:
+            next_idx = next_allowed = next_action = None
+            next_value = 0.0
+        else:
+            next_idx, next_allowed = self.features(next_obs), self._allowed_actions(mask)
+            next_q = k["q"](self.weights, next_idx).tolist()
+            next_value = max(next_q[b] for b in next_allowed)  # never bootstrap on a masked action
+            next_action = None if truncated else self._choose(next_q, next_allowed)
+        target = reward + discount * next_value
+        over = terminated or truncated
+        if c.algorithm == "watkins":
+            self._n_live = k["replace"](self._e, self._live, self._n_live, idx, a, self.n_actions,
+                                        self.coder.repeats_possible)
+            k["apply"](self._w, self._e, self._live, self._n_live, self._step_size * (target - q[a]))
+            # cut the traces after an exploratory action, by value: a random pick that is greedy keeps them
+            if over or next_q[next_action] < next_value:
+                self._n_live = k["clear"](self._e, self._live, self._n_live)
+        else:  # Peng: past pairs learn from target - V(s), the current pair from target - Q(s, a)
+            value = max(q[b] for b in self._allowed)
+            k["apply"](self._w, self._e, self._live, self._n_live, self._step_size * (target - value))
+            k["add"](self._w, idx, a, self.n_actions, self._step_size * (target - q[a]))
+            if over:
+                self._n_live = k["clear"](self._e, self._live, self._n_live)
+            else:
+                self._n_live = k["replace"](self._e, self._live, self._n_live, idx, a, self.n_actions,
+                                            self.coder.repeats_possible)
+        if not over:
+            self._n_live = k["decay"](self._e, self._live, self._n_live, discount * c.lambda_, c.trace_cutoff)
+        self._idx, self._action, self._allowed = (None, None, None) if over else (next_idx, next_action, next_allowed)
+        return next_action
+
+    def _allowed_actions(self, mask) -> list[int]:
+        if mask is None:
+            return self._all_actions
+        m = np.asarray(mask)
+        if m.shape != (self.n_actions,) or not ((m == 0) | (m == 1)).all() or not m.any():
+            raise ValueError(f"action_mask: expected {self.n_actions} values of 0 or 1 with at least one 1, got {m!r}")
+        return np.flatnonzero(m).tolist()
+
+    def _greedy(self, q: list[float], allowed: list[int]) -> int:
+        best = max(q[b] for b in allowed)
+        ties = [b for b in allowed if q[b] == best]
+        return ties[0] if len(ties) == 1 else ties[self.rng.integers(len(ties))]
+
+    def _choose(self, q: list[float], allowed: list[int]) -> int:
+        """Epsilon-greedy over the allowed actions; a masked action is never picked."""
+        epsilon = self.epsilon
+        self.decisions += 1
+        if epsilon > 0.0 and self.rng.random() < epsilon:
+            return allowed[self.rng.integers(len(allowed))]
+        return self._greedy(q, allowed)
+
+    def _meta(self) -> dict:
+        return {"tile_coder": self.coder.config.to_dict(), "qlambda": asdict(self.config), "n_actions": self.n_actions}
+
+    def save(self, path) -> None:
+        """Write weights, tile-coder layout, hyperparameters and package version to `path` (.npz)."""
+        checkpoint.write(path, {"weights": self.weights}, {**self._meta(), "decisions": self.decisions})
+
+    def load(self, path) -> None:
+        """Load weights saved by `save` into this agent (and every agent sharing its table).
+
+        The checkpoint's tile coder, hyperparameters and number of actions must match this agent's:
+        a mismatch is a ValueError naming the first differing field.
+        """
+        arrays, meta = checkpoint.read(path)
+        mine = json.loads(json.dumps(self._meta()))  # tuples as lists, as stored
+        found = checkpoint.first_difference(mine, {key: meta.get(key) for key in mine})
+        if found:
+            raise ValueError(f"checkpoint {path} does not match this agent: {found}")
+        np.copyto(self.weights, arrays["weights"])
+        self.decisions = int(meta["decisions"])
+
+    @classmethod
+    def from_checkpoint(cls, path, *, rng: np.random.Generator | int, config: QLambdaConfig | None = None,
+                        backend: str = "auto") -> QLambdaAgent:
+        """A new agent with the checkpoint's tile coder and weights, and its hyperparameters unless `config`."""
+        arrays, meta = checkpoint.read(path)
+        stored = QLambdaConfig(**meta["qlambda"])
+        agent = cls(TileCoder(TileCoderConfig(**meta["tile_coder"])), meta["n_actions"], config or stored,
+                    rng=rng, backend=backend)
+        np.copyto(agent.weights, arrays["weights"])
+        agent.decisions = int(meta["decisions"])
+        return agent
+
