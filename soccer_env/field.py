@@ -161,6 +161,22 @@ class Field:
         self.stall_sum = self.config.stall_initial
         self._read_state()
 
+    def place_robot(self, robot: int, position, heading: float) -> None:
+        """Put a robot somewhere at rest (for set pieces, tests and pictures)."""
+        body = self.robots[robot]
+        body.position = (float(position[0]), float(position[1]))
+        body.velocity = (0.0, 0.0)
+        self.heading[robot] = heading
+        self.speed[robot] = 0.0
+        self._read_state()
+
+    def place_ball(self, position, velocity=(0.0, 0.0)) -> None:
+        """Put the ball somewhere with some velocity; the stall filter starts afresh."""
+        self.ball.position = (float(position[0]), float(position[1]))
+        self.ball.velocity = (float(velocity[0]), float(velocity[1]))
+        self.stall_sum = self.config.stall_initial
+        self._read_state()
+
     def disable(self, robot: int) -> None:
         """Stop a robot for the rest of the game; it stays on the field as an obstacle."""
         self.active[robot] = False
@@ -201,8 +217,9 @@ class Field:
             self.last_toucher = k
 
         # circles are rotation-invariant, so the heading lives here and the bodies never turn
-        velocities = np.stack([self.speed * np.cos(self.heading),
-                               self.speed * np.sin(self.heading)], axis=1).tolist()
+        direction = np.stack([np.cos(self.heading), np.sin(self.heading)], axis=1)
+        self.speed *= self._unblocked_fraction(direction)
+        velocities = (direction * self.speed[:, None]).tolist()
         for body, v in zip(self.robots, velocities):
             body.velocity = v
 
@@ -238,6 +255,20 @@ class Field:
         if events.ball_reset:
             self.centre_ball()
         return events
+
+    def _unblocked_fraction(self, direction: np.ndarray) -> np.ndarray:
+        """(2n,) how much of each robot's move it may make: as in SoccerBots, robots never push
+        each other, so a move stops where it would touch another robot (sharing the gap with a
+        robot that closes in too)."""
+        c = self.config
+        delta = self.robot_pos[None, :, :] - self.robot_pos[:, None, :]  # i -> j
+        dist = np.hypot(delta[..., 0], delta[..., 1])
+        np.fill_diagonal(dist, np.inf)
+        gap = np.maximum(dist - 2 * c.robot_radius, 0.0)
+        closing = np.einsum("ijk,ik->ij", delta, direction) / dist * (self.speed[:, None] * c.dt)
+        share = np.where(closing.T > 0, 0.5, 1.0)
+        frac = np.where(closing > 1e-12, share * gap / np.maximum(closing, 1e-12), 1.0)
+        return np.clip(frac.min(axis=1), 0.0, 1.0)
 
     def step_teams(self, west: np.ndarray, east: np.ndarray) -> StepEvents:
         """Advance one step from each side's (n, 3) motor commands in its own frame (teams/base.py)."""

@@ -211,8 +211,12 @@ class SoccerEnv(ParallelEnv, EzPickle):
                 raise ValueError(f"unknown agent {agent!r}: expected one of {self.possible_agents}")
             if agent not in self.agents:
                 raise ValueError(f"agent {agent!r} is done: it takes no more actions")
-            a = np.asarray(action, dtype=np.float32)
-            if a.shape != (3,) or not np.all(np.isfinite(a)) or np.any(a < space.low) or np.any(a > space.high):
+            try:
+                a = np.asarray(action, dtype=np.float32)
+            except (TypeError, ValueError):
+                a = None
+            if a is None or a.shape != (3,) or not np.all(np.isfinite(a)) or np.any(a < space.low) \
+                    or np.any(a > space.high):
                 raise ValueError(
                     f"bad action for agent {agent!r}: expected a float array of shape (3,) inside "
                     f"{space} (heading/pi in [-1, 1], speed in [0, 1], kick in [0, 1]), got {action!r}")

@@ -1,0 +1,190 @@
+"""The field against SoccerBots' numbers (../shared/reference/soccerbots.md), in real pymunk."""
+
+import math
+
+import numpy as np
+import pytest
+
+from soccer_env import FieldConfig
+from soccer_env.field import EAST, WEST, Field
+
+CFG = FieldConfig()
+N = CFG.n_players
+
+
+def open_field(config=CFG, seed=0):
+    """A field with every robot parked along the south wall, out of the way."""
+    f = Field(config)
+    f.reset(np.random.default_rng(seed))
+    for i in range(2 * N):
+        f.place_robot(i, (-1.2 + 0.25 * i, -0.68), 0.0)
+    return f
+
+
+def still(f, steps, heading=None, speed=None, kick=None):
+    """Step with everyone holding their heading and standing, unless told otherwise."""
+    events = []
+    for _ in range(steps):
+        h = f.heading.copy() if heading is None else heading
+        s = np.zeros(2 * N) if speed is None else speed
+        k = np.zeros(2 * N, bool) if kick is None else kick
+        events.append(f.step(h, s, k))
+    return events
+
+
+def test_kick_rolls_1_25_m_and_stops_after_5_s():
+    f = open_field(CFG.replace(kick_noise=0.0))
+    f.place_robot(0, (-0.8, 0.0), 0.0)
+    f.place_ball((-0.8 + CFG.robot_radius + 0.01, 0.0))
+    kick = np.zeros(2 * N, bool)
+    kick[0] = True
+    start = f.ball_pos[0]
+    events = still(f, 1, kick=kick)
+    assert events[0].kicker == 0
+    assert math.hypot(*f.ball_vel) == pytest.approx(CFG.kick_speed, rel=0.02)
+    f.place_robot(0, (-1.2, 0.4), 0.0)  # out of the ball's way
+    steps = 1
+    while np.any(f.ball_vel != 0) and steps < 400:
+        still(f, 1)
+        steps += 1
+    assert f.ball_pos[0] - start == pytest.approx(1.25, rel=0.10)
+    assert steps * CFG.dt == pytest.approx(5.0, rel=0.10)
+    assert abs(f.ball_pos[1]) < 1e-9  # no noise configured, so dead straight
+
+
+def test_robot_covers_1_m_in_3_33_s_at_full_speed():
+    f = open_field()
+    f.place_robot(3, (-0.6, 0.3), 0.0)
+    speed = np.zeros(2 * N)
+    speed[3] = 1.0
+    still(f, round(1.0 / CFG.max_speed / CFG.dt), speed=speed)
+    assert f.robot_pos[3, 0] - (-0.6) == pytest.approx(1.0, rel=0.05)
+
+
+def test_half_turn_takes_at_least_half_a_second():
+    f = open_field()
+    heading = f.heading.copy()
+    heading[2] = math.pi - 1e-9
+    steps = 0
+    while abs(f.heading[2]) < math.pi - 1e-6:
+        still(f, 1, heading=heading)
+        steps += 1
+    assert steps * CFG.dt >= 0.5 - 1e-9
+    assert steps * CFG.dt == pytest.approx(0.5, abs=CFG.dt)
+
+
+def test_robot_moves_only_along_its_heading():
+    f = open_field()
+    f.place_robot(4, (0.0, 0.2), math.radians(30))
+    speed = np.zeros(2 * N)
+    speed[4] = 1.0
+    still(f, 10, speed=speed)
+    d = f.robot_pos[4] - np.array([0.0, 0.2])
+    assert math.degrees(math.atan2(d[1], d[0])) == pytest.approx(30, abs=0.5)
+
+
+@pytest.mark.parametrize("y, scores", [(0.1, True), (-0.2, True), (0.35, False), (-0.6, False)])
+def test_goal_counts_only_inside_the_mouth(y, scores):
+    f = open_field(CFG.replace(kick_noise=0.0))
+    f.place_ball((1.1, y), (0.5, 0.0))
+    events = still(f, 30)
+    goals = [e.goal for e in events if e.goal is not None]
+    assert goals == ([WEST] if scores else [])
+    if not scores:
+        assert f.ball_vel[0] < 0  # bounced back off the end wall, elastically
+        assert abs(f.ball_vel[0]) == pytest.approx(0.5 - CFG.ball_friction * f.cycle * CFG.dt, abs=0.02)
+
+
+def test_kick_off_after_a_goal_the_conceding_team_kicking_off():
+    f = open_field()
+    f.place_ball((-1.2, 0.0), (-0.5, 0.0))  # into the west goal: east scores, west kicks off
+    events = still(f, 20)
+    assert [e.goal for e in events if e.goal is not None] == [EAST]
+    assert f.score.tolist() == [0, 1]
+    west = f.robot_pos[:N]
+    east = f.robot_pos[N:]
+    np.testing.assert_allclose(west, np.array(CFG.kickoff_spots), atol=1e-9)
+    np.testing.assert_allclose(east, np.array(CFG.receive_spots) * [-1, 1], atol=1e-9)
+    np.testing.assert_allclose(np.cos(f.heading), [1.0] * N + [-1.0] * N)  # facing the opponents
+    np.testing.assert_allclose(f.ball_pos, [0.0, 0.0])
+
+
+def test_shot_clock_puts_the_ball_back_at_the_centre():
+    cfg = CFG.replace(shot_clock=2.0, ball_friction=0.0)
+    f = open_field(cfg)
+    f.place_ball((0.3, 0.0), (0.0, 0.2))  # bounces between the side walls forever
+    events = still(f, 60)
+    resets = [i for i, e in enumerate(events) if e.ball_reset == "shot_clock"]
+    assert resets and (resets[0] + 1) * cfg.dt == pytest.approx(2.0, abs=cfg.dt)
+    assert all(e.goal is None for e in events)
+
+
+def test_stalled_ball_is_put_back_at_the_centre():
+    f = open_field()
+    f.place_ball((0.6, 0.3))
+    events = still(f, 40)
+    stalled = [i for i, e in enumerate(events) if e.ball_reset == "stalled"]
+    assert len(stalled) == 1 and 0.5 <= (stalled[0] + 1) * CFG.dt <= 2.0
+    np.testing.assert_allclose(f.ball_pos, [0.0, 0.0])
+
+
+def test_a_moving_robot_pushes_the_ball_no_faster_than_itself():
+    f = open_field()
+    f.place_robot(1, (-0.5, 0.0), 0.0)
+    f.place_ball((-0.5 + CFG.robot_radius + CFG.ball_radius + 0.01, 0.0))
+    speed = np.zeros(2 * N)
+    speed[1] = 1.0
+    peak = 0.0
+    for _ in range(40):
+        still(f, 1, speed=speed)
+        peak = max(peak, math.hypot(*f.ball_vel))
+    assert f.ball_pos[0] > 0.0  # it was pushed along
+    assert peak <= CFG.max_speed * 1.02
+
+
+def test_a_standing_robot_stops_the_ball_dead():
+    f = open_field(CFG.replace(kick_noise=0.0))
+    f.place_robot(2, (0.5, 0.0), math.pi)
+    f.place_ball((0.0, 0.0), (0.4, 0.0))
+    still(f, 40)
+    assert abs(f.ball_vel[0]) < 0.02
+    assert f.ball_pos[0] < 0.5
+
+
+def test_corner_arcs_keep_the_ball_out_of_the_corner():
+    f = open_field(CFG.replace(ball_friction=0.0))
+    f.place_ball((1.0, 0.4), (0.3, 0.3))  # straight at the north-east corner
+    for _ in range(60):
+        still(f, 1)
+        cx, cy = CFG.corner_centre
+        assert math.hypot(f.ball_pos[0] - cx, f.ball_pos[1] - cy) >= CFG.corner_radius + CFG.ball_radius - 0.003
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_invariants_over_random_play(seed):
+    """25,000 random-action steps per seed (100,000 in all): no NaN, the ball stays on the field
+    except into a goal, robots never overlap by more than 5 mm."""
+    c = CFG
+    f = Field(c)
+    rng = np.random.default_rng(seed)
+    f.reset(np.random.default_rng(100 + seed))
+    i, j = np.triu_indices(2 * N, 1)
+    heading = rng.uniform(-np.pi, np.pi, 2 * N)
+    speed = rng.uniform(0, 1, 2 * N)
+    worst = 0.0
+    for step in range(25_000):
+        if step % 20 == 0:  # hold a command for a second, so robots really drive into things
+            heading = rng.uniform(-np.pi, np.pi, 2 * N)
+            speed = rng.uniform(0, 1, 2 * N)
+        if step % 250 == 0:  # and fire the ball about, into walls, corners and goal mouths
+            angle = rng.uniform(-np.pi, np.pi)
+            f.place_ball(rng.uniform([-1.0, -0.5], [1.0, 0.5]), 0.5 * np.array([np.cos(angle), np.sin(angle)]))
+        f.step(heading, speed, rng.uniform(size=2 * N) < 0.3)
+        assert np.all(np.isfinite(f.robot_pos)) and np.all(np.isfinite(f.ball_pos))
+        x, y = f.ball_pos
+        in_goal = abs(y) < c.goal_half_width and abs(x) <= c.half_length + c.goal_depth
+        assert (abs(x) <= c.half_length + 1e-3 and abs(y) <= c.half_width + 1e-3) or in_goal
+        d = np.hypot(*(f.robot_pos[i] - f.robot_pos[j]).T)
+        worst = max(worst, 2 * c.robot_radius - d.min())
+    assert worst <= 0.005
+    assert f.score.sum() > 0  # goals (and so kick-offs) were exercised
