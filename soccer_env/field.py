@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import pymunk
 
+from soccer_env import kernels
 from soccer_env.config import FieldConfig
 
 WEST, EAST = 0, 1
@@ -57,6 +58,7 @@ class Field:
         self.heading = np.zeros(2 * n)
         self.speed = np.zeros(2 * n)
         self.active = np.ones(2 * n, dtype=bool)
+        self._velocities = np.zeros((2 * n, 2))
         self.ball_pos = np.zeros(2)
         self.ball_vel = np.zeros(2)
         self.score = np.zeros(2, dtype=np.int64)
@@ -185,9 +187,10 @@ class Field:
     def can_kick(self) -> np.ndarray:
         """(2n,) bool: the ball's centre is within the kick zone of the point ahead on each rim."""
         c = self.config
-        dx = self.robot_pos[:, 0] + c.robot_radius * np.cos(self.heading) - self.ball_pos[0]
-        dy = self.robot_pos[:, 1] + c.robot_radius * np.sin(self.heading) - self.ball_pos[1]
-        return (dx * dx + dy * dy <= c.kick_zone**2) & self.active
+        out = np.empty(2 * self.n, dtype=bool)
+        kernels.kickable(self.robot_pos, self.heading, self.ball_pos, self.active, c.robot_radius,
+                         c.kick_zone, out)
+        return out
 
     def _read_state(self) -> None:
         self.robot_pos[:] = [body.position for body in self.robots]
@@ -201,14 +204,14 @@ class Field:
         speed fraction in [0, 1], kick (bool). Disabled robots ignore theirs."""
         c = self.config
         events = StepEvents()
-        turn = np.clip(wrap_angle(heading_cmd - self.heading), -c.max_turn_rate * c.dt,
-                       c.max_turn_rate * c.dt)
-        self.heading = wrap_angle(self.heading + turn * self.active)
-        self.speed = np.where(self.active, np.clip(speed_cmd, 0.0, 1.0) * c.max_speed, 0.0)
+        velocities = self._velocities
+        kernels.drive(self.robot_pos, self.heading, self.speed, self.active,
+                      np.asarray(heading_cmd, dtype=np.float64), np.asarray(speed_cmd, dtype=np.float64),
+                      c.max_turn_rate * c.dt, c.max_speed, c.dt, 2 * c.robot_radius, velocities)
 
         kickers = np.flatnonzero(kick_cmd & self.can_kick())
         if kickers.size:
-            # of several robots able to kick at once, the one whose kick point is nearest the ball
+            # of several robots able to kick at once, the one nearest the ball
             k = int(kickers[0]) if kickers.size == 1 else int(kickers[np.argmin(np.sum(
                 (self.robot_pos[kickers] - self.ball_pos) ** 2, axis=1))])
             a = self.heading[k] + self.rng.uniform(-c.kick_noise, c.kick_noise)
@@ -217,10 +220,7 @@ class Field:
             self.last_toucher = k
 
         # circles are rotation-invariant, so the heading lives here and the bodies never turn
-        direction = np.stack([np.cos(self.heading), np.sin(self.heading)], axis=1)
-        self.speed *= self._unblocked_fraction(direction)
-        velocities = (direction * self.speed[:, None]).tolist()
-        for body, v in zip(self.robots, velocities):
+        for body, v in zip(self.robots, velocities.tolist()):
             body.velocity = v
 
         h = c.dt / c.substeps
@@ -256,20 +256,6 @@ class Field:
             self.centre_ball()
         return events
 
-    def _unblocked_fraction(self, direction: np.ndarray) -> np.ndarray:
-        """(2n,) how much of each robot's move it may make: as in SoccerBots, robots never push
-        each other, so a move stops where it would touch another robot (sharing the gap with a
-        robot that closes in too)."""
-        c = self.config
-        delta = self.robot_pos[None, :, :] - self.robot_pos[:, None, :]  # i -> j
-        dist = np.hypot(delta[..., 0], delta[..., 1])
-        np.fill_diagonal(dist, np.inf)
-        gap = np.maximum(dist - 2 * c.robot_radius, 0.0)
-        closing = np.einsum("ijk,ik->ij", delta, direction) / dist * (self.speed[:, None] * c.dt)
-        share = np.where(closing.T > 0, 0.5, 1.0)
-        frac = np.where(closing > 1e-12, share * gap / np.maximum(closing, 1e-12), 1.0)
-        return np.clip(frac.min(axis=1), 0.0, 1.0)
-
     def step_teams(self, west: np.ndarray, east: np.ndarray) -> StepEvents:
         """Advance one step from each side's (n, 3) motor commands in its own frame (teams/base.py)."""
         cmd = np.concatenate([west, east]).astype(np.float64)
@@ -279,8 +265,6 @@ class Field:
 
     def _note_toucher(self) -> None:
         c = self.config
-        reach = (c.robot_radius + c.ball_radius + 0.002) ** 2
-        d2 = np.sum((self.robot_pos - self.ball_pos) ** 2, axis=1)
-        i = int(np.argmin(d2))
-        if d2[i] <= reach:
+        i = kernels.nearest_within(self.robot_pos, self.ball_pos, c.robot_radius + c.ball_radius + 0.002)
+        if i >= 0:
             self.last_toucher = i

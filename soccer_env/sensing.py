@@ -22,10 +22,10 @@ team's +x axis (the line towards the opponents' goal, the paper's "normal line")
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
+from soccer_env import kernels
 from soccer_env.config import FieldConfig
 from soccer_env.field import SIDE_SIGN, Field, wrap_angle
 
@@ -72,7 +72,7 @@ def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:
 
 def heading_to_own_frame(theta: np.ndarray, side: int) -> np.ndarray:
     """Absolute headings into ``side``'s own frame (its own inverse too)."""
-    return theta if side == 0 else wrap_angle(np.pi - theta)
+    return theta.copy() if side == 0 else wrap_angle(np.pi - theta)
 
 
 def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
@@ -93,25 +93,10 @@ def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
     )
 
 
-@lru_cache(maxsize=None)
-def _mates_index(n: int) -> np.ndarray:
-    """(n, n-1): for each player, its teammates' numbers in order, skipping itself."""
-    return np.array([[j for j in range(n) if j != i] for i in range(n)])
-
-
 def perception(view: TeamView) -> np.ndarray:
     """(n, 24) the paper's perceptual variables for every player of the team (layout above)."""
     c = view.config
-    p = view.own_pos
-    n = p.shape[0]
-    goals = np.stack([c.opponents_goal, c.own_goal])
-    vec = np.concatenate([
-        (view.ball - p)[:, None, :],
-        goals[None, :, :] - p[:, None, :],
-        (p[None, :, :] - p[:, None, :])[np.arange(n)[:, None], _mates_index(n)],
-        view.opp_pos[None, :, :] - p[:, None, :],
-    ], axis=1)  # (n, 12, 2)
-    r = np.hypot(vec[..., 0], vec[..., 1])
-    r[:, 3:] = np.maximum(r[:, 3:] - c.robot_radius, 0.0)  # robots: to the nearest point of the rim
-    theta = np.arctan2(vec[..., 1], vec[..., 0])
-    return np.stack([r, theta], axis=-1).reshape(n, 2 * vec.shape[1])
+    n, m = len(view.own_pos), len(view.opp_pos)
+    out = np.empty((n, 2 * (3 + n - 1 + m)))
+    kernels.perceive(view.own_pos, view.opp_pos, view.ball, c.half_length, c.robot_radius, out)
+    return out

@@ -205,29 +205,52 @@ class SoccerEnv(ParallelEnv, EzPickle):
         motors = [np.zeros((self.n, 3), np.float32) for _ in range(2)]
         for t, side in enumerate(self.sides):
             motors[side][:, 0] = self._views[t].own_heading / np.pi  # a silent agent keeps its heading
+        unknown = [a for a in actions if a not in self._agent_slot]
+        if unknown:
+            raise ValueError(f"unknown agent {unknown[0]!r}: expected one of {self.possible_agents}")
+        done = [a for a in actions if a not in self.agents]
+        if done:
+            raise ValueError(f"agent {done[0]!r} is done: it takes no more actions")
+        names = list(actions)
+        if not names:
+            return motors
+        try:
+            batch = np.array([actions[a] for a in names], dtype=np.float32).reshape(len(names), -1)
+        except (TypeError, ValueError):
+            batch = None
         space = self.action_spaces[self.possible_agents[0]]
+        if batch is None or batch.shape[1:] != (3,) or not (
+                np.isfinite(batch).all() and (batch >= space.low).all() and (batch <= space.high).all()):
+            self._raise_bad_action(actions, space)
+        for agent, a in zip(names, batch):
+            t, k = self._agent_slot[agent]
+            motors[self.sides[t]][k] = a
+        return motors
+
+    @staticmethod
+    def _raise_bad_action(actions: dict, space: spaces.Box):
+        """Find the first bad action and name its agent."""
         for agent, action in actions.items():
-            if agent not in self._agent_slot:
-                raise ValueError(f"unknown agent {agent!r}: expected one of {self.possible_agents}")
-            if agent not in self.agents:
-                raise ValueError(f"agent {agent!r} is done: it takes no more actions")
             try:
                 a = np.asarray(action, dtype=np.float32)
             except (TypeError, ValueError):
                 a = None
-            if a is None or a.shape != (3,) or not np.all(np.isfinite(a)) or np.any(a < space.low) \
-                    or np.any(a > space.high):
+            if a is None or a.shape != (3,) or not np.all(np.isfinite(a)) or not space.contains(a):
                 raise ValueError(
                     f"bad action for agent {agent!r}: expected a float array of shape (3,) inside "
                     f"{space} (heading/pi in [-1, 1], speed in [0, 1], kick in [0, 1]), got {action!r}")
-            t, k = self._agent_slot[agent]
-            motors[self.sides[t]][k] = a
-        return motors
 
     # ------------------------------------------------------------------ observations
     def _team_views(self) -> list[TeamView]:
         """Views of the home side, then the away side."""
         return [team_view(self.field, side, self._just_scored) for side in (self.home, 1 - self.home)]
+
+    def view(self, team: str = "blue") -> TeamView:
+        """What the robots of ``team`` ("blue" or "red") sense now, in their own frame: the input
+        a scripted Team's ``act`` takes, so any Team can drive the agents of the env."""
+        if team not in TEAM_NAMES:
+            raise ValueError(f"team must be 'blue' or 'red', got {team!r}")
+        return self._views[TEAM_NAMES.index(team)]
 
     def _observations(self) -> dict:
         c = self.config

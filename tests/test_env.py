@@ -74,7 +74,7 @@ def test_observation_layout_matches_the_geometry():
     np.testing.assert_allclose(o[26:28], [1.0, 0.0], atol=1e-6)
     np.testing.assert_allclose(o[0:2], [1.2, 0.0], atol=1e-6)  # ball at the centre, straight ahead
     np.testing.assert_allclose(o[2:4], [2 * c.half_length - 0.17, 0.0], atol=1e-5)  # opponents' goal
-    np.testing.assert_allclose(o[4:6], [0.17, np.pi], atol=1e-5)  # own goal, behind
+    assert o[4] == pytest.approx(0.17, abs=1e-5) and abs(o[5]) == pytest.approx(np.pi)  # own goal, behind
     # blue_1 stands on its kick-off or its receiving spot, whichever side drew the kick-off
     expected = []
     for spots in (c.kickoff_spots, c.receive_spots):

@@ -27,9 +27,10 @@ def register_team(name: str, factory: Callable[..., Team], description: str) -> 
     _REGISTRY[name] = TeamSpec(name, factory, description)
 
 
-def _load_entry_points() -> None:
+def _load_entry_points(name: str | None = None) -> None:
+    """Import the plugins that register ``name`` (all of them for None)."""
     for ep in entry_points(group=ENTRY_POINT_GROUP):
-        if ep.name not in _REGISTRY:
+        if ep.name not in _REGISTRY and name in (None, ep.name):
             ep.load()  # importing the module registers its teams
 
 
@@ -44,7 +45,7 @@ def make_team(team: str | Team, **kwargs) -> Team:
     if isinstance(team, Team):
         return team
     if team not in _REGISTRY:
-        _load_entry_points()
+        _load_entry_points(team)
     if team not in _REGISTRY:
         known = ", ".join(sorted(_REGISTRY))
         raise ValueError(f"unknown team {team!r}: expected one of {known}")

@@ -1,0 +1,86 @@
+"""Field throughput: raw pymunk floor, a scripted game with every observation, a random-agent loop.
+
+    python benchmarks/env_throughput.py [--steps 12000] [--home chaser] [--away chaser]
+
+Prints steps per second for each, then one JSON line. The bar (issue 2): env_steps_per_s >= 3,000
+on one core; the aim is 10,000.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+import soccer_env
+from soccer_env import FieldConfig, make_team
+from soccer_env.field import Field
+
+
+def raw_pymunk(steps: int) -> float:
+    """The floor: the same bodies and walls, velocities set and sub-steps taken, no rules."""
+    c = FieldConfig()
+    f = Field(c)
+    f.reset(np.random.default_rng(0))
+    rng = np.random.default_rng(1)
+    velocities = (rng.uniform(-1, 1, (steps, 2 * c.n_players, 2)) * c.max_speed * 0.7).tolist()
+    h = c.dt / c.substeps
+    t = time.perf_counter()
+    for v in velocities:
+        for body, vel in zip(f.robots, v):
+            body.velocity = vel
+        for _ in range(c.substeps):
+            f.space.step(h)
+        [body.position for body in f.robots]
+    return steps / (time.perf_counter() - t)
+
+
+def scripted_game(steps: int, home: str, away: str) -> tuple[float, tuple]:
+    """A game through the env: ``away`` inside it, ``home`` driving the five agents from
+    ``env.view()``, observations, rewards and infos computed for every step."""
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps)
+    team = make_team(home)
+    env.reset(seed=0)
+    team.reset(env.config, np.random.default_rng(0))
+    agents = env.possible_agents
+    t = time.perf_counter()
+    while env.agents:
+        motor = team.act(env.view("blue"))
+        _, _, _, _, infos = env.step(dict(zip(agents, motor)))
+    rate = steps / (time.perf_counter() - t)
+    return rate, infos["blue_0"]["score"]
+
+
+def random_agents(steps: int, away: str) -> float:
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps)
+    env.reset(seed=0)
+    for a in env.possible_agents:
+        env.action_space(a).seed(0)
+    t = time.perf_counter()
+    while env.agents:
+        env.step({a: env.action_space(a).sample() for a in env.agents})
+    return steps / (time.perf_counter() - t)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--steps", type=int, default=12_000)
+    p.add_argument("--home", default="chaser")
+    p.add_argument("--away", default="chaser")
+    args = p.parse_args()
+    raw = raw_pymunk(args.steps)
+    game, score = scripted_game(args.steps, args.home, args.away)
+    loop = random_agents(args.steps, args.away)
+    print(f"raw pymunk (floor)            {raw:9.0f} steps/s")
+    print(f"env, {args.home} v {args.away} game     {game:9.0f} steps/s  (score {score})")
+    print(f"env, random agents v {args.away} {loop:9.0f} steps/s")
+    print(f"env / raw                     {game / raw:9.2f}")
+    print(json.dumps({"steps": args.steps, "home": args.home, "away": args.away,
+                      "raw_steps_per_s": round(raw), "env_steps_per_s": round(game),
+                      "agent_loop_steps_per_s": round(loop), "ratio_env_to_raw": round(game / raw, 3)}))
+
+
+if __name__ == "__main__":
+    main()
