@@ -2,8 +2,10 @@
 
 Traces: a dense trace vector `e` (one entry per weight) and a buffer `live` whose first `n` entries
 list exactly the weights with a nonzero trace; every trace operation returns the new count `n`.
-The profile put the numpy versions at about half the 20,000 decisions per second wanted for the
-paper's state (many small array operations per decision); the loops compiled by numba get past it.
+Why numba: for the paper's state (fine preset, 161 active features) the numpy path spends about
+25 us per decision coding tiles and 5 us per Q sum, a dozen small array operations each, and runs
+at about 15,000 decisions per second; the same loops compiled take about 2 us and 1 us, and the
+whole decision runs at 60,000-80,000 per second (benchmarks/learner_throughput.py).
 """
 
 from __future__ import annotations
@@ -123,29 +125,29 @@ def _add_loop(w, idx, action, n_actions, step):
         w[i * n_actions + action] += step
 
 
-def _indices_loop(x, var, low, inv_w, off, n, wrap, stride, base, memory, salt):
-    """TileCoder.indices for one input vector, row by row (same arithmetic as the numpy version)."""
-    rows, width = var.shape
-    out = np.empty(rows, dtype=np.int64)
-    for r in range(rows):
-        idx = base[r]
-        h = salt[r]
-        for d in range(width):
-            q = np.floor((x[var[r, d]] - low[r, d]) * inv_w[r, d] + off[r, d])
-            if wrap[r, d]:
-                q -= n[r, d] * np.floor(q / n[r, d])
+def _indices_loop(x, real, ints, rows):
+    """TileCoder.indices for one input vector, row by row (the same arithmetic as its numpy code)."""
+    out = np.empty(rows.shape[0], dtype=np.int64)
+    for r in range(rows.shape[0]):
+        idx = rows[r, 0]
+        h = np.uint64(rows[r, 2]) * DIM_MULTIPLIERS[-1]
+        for d in range(real.shape[1]):
+            q = np.floor((x[ints[r, d, 0]] - real[r, d, 0]) * real[r, d, 1] + real[r, d, 2])
+            n = ints[r, d, 1]
+            if ints[r, d, 3]:
+                q -= n * np.floor(q / n)
             else:
-                q = min(max(q, 0.0), n[r, d] - 1.0)
+                q = min(max(q, 0.0), n - 1.0)
             qi = np.int64(q)
-            idx += qi * stride[r, d]
+            idx += qi * ints[r, d, 2]
             h += np.uint64(qi) * DIM_MULTIPLIERS[d]
-        if memory[r] > 0:
+        if rows[r, 1] > 0:
             h ^= h >> np.uint64(30)
             h *= MIX[0]
             h ^= h >> np.uint64(27)
             h *= MIX[1]
             h ^= h >> np.uint64(31)
-            idx = base[r] + np.int64(h % memory[r])
+            idx = rows[r, 0] + np.int64(h % np.uint64(rows[r, 1]))
         out[r] = idx
     return out
 

@@ -93,25 +93,22 @@ class TileCoder:
         self.config = config
         self._loop = kernels(backend)["indices"]  # None: the numpy code in `indices`
         width = max(len(g.variables) for g in config.groups)
-        rows, base = [], 0
+        real, ints, rows, base = [], [], [], 0
         for g in config.groups:
             n, pad = g.tiles_per_variable(), width - len(g.variables)
             stride = np.cumprod(np.concatenate([[1], n[:-1]])) * (g.memory is None)  # hashed groups: no grid
             for t, offset in enumerate(g.offsets()):
-                rows.append((np.pad(g.variables, (0, pad)), np.pad(g.low, (0, pad)),
-                             np.pad(1.0 / np.array(g.tile_widths), (0, pad)), np.pad(offset, (0, pad)),
-                             np.pad(n, (0, pad), constant_values=1), np.pad(g.wrap, (0, pad)),
-                             np.pad(stride, (0, pad)), base + (0 if g.memory else t * int(np.prod(n))),
-                             g.memory or 0, t))
+                real.append(np.pad([g.low, 1.0 / np.array(g.tile_widths), offset], ((0, 0), (0, pad))).T)
+                ints.append(np.pad([g.variables, n, stride, g.wrap], ((0, 0), (0, pad))).T)
+                rows.append((base + (0 if g.memory else t * int(np.prod(n))), g.memory or 0, t))
             base += g.features()
-        columns = [np.array(c) for c in zip(*rows)]
-        self._var, self._low, self._inv_w, self._off = columns[0], columns[1], columns[2], columns[3]
-        self._n, self._wrap, self._stride, self._base = (columns[4].astype(np.int64), columns[5].astype(bool),
-                                                         columns[6].astype(np.int64), columns[7].astype(np.int64))
-        self._memory = columns[8].astype(np.uint64)
-        self._salt = columns[9].astype(np.uint64) * DIM_MULTIPLIERS[-1]  # tilings of a hashed group hash apart
+        # packed per active row: (low, 1 / width, offset) and (variable, tiles, stride, wrap) per variable
+        # slot (padding slots have width 0 and stride 0), and (base index, hash memory or 0, tiling)
+        self._real, self._int = np.array(real, dtype=np.float64), np.array(ints, dtype=np.int64)
+        self._int[:, :, 1] = np.maximum(self._int[:, :, 1], 1)
+        self._rows = np.array(rows, dtype=np.int64)
         self.n_features, self.n_active = base, len(rows)
-        self.repeats_possible = bool(self._memory.any())  # hashing can put two tilings on one feature
+        self.repeats_possible = bool(self._rows[:, 1].any())  # hashing can put two tilings on one feature
 
     @property
     def n_inputs(self) -> int:
@@ -123,17 +120,20 @@ class TileCoder:
         if x.shape[-1:] != (self.n_inputs,):
             raise ValueError(f"observation: expected shape (..., {self.n_inputs}), got {x.shape}")
         if self._loop is not None and x.ndim == 1:
-            return self._loop(x, self._var, self._low, self._inv_w, self._off, self._n, self._wrap, self._stride,
-                              self._base, self._memory, self._salt)
-        q = np.floor((x[..., self._var] - self._low) * self._inv_w + self._off)  # floor, not truncation
-        q = np.where(self._wrap, np.mod(q, self._n), np.clip(q, 0, self._n - 1)).astype(np.int64)
-        idx = self._base + (q * self._stride).sum(axis=-1)
-        if self.repeats_possible:
-            h = (q.astype(np.uint64) * DIM_MULTIPLIERS[:q.shape[-1]]).sum(axis=-1, dtype=np.uint64) + self._salt
+            return self._loop(x, self._real, self._int, self._rows)
+        low, inv_w, offset = self._real.transpose(2, 0, 1)
+        var, n, stride, wrap = self._int.transpose(2, 0, 1)
+        base, memory, tiling = self._rows.T
+        q = np.floor((x[..., var] - low) * inv_w + offset)  # floor, not truncation
+        q = np.where(wrap, np.mod(q, n), np.clip(q, 0, n - 1)).astype(np.int64)
+        idx = base + (q * stride).sum(axis=-1)
+        if self.repeats_possible:  # tilings of a hashed group hash apart through the tiling's salt
+            h = (q.astype(np.uint64) * DIM_MULTIPLIERS[:q.shape[-1]]).sum(axis=-1, dtype=np.uint64)
+            h += tiling.astype(np.uint64) * DIM_MULTIPLIERS[-1]
             h ^= h >> np.uint64(30)
             h *= MIX[0]
             h ^= h >> np.uint64(27)
             h *= MIX[1]
             h ^= h >> np.uint64(31)
-            idx = np.where(self._memory > 0, self._base + (h % np.maximum(self._memory, 1)).astype(np.int64), idx)
+            idx = np.where(memory > 0, base + (h % np.maximum(memory, 1).astype(np.uint64)).astype(np.int64), idx)
         return idx
