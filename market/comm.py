@@ -1,0 +1,103 @@
+"""Communication: every robot broadcasts its own costs each step and keeps what it hears.
+
+The channel model (``CommConfig``): a broadcast is a slot on one shared radio channel. It is lost
+with probability ``loss`` for every teammate at once (a missed slot, which the sender knows of),
+and delivered ``latency`` steps after it was sent. A robot files its own broadcast in its own
+mailbox when its teammates receive it, so that every mailbox holds the same step's values for the
+same robots: the robots then compute the same assignment without a leader, whatever the loss and
+latency. (Loss per receiver would let mailboxes differ and roles collide; docs/market.md.)
+A lost broadcast leaves the last delivered one in place: the market works on stale costs.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from market.config import CommConfig
+
+
+@dataclass(frozen=True)
+class Award:
+    """The auctioneer's pass: ``receiver`` is the winner of the ball until step ``expires``."""
+
+    passer: int
+    receiver: int
+    kicked: int
+    """Step of the pass kick: it identifies the award."""
+    expires: int
+
+
+@dataclass(frozen=True)
+class Message:
+    """One robot's broadcast of one step."""
+
+    sender: int
+    stamp: int
+    """Step whose sensing the costs come from."""
+    c_es: float
+    c_defender: float
+    award: Award | None = None
+    """The sender's pass still in the air, if any."""
+
+
+class Mailbox:
+    """What one robot knows of its team's costs: the last delivered message of each robot."""
+
+    def __init__(self, n: int):
+        self.c_es = np.full(n, np.inf)
+        self.c_defender = np.full(n, np.inf)
+        self.stamp = np.full(n, -1)
+        self.awards: dict[int, Award] = {}
+        """Live pass awards by passer."""
+        self.consumed = -1
+        """Kick step of the last award whose receiver reached the ball (later copies are ignored)."""
+
+    def file(self, message: Message) -> None:
+        k = message.sender
+        self.c_es[k], self.c_defender[k], self.stamp[k] = message.c_es, message.c_defender, message.stamp
+        if message.award is not None and message.award.kicked > self.consumed:
+            self.awards[k] = message.award
+
+    def winner(self, step: int, playing: np.ndarray, reached: np.ndarray) -> int | None:
+        """The receiver of the latest live pass, or None. ``reached[i]``: i is at the ball now,
+        which ends a pass to i."""
+        best = None
+        for passer, award in list(self.awards.items()):
+            if step >= award.expires or not playing[award.receiver]:
+                del self.awards[passer]
+            elif reached[award.receiver]:
+                self.consumed = max(self.consumed, award.kicked)
+                del self.awards[passer]
+            elif best is None or award.kicked > best.kicked:
+                best = award
+        return None if best is None else best.receiver
+
+
+class Radio:
+    """The team's shared channel, with loss and latency drawn from the team's generator."""
+
+    def __init__(self, n: int, comm: CommConfig):
+        self.n, self.comm = n, comm
+        self.reset(np.random.default_rng(0))
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.in_flight: deque[tuple[int, list[Message]]] = deque()
+        self.mailboxes = [Mailbox(self.n) for _ in range(self.n)]
+
+    def exchange(self, step: int, messages: list[Message]) -> None:
+        """Send this step's broadcasts and deliver every one that is due into every mailbox."""
+        if self.comm.loss > 0.0 and messages:
+            kept = self.rng.random(len(messages)) >= self.comm.loss
+            messages = [m for m, k in zip(messages, kept) if k]
+        self.in_flight.append((step + self.comm.latency, messages))
+        while self.in_flight and self.in_flight[0][0] <= step:
+            for message in self.in_flight.popleft()[1]:
+                for box in self.mailboxes:
+                    box.file(message)
+
+
+__all__ = ["Award", "Mailbox", "Message", "Radio"]

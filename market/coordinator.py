@@ -1,0 +1,238 @@
+"""``MarketCoordinator``: the market team with its passive players' roles left to a learner.
+
+## Description
+The paper's sections 4 and 5: the home team plays the market (``MarketTeam``'s engine), but the
+roles of its passive field players come from outside. Player 0 keeps goal and the primary attacker
+(the market's auctioneer, with its pass auction) are run by the market every step, exactly as in
+MarketTeam; every other field player plays the role its agent chose, with the same motor
+behaviours. Several players may take the same role. The opponent is a scripted team.
+
+## Agents
+``blue_1`` .. ``blue_4``: the home team's field players.
+
+## Action space
+``Discrete(4)`` per agent: 0 ATTACKER, 1 SECOND (secondary attacker), 2 THIRD (third attacker),
+3 DEFENDER (``market.Role``). The agent that is the primary attacker has its action overridden
+(``infos[agent]["overridden"]``) and its ``action_mask`` allows ATTACKER only. A missing action
+keeps the market's own role for that player; a disabled player's action is ignored.
+
+## Observation space
+``Box(shape=(33,), float32)`` per agent, the paper's 24 perceptual and 9 logical variables:
+
+| index | variable |
+| --- | --- |
+| 0..23 | the 24 perceptual variables of ``soccer_env.sensing`` (ball, goals, 4 teammates, 5 opponents as (r, theta)) |
+| 24..27 | C_ES of players 1, 2, 3, 4 as this agent's mailbox holds them (s) |
+| 28..31 | C_defender of players 1, 2, 3, 4, likewise (s) |
+| 32 | number (1..4) of the playing field player nearest the ball (ties: the lower number) |
+
+A cost not heard yet, or of a disabled player, reads as the space's upper bound for it.
+
+## Rewards
+The field's blue reward: +1 when blue scores, -1 when it concedes, summed over the field steps of
+a decision; plus ``ball_progress_reward`` per metre the ball moves towards the opponents' goal (the
+field's shaping, off by default). Every agent gets the same team reward.
+
+## Episode end
+All agents are truncated together after exactly ``max_cycles`` decisions. Each decision lasts
+``decision_interval`` field steps (default 1, as in the paper: a decision every 50 ms); with k > 1
+the env is semi-Markov (``infos[agent]["steps"]`` says how many field steps it lasted) and
+``max_cycles`` defaults to a ten-minute game's 12,000 steps // k.
+
+## Infos
+The field's infos (score, time, goal, last_toucher, can_kick) plus ``role`` (the ``Role`` the
+market gives this player for the next decision), ``overridden``, ``action_mask`` (int8, 4) and
+``steps``.
+
+## Arguments
+| argument | default | meaning |
+| --- | --- | --- |
+| ``opponent`` | ``"riy"`` | scripted away team (registered name or Team) |
+| ``home_side`` | ``"west"`` | the end the home team defends |
+| ``max_cycles`` | 12000 // decision_interval | decisions per episode |
+| ``decision_interval`` | 1 | field steps per decision (semi-MDP when > 1) |
+| ``render_mode`` | None | ``"human"`` or ``"rgb_array"`` |
+| ``config`` | ``FieldConfig()`` | the field |
+| ``market_config`` | ``MarketConfig()`` | cost weights, auction, radio |
+| ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
+| ``opponent_kwargs`` | None | keyword arguments for the opponent's constructor |
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+from pettingzoo import ParallelEnv
+
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import N_PERCEPTUAL
+from soccer_env.soccer import SoccerEnv
+from soccer_env.teams import Team
+
+from market.config import MarketConfig
+from market.engine import Market
+from market.roles import N_ACTIONS, Role
+
+N_LOGICAL = 9
+N_STATE = N_PERCEPTUAL + N_LOGICAL
+
+
+class MarketCoordinator(ParallelEnv, EzPickle):
+    metadata = {
+        "render_modes": ["human", "rgb_array"],
+        "name": "market_soccer_v0",
+        "render_fps": 20,
+        "is_parallelizable": True,
+    }
+
+    def __init__(self, opponent: str | Team = "riy", home_side: str = "west",
+                 max_cycles: int | None = None, decision_interval: int = 1,
+                 render_mode: str | None = None, config: FieldConfig | None = None,
+                 market_config: MarketConfig | None = None, ball_progress_reward: float = 0.0,
+                 opponent_kwargs: dict | None = None):
+        EzPickle.__init__(self, opponent, home_side, max_cycles, decision_interval, render_mode,
+                          config, market_config, ball_progress_reward, opponent_kwargs)
+        if opponent is None:
+            raise ValueError("MarketCoordinator needs a scripted opponent (a team name or a Team)")
+        if int(decision_interval) != decision_interval or decision_interval < 1:
+            raise ValueError(f"decision_interval must be a whole number of steps >= 1, got {decision_interval!r}")
+        config = config or FieldConfig()
+        self.interval = int(decision_interval)
+        self.max_cycles = config.max_cycles // self.interval if max_cycles is None else int(max_cycles)
+        if self.max_cycles < 1:
+            raise ValueError(f"max_cycles must be a positive number of decisions, got {max_cycles!r}")
+        self.env = SoccerEnv(opponent=opponent, home_side=home_side,
+                             max_cycles=self.max_cycles * self.interval, render_mode=render_mode,
+                             config=config, ball_progress_reward=ball_progress_reward,
+                             opponent_kwargs=opponent_kwargs)
+        self.render_mode = render_mode
+        self.config = config
+        self.market = Market(config, market_config)
+        n = self.n = config.n_players
+        self.possible_agents = [f"blue_{k}" for k in range(1, n)]
+        self.agents: list[str] = []
+
+        m = self.market.config
+        c = config
+        es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate \
+            + m.mu_3 * (2 * n - 1)
+        def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate \
+            + m.mu_7 * (2 * n - 1)
+        perceptual = self.env.observation_space("blue_0")
+        low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
+        high = np.concatenate([perceptual.high[:N_PERCEPTUAL], np.full(n - 1, es_max),
+                               np.full(n - 1, def_max), [n - 1]])
+        self._cost_high = high[N_PERCEPTUAL:N_PERCEPTUAL + 2 * (n - 1)]
+        obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        act_space = spaces.Discrete(N_ACTIONS)
+        self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
+        self.action_spaces = dict.fromkeys(self.possible_agents, act_space)
+        self.state_space = self.env.state_space
+
+    def observation_space(self, agent):
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent):
+        return self.action_spaces[agent]
+
+    # ------------------------------------------------------------------ episode
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        field_obs, field_infos = self.env.reset(seed=seed, options=options)
+        self.market.reset(self.env.np_random.spawn(1)[0])
+        self.agents = self.possible_agents[:]
+        self.decision = self.market.decide(self.env._views[0])
+        return self._observations(field_obs), self._infos(field_infos, steps=0)
+
+    def step(self, actions: dict):
+        if not self.agents:
+            raise RuntimeError("step() called on a finished episode: call reset() first")
+        chosen = self._roles(actions)
+        reward, steps = 0.0, 0
+        while True:
+            roles = [r if r in (Role.ATTACKER, Role.GOALIE, Role.OUT) or k not in chosen else chosen[k]
+                     for k, r in enumerate(self.decision.roles)]
+            motors = self.market.act(self.env._views[0], self.decision, roles)
+            field_obs, field_rewards, _, field_trunc, field_infos = self.env.step(
+                {f"blue_{k}": motors[k] for k in range(self.n)})
+            reward += field_rewards["blue_0"]
+            steps += 1
+            self.decision = self.market.decide(self.env._views[0])
+            if steps == self.interval or not self.env.agents:
+                break
+        done = not self.env.agents
+        rewards = dict.fromkeys(self.agents, reward)
+        terminations = dict.fromkeys(self.agents, False)
+        truncations = dict.fromkeys(self.agents, done)
+        observations = self._observations(field_obs)
+        infos = self._infos(field_infos, steps)
+        if done:
+            self.agents = []
+        return observations, rewards, terminations, truncations, infos
+
+    def _roles(self, actions: dict) -> dict[int, Role]:
+        """Validated actions as roles by player number."""
+        if not isinstance(actions, dict):
+            raise ValueError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
+        chosen = {}
+        for agent, action in actions.items():
+            if agent not in self.action_spaces:
+                raise ValueError(f"unknown agent {agent!r}: expected one of {self.possible_agents}")
+            try:
+                a = int(action)
+            except (TypeError, ValueError):
+                a = -1
+            if a != action or not 0 <= a < N_ACTIONS:
+                raise ValueError(f"bad action for agent {agent!r}: expected a role 0..{N_ACTIONS - 1} "
+                                 f"(ATTACKER, SECOND, THIRD, DEFENDER), got {action!r}")
+            chosen[int(agent.split("_")[1])] = Role(a)
+        return chosen
+
+    # ------------------------------------------------------------------ observations
+    def _observations(self, field_obs: dict) -> dict:
+        view = self.env._views[0]
+        n = self.n
+        gap = view.own_pos[1:] - view.ball
+        dist = np.where(view.active[1:], np.hypot(gap[:, 0], gap[:, 1]), np.inf)
+        nearest = float(np.argmin(dist) + 1)
+        out = {}
+        for agent in self.possible_agents:
+            k = int(agent[5:])
+            box = self.market.radio.mailboxes[k]
+            costs = np.concatenate([box.c_es[1:], box.c_defender[1:]])
+            costs = np.where(np.concatenate([view.active[1:]] * 2), costs, np.inf)
+            obs = np.empty(N_STATE, np.float32)
+            obs[:N_PERCEPTUAL] = field_obs[f"blue_{k}"][:N_PERCEPTUAL]
+            obs[N_PERCEPTUAL:N_PERCEPTUAL + 2 * (n - 1)] = np.minimum(costs, self._cost_high)
+            obs[-1] = nearest
+            out[agent] = obs
+        return out
+
+    def _infos(self, field_infos: dict, steps: int) -> dict:
+        out = {}
+        for agent in self.possible_agents:
+            role = self.decision.roles[int(agent[5:])]
+            overridden = role == Role.ATTACKER
+            mask = np.ones(N_ACTIONS, np.int8)
+            if overridden:
+                mask[:] = 0
+                mask[Role.ATTACKER] = 1
+            out[agent] = {**field_infos[agent], "role": role, "overridden": overridden,
+                          "action_mask": mask, "steps": steps}
+        return out
+
+    def state(self) -> np.ndarray:
+        return self.env.state()
+
+    # ------------------------------------------------------------------ rendering
+    def render(self):
+        return self.env.render()
+
+    def close(self):
+        self.env.close()
+
+    def disable(self, player: int) -> None:
+        """Disable home player ``player`` for the rest of the game (it stands as an obstacle)."""
+        self.env.field.disable(self.env.home * self.n + player)

@@ -1,0 +1,138 @@
+"""The cost engine: the paper's equations (1) to (4), vectorised over a team, in its own frame.
+
+Every cost is in seconds of robot time (docs/market.md):
+
+    C_ES(j)        = mu_1 t_dist + mu_2 t_align + mu_3 clear_goal                      (1)
+    C_bidder(i)    = mu_1 t_dist + mu_2 t_align + mu_4 clear_teammate(i) + C_ES(i)     (2)
+    C_auctioneer   = C_ES(auctioneer)                                                  (3)
+    C_defender(j)  = mu_5 t_dist + mu_6 t_align + mu_7 clear_defense                   (4)
+
+The paper prints mu_2 three times in (1) and (2) and names seven weights; we read the third
+weight of (1) as mu_3 and of (2) as mu_4, which makes seven.
+
+- t_dist = distance / max_speed: the time to cover it at the robot's top speed.
+- t_align = |angle| / max_turn_rate: the time to turn through it at the robot's turn rate.
+- A clearance is the obstruction of a straight lane (``lane_obstruction``): the sum over robots
+  ahead on it of max(0, 1 - perpendicular distance / lane half-width). 0 is a free lane, 1 a robot
+  square in the middle of it. For a ball the half-width is robot radius + ball radius + margin
+  and widens by kick_noise per metre, as a kicked ball's spread does; for a robot it is two robot
+  radii + margin.
+
+What each term measures:
+- C_ES(j): t_dist from j to its kick spot (just behind the ball, opposite j's aim point); t_align
+  to turn from j's heading to the ball and then from there to the shot direction; clear_goal the
+  clearest of the aim points across the mouth, seen from j, all other robots being obstacles.
+- C_bidder(i), computed by the auctioneer a for teammate i: t_dist for the pass from the ball to
+  i's reception point (``pass_lead`` ahead of i towards the goal); t_align for a to face that
+  point; clear_teammate(i) the ball lane to it (a and i excluded); plus i's broadcast C_ES(i).
+  A teammate beyond ``pass_range`` cannot be reached by a rolling ball and does not bid (inf).
+- C_defender(j): to the defence point, halfway between the own goal's centre and the ball.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.field import wrap_angle
+from soccer_env.sensing import TeamView
+
+from market import kernels
+from market.config import MarketConfig
+
+
+def t_dist(distance, field: FieldConfig):
+    """Seconds to drive ``distance`` metres at the robot's top speed."""
+    return np.asarray(distance) / field.max_speed
+
+
+def t_align(angle, field: FieldConfig):
+    """Seconds to turn through ``angle`` radians (either sense) at the robot's turn rate."""
+    return np.abs(wrap_angle(np.asarray(angle))) / field.max_turn_rate
+
+
+def lane_obstruction(start: np.ndarray, end: np.ndarray, obstacles: np.ndarray, counts: np.ndarray,
+                     half_width: float, spread: float) -> np.ndarray:
+    """(a, b) obstruction of the lanes from ``start`` (a, 2) to each of ``end`` (a, b, 2).
+
+    ``obstacles`` (c, 2) are robot centres; ``counts`` (a, c) says which obstacles count for each
+    start. An obstacle counts when its projection falls strictly between the lane's ends; it
+    contributes max(0, 1 - perpendicular distance / w) with w = half_width + spread * distance
+    along the lane.
+    """
+    end = np.asarray(end, dtype=np.float64)
+    out = np.empty(end.shape[:2])
+    kernels.lane_obstruction(np.asarray(start, dtype=np.float64), end,
+                             np.asarray(obstacles, dtype=np.float64), np.asarray(counts, dtype=np.bool_),
+                             half_width, spread, out)
+    return out
+
+
+@dataclass
+class TeamCosts:
+    """One step's costs of every player of a team (arrays indexed by player number)."""
+
+    c_es: np.ndarray
+    """(n,) score cost C_ES, eq. (1)."""
+    c_defender: np.ndarray
+    """(n,) defence cost C_defender, eq. (4)."""
+    aim: np.ndarray
+    """(n, 2) each player's clearest aim point in the mouth (the one clear_goal priced)."""
+    clear_goal: np.ndarray
+    """(n,) the clearance of that aim."""
+
+
+class CostEngine:
+    """The cost functions for one field and one set of weights, with their constants precomputed."""
+
+    def __init__(self, field: FieldConfig, market: MarketConfig):
+        self.field, self.market = field, market
+        # aim points ordered centre first, so a tie between equally clear aims picks the centre-most
+        k = np.arange(market.aim_points)
+        offsets = np.where(k % 2, 1.0, -1.0) * ((k + 1) // 2)
+        scale = market.aim_span * field.goal_half_width / max(market.aim_points // 2, 1)
+        self.aims = np.column_stack([np.full(market.aim_points, field.half_length), offsets * scale])
+        self.ball_lane = field.robot_radius + field.ball_radius + market.lane_margin
+        self.robot_lane = 2 * field.robot_radius + market.lane_margin
+        self.spread = field.kick_noise
+        self.kick_offset = field.robot_radius + field.ball_radius
+        self._w_es = np.array([market.mu_1, market.mu_2, market.mu_3])
+        self._w_def = np.array([market.mu_5, market.mu_6, market.mu_7])
+        self._own_goal = field.own_goal
+
+    def team_costs(self, view: TeamView) -> TeamCosts:
+        """C_ES and C_defender of every player of ``view``'s team, each from its own position;
+        every other robot, of either team, is an obstacle."""
+        f = self.field
+        n = len(view.own_pos)
+        c_es, c_def, clear = np.empty(n), np.empty(n), np.empty(n)
+        index = np.empty(n, dtype=np.int64)
+        kernels.team_costs(view.own_pos, view.own_heading, np.concatenate([view.own_pos, view.opp_pos]),
+                           view.ball, self.aims, self._own_goal, f.max_speed, f.max_turn_rate,
+                           self.ball_lane, self.robot_lane, self.spread, self.kick_offset,
+                           self._w_es, self._w_def, c_es, c_def, index, clear)
+        return TeamCosts(c_es=c_es, c_defender=c_def, aim=self.aims[index], clear_goal=clear)
+
+    def reception_point(self, view: TeamView, player: int) -> np.ndarray:
+        """Where a pass to ``player`` is aimed: ``pass_lead`` ahead of it towards the goal."""
+        p = view.own_pos[player]
+        ahead = self.field.opponents_goal - p
+        return p + self.market.pass_lead / max(float(np.hypot(*ahead)), 1e-12) * ahead
+
+    def bidder_costs(self, view: TeamView, auctioneer: int, c_es: np.ndarray,
+                     bidders: list[int]) -> np.ndarray:
+        """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own sensing
+        and each bidder's broadcast ``c_es[i]``; inf for a teammate out of pass range."""
+        f, m = self.field, self.market
+        targets = np.array([self.reception_point(view, i) for i in bidders])
+        out = np.empty(len(bidders))
+        kernels.bidder_costs(np.concatenate([view.own_pos, view.opp_pos]), auctioneer,
+                             float(view.own_heading[auctioneer]), view.ball, targets,
+                             np.array(bidders, dtype=np.int64), c_es, f.max_speed, f.max_turn_rate,
+                             self.ball_lane, self.spread, m.mu_1, m.mu_2, m.mu_4, m.pass_range, out)
+        return out
+
+
+__all__ = ["CostEngine", "TeamCosts", "lane_obstruction", "t_align", "t_dist"]

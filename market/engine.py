@@ -1,0 +1,142 @@
+"""The market for one team: costs, broadcasts, each robot's own role decision, and the auction.
+
+One step (``Market.decide``, then ``Market.act``):
+1. every playing robot computes its own C_ES and C_defender from its own sensing (one vectorised
+   call for the team: SoccerBots robots all sense the same world, so each robot's row is what it
+   would compute alone) and broadcasts them, with its pass in the air if it made one;
+2. the radio delivers what is due (``comm.Radio``);
+3. every playing robot runs the assignment (``roles.assign_roles``) on its own mailbox and takes
+   its own role; no robot tells another what to do;
+4. the robot that made itself primary attacker is the auctioneer: it prices each field teammate's
+   bid C_bidder(i) from its own sensing and the teammate's broadcast C_ES(i), and shoots or passes;
+5. ``act`` turns roles into motor commands (``plays.Plays``); when the auctioneer's pass kick goes
+   off, its next broadcasts carry the award, and the receiver becomes the next winner.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import TeamView
+from soccer_env.teams.skills import BallWatch
+
+from market.comm import Award, Message, Radio
+from market.config import MarketConfig
+from market.costs import CostEngine, TeamCosts
+from market.motion import roll_time
+from market.plays import Plays
+from market.roles import Role, assign_roles, auction
+
+PASS_SLACK = 1.0
+"""A pass award outlives the ball's rolling time to the receiver by this, s."""
+REACH = 0.03
+"""A receiver within robot radius + ball radius + this of the ball has it: the pass is over, m."""
+
+
+@dataclass
+class Decision:
+    """What the market decided this step."""
+
+    roles: list[Role]
+    """The role each robot took for itself, by player number."""
+    beliefs: list[list[Role] | None]
+    """The whole assignment as each playing robot computed it (None for a disabled robot)."""
+    costs: TeamCosts
+    """This step's costs, each robot's computed from its own sensing."""
+    auctioneer: int | None
+    receiver: int | None
+    """The auctioneer's chosen receiver, or None when it shoots (or there is no auctioneer)."""
+    c_auctioneer: float
+    c_bidders: dict[int, float]
+    aims: np.ndarray
+    """(n, 2) where each player would send the ball: its clearest aim point, or for the
+    auctioneer that passes, the receiver's reception point."""
+
+
+class Market:
+    """The market-driven decision engine of one team (shared by MarketTeam and MarketCoordinator)."""
+
+    def __init__(self, field: FieldConfig, config: MarketConfig | None = None):
+        self.field = field
+        self.config = config or MarketConfig()
+        self.costs = CostEngine(field, self.config)
+        self.plays = Plays(field, self.config)
+        self.radio = Radio(field.n_players, self.config.comm)
+        self.reset(np.random.default_rng(0))
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """A new game; the radio's loss draws come from ``rng``."""
+        self.radio.reset(rng)
+        self.step = -1
+        self.ball_watch = BallWatch(self.field)
+        """The ball's velocity from successive views (robots sense positions only)."""
+        self.awards_out: dict[int, Award] = {}
+        """Each robot's own pass in the air, broadcast until it expires."""
+        self.last: Decision | None = None
+
+    def decide(self, view: TeamView) -> Decision:
+        """Costs, broadcasts, roles and the auction for this step's ``view`` (own frame)."""
+        self.step += 1
+        step, n = self.step, len(view.own_pos)
+        self.ball_watch.update(complex(view.ball[0], view.ball[1]), view.just_scored)
+        if view.just_scored:
+            self.awards_out.clear()
+        costs = self.costs.team_costs(view)
+        playing = view.active
+        messages = []
+        for k in range(n):
+            if playing[k]:
+                award = self.awards_out.get(k)
+                if award is not None and step >= award.expires:
+                    del self.awards_out[k]
+                    award = None
+                messages.append(Message(k, step, float(costs.c_es[k]), float(costs.c_defender[k]), award))
+        self.radio.exchange(step, messages)
+
+        gap = view.own_pos - view.ball
+        reached = np.hypot(gap[:, 0], gap[:, 1]) < self.field.robot_radius + self.field.ball_radius + REACH
+        roles: list[Role] = [Role.OUT] * n
+        beliefs: list[list[Role] | None] = [None] * n
+        for k in range(n):
+            if playing[k]:
+                box = self.radio.mailboxes[k]
+                beliefs[k] = assign_roles(box.c_es, box.c_defender, playing,
+                                          box.winner(step, playing, reached))
+                roles[k] = beliefs[k][k]
+
+        aims = costs.aim.copy()
+        auctioneer = receiver = None
+        c_auctioneer, c_bidders = math.inf, {}
+        if Role.ATTACKER in roles:
+            auctioneer = roles.index(Role.ATTACKER)
+            bidders = [k for k in range(1, n) if playing[k] and k != auctioneer]
+            c_auctioneer = float(costs.c_es[auctioneer])
+            if bidders:
+                bids = self.costs.bidder_costs(view, auctioneer, self.radio.mailboxes[auctioneer].c_es,
+                                               bidders).tolist()
+                c_bidders = dict(zip(bidders, bids))
+                receiver = auction(c_auctioneer, bidders, bids)
+            if receiver is not None:
+                aims[auctioneer] = self.costs.reception_point(view, receiver)
+        self.last = Decision(roles, beliefs, costs, auctioneer, receiver, c_auctioneer, c_bidders, aims)
+        return self.last
+
+    def act(self, view: TeamView, decision: Decision, roles: list[Role]) -> np.ndarray:
+        """(n, 3) motor commands for ``roles`` (the decision's, or a learner's for the passive
+        players); records the auctioneer's pass when its kick goes off."""
+        a, receiver = decision.auctioneer, decision.receiver
+        passing = a if receiver is not None and roles[a] == Role.ATTACKER else None
+        motors = self.plays.motors(view, roles, decision.aims, passing, self.ball_watch.velocity)
+        if passing is not None and motors[a, 2] >= 0.5:
+            distance = float(np.hypot(*(decision.aims[a] - view.ball)))
+            flight = roll_time(distance, self.field.kick_speed, self.field.ball_friction)
+            expires = self.step + math.ceil((flight + PASS_SLACK) / self.field.dt)
+            self.awards_out[a] = Award(a, receiver, self.step, expires)
+        return motors
+
+
+__all__ = ["Decision", "Market"]

@@ -1,0 +1,69 @@
+"""Roles and the paper's role assignment (its Figure 2), and the auction.
+
+Assignment, from one robot's mailbox (every robot runs it for itself):
+1. player 0 keeps goal;
+2. of the other players still playing, the winner of a pass in the air, else the one with the
+   lowest C_ES, is the primary attacker (the auctioneer);
+3. of the rest, the lowest C_defender is the defender;
+4. the rest in increasing C_ES: the first is the secondary attacker, every later one a third
+   attacker (with five players there is exactly one of each).
+With fewer players the roles are filled in that order. Ties go to the lower player number, and an
+unknown cost (nothing heard yet) is +inf, so the assignment is always a permutation.
+
+The auction: the auctioneer shoots unless some bidder's C_bidder(i) is lower than C_auctioneer;
+then it passes to the lowest bidder (ties to the lower number). A tie with C_auctioneer shoots.
+"""
+
+from __future__ import annotations
+
+from enum import IntEnum
+
+import numpy as np
+
+
+class Role(IntEnum):
+    """The four roles a field player can be given (the learner's actions are 0..3), the goalie,
+    and OUT for a disabled robot."""
+
+    ATTACKER = 0
+    SECOND = 1
+    THIRD = 2
+    DEFENDER = 3
+    GOALIE = 4
+    OUT = 5
+
+
+N_ACTIONS = 4
+
+
+def assign_roles(c_es, c_defender, playing, winner: int | None = None) -> list[Role]:
+    """The role of every player (by number) under the rules above."""
+    n = len(playing)
+    roles = [Role.OUT] * n
+    if playing[0]:
+        roles[0] = Role.GOALIE
+    field = [k for k in range(1, n) if playing[k]]
+    if not field:
+        return roles
+    attacker = winner if winner in field else min(field, key=lambda k: (c_es[k], k))
+    roles[attacker] = Role.ATTACKER
+    rest = [k for k in field if k != attacker]
+    if rest:
+        defender = min(rest, key=lambda k: (c_defender[k], k))
+        roles[defender] = Role.DEFENDER
+        rest = sorted((k for k in rest if k != defender), key=lambda k: (c_es[k], k))
+        for rank, k in enumerate(rest):
+            roles[k] = Role.SECOND if rank == 0 else Role.THIRD
+    return roles
+
+
+def auction(c_auctioneer: float, bidders, c_bidders) -> int | None:
+    """The bidder the auctioneer passes to, or None to shoot."""
+    best = None
+    for k, c in zip(bidders, c_bidders):
+        if c < c_auctioneer and (best is None or c < best[1] or (c == best[1] and k < best[0])):
+            best = (int(k), c)
+    return None if best is None else best[0]
+
+
+__all__ = ["N_ACTIONS", "Role", "assign_roles", "auction"]

@@ -1,0 +1,34 @@
+"""``MarketTeam``: the paper's market-driven team as a scripted soccer_env team (``"market"``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import TeamView
+from soccer_env.teams.base import Team
+
+from market.config import MarketConfig
+from market.engine import Market
+
+
+class MarketTeam(Team):
+    """Goalie by number, primary attacker by C_ES, defender by C_defender, secondary and third
+    attackers by cost order; the primary attacker auctions the ball (docs/market.md)."""
+
+    name = "market"
+
+    def __init__(self, config: MarketConfig | None = None, **weights):
+        self.market_config = (config or MarketConfig()).replace(**weights)
+
+    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(config, rng)
+        self.market = Market(config, self.market_config)
+        self.market.reset(rng)
+
+    def act(self, view: TeamView) -> np.ndarray:
+        decision = self.market.decide(view)
+        return self.market.act(view, decision, decision.roles)
+
+
+__all__ = ["MarketTeam"]
