@@ -23,9 +23,11 @@ def wrap(a: float) -> float:
 
 @njit(cache=True)
 def drive(pos, heading, speed, active, cmd_heading, cmd_speed, slew, max_speed, dt, diameter, vel):
-    """Slew headings towards their commands (at most ``slew`` rad), set speeds, then apply the
-    SoccerBots no-push rule: a move stops where it would touch another robot, sharing the gap with
-    a robot that closes in too. Writes ``heading``, ``speed`` and ``vel`` (n, 2) in place."""
+    """Slew headings towards their commands (at most ``slew`` rad), set speeds and velocities,
+    then keep robots from pushing into each other: the part of a robot's velocity that would take
+    it into another robot beyond touching is removed (sharing the gap with a robot that closes in
+    too), so it slides along the other robot as a frictionless heavy body would, but never shoves
+    it. Writes ``heading``, ``speed`` (m/s, along the resulting velocity) and ``vel`` in place."""
     n = pos.shape[0]
     for i in range(n):
         if active[i]:
@@ -34,12 +36,14 @@ def drive(pos, heading, speed, active, cmd_heading, cmd_speed, slew, max_speed, 
             speed[i] = min(max(cmd_speed[i], 0.0), 1.0) * max_speed
         else:
             speed[i] = 0.0
-    frac = np.ones(n)
+        vel[i, 0] = speed[i] * math.cos(heading[i])
+        vel[i, 1] = speed[i] * math.sin(heading[i])
+    wanted = vel.copy()
     for i in range(n):
         if speed[i] == 0.0:
             continue
-        ci, si = math.cos(heading[i]), math.sin(heading[i])
-        for j in range(n):
+        for k in range(2 * n):  # twice round: a slide off one robot may lead into another
+            j = k % n
             if j == i:
                 continue
             dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
@@ -47,16 +51,15 @@ def drive(pos, heading, speed, active, cmd_heading, cmd_speed, slew, max_speed, 
             gap = dist - diameter
             if gap > 2.0 * max_speed * dt:  # too far apart to touch this step
                 continue
-            closing = (dx * ci + dy * si) / dist * speed[i] * dt
-            if closing <= 1e-12:
-                continue
-            other = -(dx * math.cos(heading[j]) + dy * math.sin(heading[j])) / dist * speed[j]
-            share = 0.5 if other > 0.0 else 1.0
-            frac[i] = min(frac[i], share * max(gap, 0.0) / closing)
-    for i in range(n):
-        speed[i] *= min(frac[i], 1.0)
-        vel[i, 0] = speed[i] * math.cos(heading[i])
-        vel[i, 1] = speed[i] * math.sin(heading[i])
+            ux, uy = dx / dist, dy / dist
+            closing = (vel[i, 0] * ux + vel[i, 1] * uy) * dt
+            share = 0.5 if wanted[j, 0] * ux + wanted[j, 1] * uy < 0.0 else 1.0
+            allowed = share * max(gap, 0.0)
+            if closing > allowed:
+                excess = (closing - allowed) / dt
+                vel[i, 0] -= excess * ux
+                vel[i, 1] -= excess * uy
+        speed[i] = math.hypot(vel[i, 0], vel[i, 1])
 
 
 @njit(cache=True)

@@ -63,7 +63,7 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
         raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
     home_team = make_team(home, **(home_kwargs or {}))
     away_team = make_team(away, **(away_kwargs or {}))
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(seed)  # the env's seeding: the same game through either
     field_rng, home_rng, away_rng = rng.spawn(3)
     home_team.reset(config, home_rng)
     away_team.reset(config, away_rng)

@@ -150,10 +150,11 @@ class SoccerEnv(ParallelEnv, EzPickle):
     def reset(self, seed: int | None = None, options: dict | None = None):
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
-        field_rng, team_rng = self.np_random.spawn(2)
+        # the same streams as play_match: field, home team (for a user's scripted team), away team
+        field_rng, self.home_rng, away_rng = self.np_random.spawn(3)
         self.field.reset(field_rng, kickoff_side(field_rng))
         if self.opponent is not None:
-            self.opponent.reset(self.config, team_rng)
+            self.opponent.reset(self.config, away_rng)
         self.agents = self.possible_agents[:]
         self._just_scored = False
         self._views = self._team_views()
