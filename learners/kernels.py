@@ -1,7 +1,8 @@
 """The inner loops, in numpy and (when numba is installed) compiled; both give the same numbers.
 
 Traces: a dense trace vector `e` (one entry per weight) and a buffer `live` whose first `n` entries
-list exactly the weights with a nonzero trace; every trace operation returns the new count `n`.
+list exactly the weights with a nonzero trace; the operations that change the traces return the
+new count `n`.
 Why numba: for the paper's state (fine preset, 161 active features) the numpy path spends about
 25 us per decision coding tiles and 5 us per Q sum, a dozen small array operations each, and runs
 at about 15,000 decisions per second; the same loops compiled take about 2 us and 1 us, and the
@@ -47,7 +48,6 @@ def apply_numpy(w, e, live, n, step):
     """w += step * e over the live traces."""
     on = live[:n]
     w[on] += step * e[on]
-    return n
 
 
 def decay_numpy(e, live, n, factor, cutoff):
@@ -97,7 +97,6 @@ def _replace_loop(e, live, n, idx, action, n_actions, repeats_possible):
 def _apply_loop(w, e, live, n, step):
     for j in range(n):
         w[live[j]] += step * e[live[j]]
-    return n
 
 
 def _decay_loop(e, live, n, factor, cutoff):

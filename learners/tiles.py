@@ -105,7 +105,7 @@ class TileCoder:
         # packed per active row: (low, 1 / width, offset) and (variable, tiles, stride, wrap) per variable
         # slot (padding slots have width 0 and stride 0), and (base index, hash memory or 0, tiling)
         self._real, self._int = np.array(real, dtype=np.float64), np.array(ints, dtype=np.int64)
-        self._int[:, :, 1] = np.maximum(self._int[:, :, 1], 1)
+        self._int[:, :, 1] = np.maximum(self._int[:, :, 1], 1)  # a padding slot is one tile wide
         self._rows = np.array(rows, dtype=np.int64)
         self.n_features, self.n_active = base, len(rows)
         self.repeats_possible = bool(self._rows[:, 1].any())  # hashing can put two tilings on one feature
