@@ -67,3 +67,15 @@ def test_an_exception_is_retried_then_reported_serially_too():
     report = run_games(specs(4), workers=1, game=raising_game, retries=2)
     assert report.results[2] is None and "a bug in one team" in report.failed[specs(4)[2].key]
     assert all(report.results[i] is not None for i in (0, 1, 3))
+
+
+def test_ray_runs_the_same_games():
+    """Against a local Ray instance (the optional extra marketsoccer[ray], part of the test extras)."""
+    import ray
+
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        report = run_games(specs(4), ray_address="auto")
+    finally:
+        ray.shutdown()
+    assert [r.to_dict() for r in report.results] == [r.to_dict() for r in run_games(specs(4)).results]
