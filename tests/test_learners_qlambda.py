@@ -283,6 +283,25 @@ def test_numba_and_numpy_give_the_same_learning(algorithm):
     np.testing.assert_allclose(runs[0][1], runs[1][1], rtol=1e-12, atol=1e-15)
 
 
+@pytest.mark.skipif(NUMBA is None, reason="numba not installed")
+@pytest.mark.parametrize("algorithm", ["watkins", "peng"])
+def test_backends_agree_when_hashing_repeats_features(algorithm):
+    config = TileCoderConfig(n_inputs=3, groups=(TilingGroup(
+        variables=(0, 1, 2), tile_widths=(0.25,) * 3, low=(0.0,) * 3, high=(1.0,) * 3, tilings=16, memory=24),))
+    runs = []
+    for backend in ("numpy", "numba"):
+        coder = TileCoder(config, backend=backend)
+        agent = QLambdaAgent(coder, 3, QLambdaConfig(algorithm=algorithm, epsilon=0.2), rng=12, backend=backend)
+        inputs = RandomInputs(13)
+        actions = [agent.begin_episode(np.append(inputs.obs(), 0.5))]
+        actions += [agent.step(1.0, np.append(inputs.obs(), 0.5)) for _ in range(200)]
+        runs.append((actions, agent.weights, agent.traces))
+    assert runs[0][0] == runs[1][0] and runs[0][2].keys() == runs[1][2].keys()
+    repeats = max(runs[0][2].values()) / (0.99 * 0.9)  # the last pair's traces, decayed once
+    assert repeats >= 2 and repeats == pytest.approx(round(repeats))  # a repeated feature counts each repeat
+    np.testing.assert_allclose(runs[0][1], runs[1][1], rtol=1e-12, atol=1e-15)
+
+
 def test_everything_works_without_numba():
     code = """
 import sys; sys.modules["numba"] = None  # as if numba were not installed
