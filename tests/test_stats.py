@@ -1,0 +1,43 @@
+import math
+
+import numpy as np
+import pytest
+from scipy import stats as scipy_stats
+
+from soccer_env.match import MatchResult
+from soccer_env.stats import mean_ci, permutation_test, summarise, t_quantile
+
+
+@pytest.mark.parametrize("df", [1, 2, 3, 5, 9, 29, 59, 200])
+def test_t_quantile_matches_scipy(df):
+    for p in (0.9, 0.975, 0.995):
+        assert t_quantile(p, df) == pytest.approx(scipy_stats.t.ppf(p, df), abs=1e-9)
+
+
+def result(home, away):
+    return MatchResult("a", "b", 0, "west", 12000, (home, away))
+
+
+def test_summary_counts_and_interval():
+    results = [result(3, 1), result(0, 0), result(1, 2), result(4, 0)]
+    s = summarise(results)
+    assert (s.wins, s.ties, s.losses, s.goals_for, s.goals_against) == (2, 1, 1, 8, 3)
+    assert s.record == "2-1-1" and s.mean_goal_difference == pytest.approx(1.25)
+    lo, hi = scipy_stats.t.interval(0.95, 3, loc=1.25, scale=scipy_stats.sem([2, 0, -1, 4]))
+    assert s.ci95 == pytest.approx((lo, hi), abs=1e-9)
+
+
+def test_single_game_has_an_unbounded_interval():
+    assert mean_ci([2.0]) == (2.0, (-math.inf, math.inf))
+    with pytest.raises(ValueError):
+        mean_ci([])
+
+
+def test_permutation_test_sees_a_real_difference_and_not_a_fake_one():
+    rng = np.random.default_rng(0)
+    wide, narrow = rng.normal(2.0, 1.0, 30), rng.normal(1.0, 1.0, 30)
+    assert permutation_test(wide, narrow) < 0.01
+    p_values = [permutation_test(rng.normal(1.0, 1.0, 30), rng.normal(1.0, 1.0, 30), resamples=2000)
+                for _ in range(40)]
+    assert 0.35 <= np.mean(p_values) <= 0.65  # under no difference, p-values spread evenly
+    assert permutation_test(narrow, wide) > 0.9
