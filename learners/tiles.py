@@ -8,6 +8,7 @@ import numpy as np
 
 from learners.kernels import DIM_MULTIPLIERS, MIX, kernels
 
+
 @dataclass(frozen=True)
 class TilingGroup:
     """Tilings laid over one group of input variables (one variable, or e.g. an object's distance and angle).
@@ -46,7 +47,8 @@ class TilingGroup:
             if not (w > 0 and np.isfinite(lo) and np.isfinite(hi) and hi > lo):
                 raise ValueError(f"tile_widths/low/high: expected width > 0 and finite low < high, got {w}, {lo}, {hi}")
             if wr and abs((hi - lo) / w - round((hi - lo) / w)) > 1e-9:
-                raise ValueError(f"tile_widths: a wrapped variable's period {hi - lo} must be a whole number of tiles, got width {w}")
+                raise ValueError(f"tile_widths: a wrapped variable's period {hi - lo} must be a whole number "
+                                 f"of tiles, got width {w}")
 
     def tiles_per_variable(self) -> np.ndarray:
         span = (np.array(self.high) - np.array(self.low)) / np.array(self.tile_widths)
