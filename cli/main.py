@@ -1,12 +1,16 @@
 """The ``marketsoccer`` command line.
 
-    marketsoccer teams                      the registered teams
-    marketsoccer match chaser idle          one game between two scripted teams
+    marketsoccer teams                          the registered teams
+    marketsoccer match chaser idle              one game between two teams
+    marketsoccer eval --opponent riy            the paper's table: 30 games from both ends
+    marketsoccer watch market riy --record g.gif  a game on screen, or recorded headless
 """
 
 from __future__ import annotations
 
 import json
+from pathlib import Path
+from typing import Optional
 
 import typer
 from rich.console import Console
@@ -62,6 +66,137 @@ def match(
     console.print(table)
     console.print(f"outcome for {home}: [bold]{result.outcome}[/]  "
                   f"(shot-clock resets {result.shot_clock_resets}, stalled-ball resets {result.stalled_resets})")
+
+
+def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float,
+               team_kwargs: dict | None = None):
+    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
+    from soccer_env.runner import GameSpec, kwargs_of
+
+    steps = max(1, round(minutes * 60 / 0.05))
+    return [GameSpec(team, opponent, seed=seed + i // 2, home_side=("west", "east")[i % 2],
+                     max_cycles=steps, home_kwargs=kwargs_of(team_kwargs)) for i in range(games)]
+
+
+def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
+    """Run games with a progress bar showing the running W-T-L; one clear line per failed game."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from soccer_env.runner import run_games
+
+    tally = {"W": 0, "T": 0, "L": 0}
+    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("W-T-L {task.fields[record]}"), TimeRemainingColumn(),
+                  console=Console(stderr=True), transient=False) as progress:
+        task = progress.add_task(label, total=len(specs), record="0-0-0")
+
+        def on_result(spec, result):
+            tally[result.outcome] += 1
+            progress.update(task, advance=1, record=f"{tally['W']}-{tally['T']}-{tally['L']}")
+
+        report = run_games(specs, workers=workers, results_path=results, ray_address=ray_address,
+                           on_result=on_result)
+        progress.update(task, completed=len(specs))
+    for key, error in report.failed.items():
+        Console(stderr=True).print(f"[yellow]game {key} failed after retries:[/] {error}")
+    return report
+
+
+def check_team(name: str, kwargs: dict | None = None) -> None:
+    """Build a team once here, so a bad name or checkpoint is one clear line before any game."""
+    from soccer_env import make_team
+
+    try:
+        make_team(name, **(kwargs or {}))
+    except (ValueError, FileNotFoundError, TypeError) as err:
+        fail(str(err))
+
+
+@app.command(name="eval")
+def evaluate(
+    team: str = typer.Option("market", help="The team evaluated: a registered name, e.g. market or marketql."),
+    opponent: str = typer.Option("riy", help="The opponent: riy (the paper's RIYTeam), aikhomog, ..."),
+    checkpoint: Optional[Path] = typer.Option(None, help="Learner checkpoint, for --team marketql."),
+    games: int = typer.Option(30, min=1, help="Number of games (the paper played 30)."),
+    seed: int = typer.Option(0, help="First seed; game i uses seed + i // 2, from alternate ends."),
+    minutes: float = typer.Option(10.0, min=0.05, help="Length of each game in simulated minutes."),
+    workers: int = typer.Option(1, min=1, help="Games in parallel processes (same results as serial)."),
+    ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
+    results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: an interrupted eval resumes from it."),
+    as_json: bool = typer.Option(False, "--json", help="Print the table as one JSON object."),
+) -> None:
+    """Play a series of games and print the paper's table: W, T, L, own and opponent scores, and
+    the mean goal difference with a 95% confidence interval."""
+    from soccer_env.stats import summarise
+
+    kwargs = {"checkpoint": str(checkpoint)} if checkpoint is not None else None
+    check_team(team, kwargs)
+    check_team(opponent)
+    specs = game_specs(team, opponent, games, seed, minutes, kwargs)
+    report = play_series(specs, workers, results, ray_address, f"{team} v {opponent}")
+    played = [r for r in report.results if r is not None]
+    if not played:
+        fail("no game finished")
+    summary = summarise(played)
+    if as_json:
+        print(json.dumps({"team": team, "opponent": opponent, **summary.to_dict(),
+                          "failed": len(report.failed), "resumed": report.resumed}))
+        return
+    table = Table(title=f"{team} against {opponent}: {summary.games} games of {minutes:g} min, both ends")
+    for col in ("Opponent", "W", "T", "L", "Own scores", "Opponent scores", "mean goal diff [95% CI]"):
+        table.add_column(col, justify="left" if col == "Opponent" else "right")
+    lo, hi = summary.ci95
+    table.add_row(opponent, str(summary.wins), str(summary.ties), str(summary.losses),
+                  str(summary.goals_for), str(summary.goals_against),
+                  f"{summary.mean_goal_difference:+.2f} [{lo:+.2f}, {hi:+.2f}]")
+    console.print(table)
+
+
+@app.command()
+def watch(
+    home: str = typer.Argument(..., help="Home team (blue)."),
+    away: str = typer.Argument(..., help="Away team (red)."),
+    seed: int = typer.Option(0, help="Seed of the game."),
+    minutes: float = typer.Option(1.0, min=0.05, help="How much of the game to show."),
+    record: Optional[Path] = typer.Option(None, help="Write a .gif or .mp4 instead of opening a window (headless)."),
+    every: int = typer.Option(2, min=1, help="With --record: keep one frame in this many steps."),
+) -> None:
+    """Show a game in a pygame window, or record it to a GIF or MP4 without a screen."""
+    import numpy as np
+
+    import soccer_env
+
+    if record is not None and record.suffix.lower() not in (".gif", ".mp4"):
+        fail(f"--record must name a .gif or .mp4 file, got {record}")
+    check_team(home)
+    check_team(away)
+    steps = max(1, round(minutes * 60 / 0.05))
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps,
+                                  render_mode="rgb_array" if record else "human")
+    env.reset(seed=seed)
+    team = soccer_env.make_team(home)
+    team.reset(env.config, env.home_rng)
+    frames = []
+    while env.agents:
+        env.step(dict(zip(env.agents, team.act(env.view()))))
+        if record is not None and env.field.cycle % every == 0:
+            frames.append(env.render())
+    env.close()
+    if record is not None:
+        write_video(record, np.stack(frames), fps=20 / every)
+        console.print(f"wrote {len(frames)} frames to {record}")
+
+
+def write_video(path: Path, frames, fps: float) -> None:
+    import imageio.v3 as iio
+
+    if path.suffix.lower() == ".gif":
+        iio.imwrite(path, frames, duration=1000 / fps, loop=0)
+        return
+    try:
+        iio.imwrite(path, frames, fps=fps, codec="libx264")
+    except (ImportError, OSError, ValueError) as err:
+        fail(f"writing MP4 needs imageio-ffmpeg (pip install 'marketsoccer[video]'): {err}")
 
 
 if __name__ == "__main__":

@@ -27,11 +27,13 @@ class Renderer:
         self.fps = fps
         self.size = (int(2 * (config.half_length + MARGIN) * SCALE),
                      int(2 * (config.half_width + MARGIN) * SCALE))
-        pygame.init()
         if human:
+            pygame.init()
             self.screen = pygame.display.set_mode(self.size)
             pygame.display.set_caption("marketsoccer")
             self.clock = pygame.time.Clock()
+        else:
+            pygame.font.init()  # frames only: no display, no audio
         self.surface = pygame.Surface(self.size)
         self.font = pygame.font.Font(None, 18)
         self.big_font = pygame.font.Font(None, 28)

@@ -14,7 +14,5 @@ def test_the_docs_have_both_examples():
 
 @pytest.mark.parametrize("block", BLOCKS, ids=["ready_loop", "own_loop"])
 def test_example_runs(block, tmp_path, monkeypatch):
-    if "mpe2" in block:
-        pytest.importorskip("mpe2")
     monkeypatch.chdir(tmp_path)
     exec(compile(block.replace("/tmp/", f"{tmp_path}/"), "docs/learners.md", "exec"), {})

@@ -77,7 +77,7 @@ def test_agents_can_own_their_tables_and_seeding_repeats_a_run():
 
 
 def test_mpe2_simple_spread_runs_unchanged():
-    simple_spread = pytest.importorskip("mpe2.simple_spread_v3")
+    from mpe2 import simple_spread_v3 as simple_spread  # a test extra
     env = simple_spread.parallel_env(max_cycles=25)
     with pytest.raises(ValueError, match="unbounded"):
         make_agents(env, rng=0)

@@ -1,0 +1,86 @@
+"""The marketsoccer command: through Typer's runner and as a real console script."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import imageio.v3 as iio
+from typer.testing import CliRunner
+
+from cli.main import app
+
+runner = CliRunner()
+EVAL = ["eval", "--team", "chaser", "--opponent", "idle", "--minutes", "0.5"]
+
+
+def eval_json(*args):
+    out = runner.invoke(app, [*EVAL, "--json", *args])
+    assert out.exit_code == 0, out.output
+    return json.loads(out.stdout)
+
+
+def test_eval_json_is_the_papers_table():
+    table = eval_json("--games", "4")
+    assert table["games"] == 4 and table["wins"] + table["ties"] + table["losses"] == 4
+    assert table["goals_for"] > table["goals_against"] and table["ci95"][0] <= table["mean_goal_difference"]
+
+
+def test_eval_parallel_equals_serial():
+    assert eval_json("--games", "4", "--workers", "2") == eval_json("--games", "4")
+
+
+def console_script() -> list[str]:
+    exe = shutil.which("marketsoccer", path=str(Path(sys.executable).parent))
+    assert exe, "the console script is installed beside the interpreter"
+    return [exe]
+
+
+def test_an_interrupted_eval_resumes_without_replaying(tmp_path):
+    results = tmp_path / "games.jsonl"
+    cmd = console_script() + [*EVAL, "--games", "8", "--results", str(results), "--json"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and (not results.exists() or len(results.read_text().splitlines()) < 2):
+        time.sleep(0.1)
+    os.kill(proc.pid, signal.SIGKILL)  # no chance to tidy up: what was written must be enough
+    proc.wait()
+    kept = len(results.read_text().splitlines())
+    assert 2 <= kept < 8
+    again = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    resumed = json.loads(again.stdout)
+    assert resumed["resumed"] >= kept - 1 and resumed["games"] == 8
+    fresh = eval_json("--games", "8")
+    assert {k: v for k, v in resumed.items() if k != "resumed"} == {k: v for k, v in fresh.items() if k != "resumed"}
+
+
+def test_bad_input_is_one_clear_line():
+    for args, message in [
+        (["eval", "--team", "nosuch"], "unknown team 'nosuch'"),
+        (["eval", "--opponent", "zz", "--team", "chaser"], "unknown team 'zz'"),
+        (["watch", "chaser", "idle", "--record", "x.avi"], ".gif or .mp4"),
+    ]:
+        out = runner.invoke(app, args)
+        assert out.exit_code == 2 and message in out.output and "Traceback" not in out.output
+    out = runner.invoke(app, [*EVAL, "--games", "0"])
+    assert out.exit_code == 2 and "Traceback" not in out.output
+
+
+def test_watch_records_a_gif_headless(tmp_path):
+    path = tmp_path / "game.gif"
+    out = runner.invoke(app, ["watch", "chaser", "idle", "--minutes", "0.1", "--record", str(path)])
+    assert out.exit_code == 0, out.output
+    frames = iio.imread(path, index=None)
+    assert frames.shape[0] == 60 and frames.shape[-1] in (3, 4)
+    assert frames[0].std() > 0 and not (frames[0] == frames[-1]).all()  # a picture, and it moves
+
+
+def test_help_teaches():
+    out = runner.invoke(app, ["--help"])
+    for command in ("eval", "match", "teams", "watch"):
+        assert command in out.stdout
+    assert "95% confidence interval" in runner.invoke(app, ["eval", "--help"]).stdout
