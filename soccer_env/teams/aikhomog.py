@@ -80,10 +80,12 @@ class AIKHomoG(Team):
                 aim = free[i] if abs(free[i]) <= self.FREE_CONE else angle(self.goal - p)
                 target = curl_behind(p, ball, ball + direction(aim), self.approach_offset,
                                      self.around, math.pi / 2)
-                headings.append(angle(target - p))
+                kick = view.can_kick[i] and off_angle(ball - p, direction(aim)) < self.KICK_CONE
+                # a kicker holds its heading: the field turns a robot before it kicks
+                headings.append(view.own_heading[i] if kick else angle(target - p))
                 speeds.append(1.0)
-                kicks.append(view.can_kick[i] and off_angle(ball - p, direction(aim)) < self.KICK_CONE)
-                reach.append(abs(target - p))  # deflect only round robots short of the target
+                kicks.append(kick)
+                reach.append(0.0 if kick else abs(target - p))  # deflect round robots short of it
             elif holding[i] or abs(force[i]) < self.STILL_FORCE:  # stand, facing the ball
                 headings.append(angle(ball - p))
                 speeds.append(0.0)

@@ -1,0 +1,114 @@
+"""RIYTeam, the paper's moderate opponent, re-created (docs/teams.md).
+
+No source survives; the paper says it allots tasks by "a simple bidding mechanism ... based on the
+distance to ball" and moves by "a potential-field based method, tuned by a genetic algorithm".
+Every step each field player bids its distance to the ball: the lowest bid attacks (gets behind the
+ball, pushes it and kicks at the goal), the next supports beside the ball, the next defends between
+the ball and the own goal, the last supports on the ball's other side; player 0 keeps goal. Every
+move is one weighted potential field: attraction to the task's target, repulsion from teammates,
+opponents and walls. The weights are ``RIYWeights``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import TeamView
+from soccer_env.teams.base import Team, motor
+from soccer_env.teams.registry import register_team
+from soccer_env.teams.skills import (
+    angle, attraction, curl_behind, direction, goalie_spot, inside, inverse_square, off_angle,
+    points, wall_forces,
+)
+
+
+@dataclass(frozen=True)
+class RIYWeights:
+    """The potential field's weights and the task geometry (docs/teams.md gives the reasons)."""
+
+    target: float = 1.0
+    """Attraction to the task's target, at full strength beyond ``arrive``."""
+    arrive: float = 0.1
+    """Within this of its target the attraction fades linearly, so a player settles there."""
+    mates: float = 0.002
+    """Repulsion gain / d^2 from each teammate (d to its rim): 0.2 at 10 cm, 0.02 at 30 cm."""
+    opponents: float = 0.001
+    """Repulsion gain / d^2 from each opponent: half the teammates', so it still contests the ball."""
+    walls: float = 0.0005
+    """Repulsion gain / r^2 from each wall: 0.2 at 5 cm from it, nothing much beyond 20 cm."""
+    attack_offset: float = 0.06
+    """The attacker's target behind the ball (one robot radius: driving through it pushes)."""
+    attack_swing: float = math.pi / 2
+    """The attacker circles the ball when more than this off straight behind it."""
+    support_side: float = 0.35
+    """Supporters stand this far beside the ball ..."""
+    support_back: float = 0.15
+    """... and this far behind it, for the rebound."""
+    defend: float = 0.45
+    """The defender's share of the way from the own goal to the ball."""
+    kick_cone: float = math.radians(20)
+    """The attacker kicks when it can and faces the goal within this."""
+
+
+ATTACKER, SUPPORTER, DEFENDER, SECOND_SUPPORTER = range(4)
+
+
+class RIYTeam(Team):
+    name = "riy"
+
+    def __init__(self, weights: RIYWeights | None = None):
+        self.weights = weights or RIYWeights()
+
+    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(config, rng)
+        w, n = self.weights, config.n_players
+        R = config.robot_radius
+        self.goal = complex(config.half_length, 0.0)
+        self.own_goal = -self.goal
+        self.around = 2 * R
+        not_self = ~np.eye(n, dtype=bool)
+        self.mate_gains = w.mates * not_self
+        self.opp_gains = np.full((n, n), w.opponents)
+
+    def act(self, view: TeamView) -> np.ndarray:
+        c, w = self.config, self.weights
+        pos = points(view.own_pos)
+        opp = points(view.opp_pos)
+        ball = complex(view.ball[0], view.ball[1])
+        players = pos.tolist()
+        bids = sorted(range(1, len(players)), key=lambda i: abs(ball - players[i]))
+        task = {player: rank for rank, player in enumerate(bids)}
+
+        side = -1j if ball.imag > 0 else 1j  # the supporter takes the roomier side
+        back = ball - w.support_back
+        push = (inverse_square(pos, pos, self.mate_gains, c.robot_radius)
+                + inverse_square(pos, opp, self.opp_gains, c.robot_radius)
+                + wall_forces(pos, c, w.walls)).tolist()
+        headings, speeds, kicks = [], [], []
+        for i, p in enumerate(players):
+            role = task.get(i)
+            if role is None:  # player 0 keeps goal
+                target = goalie_spot(ball, c, c.robot_radius)
+            elif role == ATTACKER:
+                target = curl_behind(p, ball, self.goal, w.attack_offset, self.around, w.attack_swing)
+            elif role == DEFENDER:
+                target = self.own_goal + w.defend * (ball - self.own_goal)
+            else:
+                target = inside(back + (side if role == SUPPORTER else -side) * w.support_side,
+                                c, c.robot_radius)
+            arrive = c.ball_radius if role == ATTACKER else w.arrive  # the attacker pushes through
+            force = w.target * attraction(p, target, 0.0, arrive) + push[i]
+            kick = (role == ATTACKER and view.can_kick[i]
+                    and off_angle(direction(view.own_heading[i]), self.goal - p) < w.kick_cone)
+            headings.append(view.own_heading[i] if kick else angle(force))  # the field turns first
+            speeds.append(min(abs(force), 1.0))
+            kicks.append(kick)
+        return motor(headings, speeds, kicks)
+
+
+register_team("riy", RIYTeam, "RIYTeam (re-created): tasks bid on distance to the ball, moves "
+              "in a weighted potential field")

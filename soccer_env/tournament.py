@@ -1,0 +1,88 @@
+"""Round robin between scripted teams: every pair, from both ends, over several seeds.
+
+Games run in worker processes; each game depends only on its own (home, away, seed, end), so the
+standings are the same whatever the number of workers.
+"""
+
+from __future__ import annotations
+
+import itertools
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
+
+from soccer_env.config import FieldConfig
+from soccer_env.field import SIDES
+from soccer_env.match import MatchResult, play_match
+
+
+@dataclass
+class Record:
+    """One team's games: wins, ties, losses, goals for and against."""
+
+    team: str
+    won: int = 0
+    tied: int = 0
+    lost: int = 0
+    goals_for: int = 0
+    goals_against: int = 0
+
+    @property
+    def played(self) -> int:
+        return self.won + self.tied + self.lost
+
+    @property
+    def points(self) -> int:
+        """Three for a win, one for a tie."""
+        return 3 * self.won + self.tied
+
+    def add(self, scored: int, conceded: int) -> None:
+        self.won += scored > conceded
+        self.tied += scored == conceded
+        self.lost += scored < conceded
+        self.goals_for += scored
+        self.goals_against += conceded
+
+
+@dataclass
+class Standings:
+    """The outcome of a round robin."""
+
+    table: list[Record]
+    """Every team's record, best first (points, then goal difference, then goals scored)."""
+    head_to_head: dict[str, dict[str, Record]]
+    """``head_to_head[a][b]``: a's record against b."""
+    games: list[MatchResult] = field(repr=False)
+
+    def to_dict(self) -> dict:
+        return {r.team: {**asdict(r), "points": r.points} for r in self.table}
+
+
+def _play(game: tuple[str, str, int, str, int, FieldConfig]) -> MatchResult:
+    home, away, seed, end, steps, config = game
+    return play_match(home, away, seed=seed, max_cycles=steps, home_side=end, config=config)
+
+
+def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
+                config: FieldConfig | None = None) -> Standings:
+    """Play every pair of ``teams`` once per seed from each end, in ``workers`` processes."""
+    config = config or FieldConfig()
+    steps = max(1, round(minutes * 60 / config.dt))
+    games = [(home, away, seed, end, steps, config)
+             for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
+    if workers > 1:
+        with ProcessPoolExecutor(workers) as pool:
+            results = list(pool.map(_play, games, chunksize=1))
+    else:
+        results = [_play(g) for g in games]
+
+    records = {t: Record(t) for t in teams}
+    head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
+    for (home, away, *_), r in zip(games, results):
+        h, a = r.score
+        records[home].add(h, a)
+        records[away].add(a, h)
+        head_to_head[home][away].add(h, a)
+        head_to_head[away][home].add(a, h)
+    table = sorted(records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for,
+                                                    -r.goals_for, r.team))
+    return Standings(table, head_to_head, results)
