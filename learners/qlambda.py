@@ -178,9 +178,13 @@ class QLambdaAgent:
     def _meta(self) -> dict:
         return {"tile_coder": self.coder.config.to_dict(), "qlambda": asdict(self.config), "n_actions": self.n_actions}
 
-    def save(self, path) -> None:
-        """Write weights, tile-coder layout, hyperparameters and package version to `path` (.npz)."""
-        checkpoint.write(path, {"weights": self.weights}, {**self._meta(), "decisions": self.decisions})
+    def save(self, path, extra: dict | None = None) -> None:
+        """Write weights, tile-coder layout, hyperparameters and package version to `path` (.npz).
+
+        `extra` (JSON-able) is stored beside them, e.g. the configuration of the run that trained
+        the agent; `checkpoint.read(path)[1]["extra"]` gives it back."""
+        checkpoint.write(path, {"weights": self.weights},
+                         {**self._meta(), "decisions": self.decisions, "extra": extra or {}})
 
     def load(self, path) -> None:
         """Load weights saved by `save` into this agent (and every agent sharing its table).

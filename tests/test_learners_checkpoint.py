@@ -85,3 +85,12 @@ def test_a_foreign_npz_is_refused(tmp_path):
     np.savez(path, weights=np.zeros(3))
     with pytest.raises(ValueError, match="'meta'"):
         QLambdaAgent.from_checkpoint(path, rng=0)
+
+
+def test_extra_metadata_travels_with_the_checkpoint(tmp_path):
+    agent = trained_agent()
+    path = tmp_path / "agent.npz"
+    agent.save(path, extra={"run": {"opponent": "riy", "games": 3}})
+    assert ckpt.read(path)[1]["extra"] == {"run": {"opponent": "riy", "games": 3}}
+    agent.save(path)
+    assert ckpt.read(path)[1]["extra"] == {}
