@@ -1,0 +1,289 @@
+"""Training MarketQL: Q(lambda) over CMAC chooses the passive players' roles of the market team.
+
+Read it top to bottom: the hyperparameters (``TrainConfig``), one training game
+(``play_training_game``), and the loop that plays games in rounds and keeps the run folder
+(``train``).
+
+The learner sits behind ``market.parallel_env`` (MarketCoordinator): agents ``blue_1..blue_4``
+see the paper's 33-dimensional state and choose one of four roles; the goalie and the primary
+attacker stay with the market. The four players learn one weight table together (a team learning
+as one, as in keepaway).
+
+Parallel games feed one learner deterministically: each round, ``workers`` games start from the
+same weights, each in its own process, and the round's weight changes are added in game order.
+With one worker this is plain online training.
+
+The run folder holds ``config.json``, ``metrics.jsonl`` (a line per game), ``checkpoints/`` (one
+per round, written atomically, each carrying this config and the package version) and
+``learning_curve.png``. ``resume`` continues from the last checkpoint without replaying a game.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Every choice of a training run. The paper gives the learner (Q(lambda), CMAC, the state, the
+    roles) and the opponent type (a moderate team); the rest is ours: docs/results.md says why."""
+
+    opponent: str = "riy"
+    """Training opponent; the paper found a moderate one trains best."""
+    games: int = 40
+    """Training games."""
+    minutes: float = 10.0
+    """Length of a training game."""
+    seed: int = 0
+    algorithm: str = "peng"
+    """"peng" (the paper cites Peng and Williams) or "watkins"."""
+    lambda_: float = 0.9
+    alpha: float = 0.1
+    """Step size, divided by the number of active tiles."""
+    gamma: float = 0.999
+    """Discount per field step (50 ms): a horizon of about 1,000 steps, 50 s of play."""
+    epsilon: float = 0.1
+    """Exploration at the first game, decaying linearly to ``epsilon_final`` at the last."""
+    epsilon_final: float = 0.01
+    tiling: str = "fine"
+    """Tile preset of learners.paper_tiling: "fine" or "paper"."""
+    decision_interval: int = 1
+    """Field steps per role decision (1: every step, as in the paper)."""
+    ball_progress_reward: float = 0.0
+    """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only)."""
+    workers: int = 1
+    """Games played in parallel per round."""
+
+    def __post_init__(self) -> None:
+        problems = []
+        if self.games < 1:
+            problems.append(f"games must be at least 1, got {self.games}")
+        if self.workers < 1:
+            problems.append(f"workers must be at least 1, got {self.workers}")
+        if self.tiling not in ("fine", "paper"):
+            problems.append(f"tiling must be 'fine' or 'paper', got {self.tiling!r}")
+        if self.decision_interval < 1:
+            problems.append(f"decision_interval must be at least 1, got {self.decision_interval}")
+        if not 0 <= self.epsilon_final <= self.epsilon <= 1:
+            problems.append(f"epsilon schedule must satisfy 0 <= epsilon_final <= epsilon <= 1, "
+                            f"got {self.epsilon} -> {self.epsilon_final}")
+        if problems:
+            raise ValueError("; ".join(problems))
+        self.qlambda()  # the learner checks its own values (algorithm, alpha, gamma, lambda)
+
+    @property
+    def steps(self) -> int:
+        return max(1, round(self.minutes * 60 / 0.05))
+
+    def qlambda(self, game: int = 0):
+        """The learner's hyperparameters for one game, epsilon on its schedule."""
+        from learners import QLambdaConfig
+
+        frac = game / max(self.games - 1, 1)
+        epsilon = self.epsilon + frac * (self.epsilon_final - self.epsilon)
+        return QLambdaConfig(algorithm=self.algorithm, alpha=self.alpha, gamma=self.gamma,
+                             lambda_=self.lambda_, epsilon=epsilon)
+
+    def env_kwargs(self, game: int) -> dict:
+        """Games alternate ends, so the learner meets the field from both."""
+        return {"opponent": self.opponent, "home_side": ("west", "east")[game % 2],
+                "max_cycles": max(1, self.steps // self.decision_interval),
+                "decision_interval": self.decision_interval,
+                "ball_progress_reward": self.ball_progress_reward}
+
+    def game_seed(self, game: int) -> int:
+        return self.seed * 100_003 + game
+
+
+# ---------------------------------------------------------------------- one training game
+_SESSION: dict = {}
+
+
+def _learner(config: TrainConfig):
+    """This process's coder and four agents on one shared table (built once per process)."""
+    key = json.dumps(asdict(config), sort_keys=True)
+    if _SESSION.get("key") != key:
+        from learners import QLambdaAgent, StateLayout, TileCoder, paper_tiling
+
+        from market import N_ACTIONS
+
+        coder = TileCoder(paper_tiling(config.tiling, StateLayout()))
+        first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(), rng=0)
+        agents = [first] + [first.teammate(rng=k) for k in range(1, 4)]
+        _SESSION.update(key=key, agents=agents, envs={})
+    return _SESSION["agents"]
+
+
+def _env(config: TrainConfig, game: int):
+    import market
+
+    kwargs = config.env_kwargs(game)
+    envs = _SESSION["envs"]
+    if kwargs["home_side"] not in envs:
+        envs[kwargs["home_side"]] = market.parallel_env(**kwargs)
+    return envs[kwargs["home_side"]]
+
+
+def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, decisions: int) -> dict:
+    """Play training game number ``game`` from ``weights``; return the weight change and the game's
+    figures. Everything is seeded from (config.seed, game): a game replays exactly."""
+    agents = _learner(config)
+    env = _env(config, game)
+    np.copyto(agents[0].weights, weights)
+    for k, agent in enumerate(agents):
+        agent.config = config.qlambda(game)
+        agent.rng = np.random.default_rng([config.seed, game, k])
+        agent.decisions = decisions
+    names = env.possible_agents
+    start = time.perf_counter()
+    obs, infos = env.reset(seed=config.game_seed(game))
+    actions = {a: agent.begin_episode(obs[a], infos[a]["action_mask"]) for a, agent in zip(names, agents)}
+    shared = {"attack": [0, 0], "defence": [0, 0]}  # [decisions with two players in one role, decisions]
+    roles_taken = np.zeros(4, dtype=np.int64)
+    while env.agents:
+        chosen = [actions[a] for a in names if not infos[a]["overridden"]]
+        situation = "attack" if env.env.view().ball[0] > 0 else "defence"
+        shared[situation][0] += len(chosen) != len(set(chosen))
+        shared[situation][1] += 1
+        np.add.at(roles_taken, chosen, 1)
+        obs, rewards, terms, truncs, infos = env.step(actions)
+        actions = {}
+        for a, agent in zip(names, agents):
+            nxt = agent.step(rewards[a], obs[a], terms[a], truncs[a], infos[a]["action_mask"],
+                             duration=max(infos[a]["steps"], 1))
+            if nxt is not None:
+                actions[a] = nxt
+    seconds = time.perf_counter() - start
+    score = infos[names[0]]["score"]
+    return {
+        "delta": agents[0].weights - weights,
+        "decisions": sum(agent.decisions for agent in agents) // len(agents),
+        "record": {"game": game, "seed": config.game_seed(game), "home_side": config.env_kwargs(game)["home_side"],
+                   "goals_for": score["blue"], "goals_against": score["red"],
+                   "goal_difference": score["blue"] - score["red"], "epsilon": agents[0].epsilon,
+                   "shared_role_attack": shared["attack"][0] / max(shared["attack"][1], 1),
+                   "shared_role_defence": shared["defence"][0] / max(shared["defence"][1], 1),
+                   "role_share": (roles_taken / max(roles_taken.sum(), 1)).round(4).tolist(),
+                   "steps_per_s": config.steps / seconds, "seconds": seconds},
+    }
+
+
+# ---------------------------------------------------------------------- the run folder
+def _checkpoints(run: Path) -> list[Path]:
+    return sorted((run / "checkpoints").glob("games_*.npz"))
+
+
+def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_done: int, decisions: int) -> Path:
+    """Atomic, and carrying the run's config and the package version (learners' checkpoint format)."""
+    agents = _learner(config)
+    np.copyto(agents[0].weights, weights)
+    agents[0].decisions = decisions
+    agents[0].config = config.qlambda(max(games_done - 1, 0))
+    path = run / "checkpoints" / f"games_{games_done:05d}.npz"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    agents[0].save(path, extra={"train_config": asdict(config), "games_done": games_done})
+    return path
+
+
+def read_run(run: Path) -> tuple[TrainConfig, np.ndarray | None, int, int]:
+    """The run's config, and the weights, games done and decisions of its last checkpoint."""
+    from learners import checkpoint
+
+    config = TrainConfig(**json.loads((run / "config.json").read_text()))
+    found = _checkpoints(run)
+    if not found:
+        return config, None, 0, 0
+    arrays, meta = checkpoint.read(found[-1])
+    return config, arrays["weights"], int(meta["extra"]["games_done"]), int(meta["decisions"])
+
+
+def train(config: TrainConfig, run: Path, resume: bool = False,
+          on_game: Callable[[dict], None] | None = None) -> list[dict]:
+    """Train (or, with ``resume``, continue) the run in folder ``run``; return every game's record."""
+    run = Path(run)
+    metrics = run / "metrics.jsonl"
+    if resume:
+        if not (run / "config.json").exists():
+            raise FileNotFoundError(f"no training run to resume in {run} (config.json is missing)")
+        stored, weights, done, decisions = read_run(run)
+        config = dataclasses.replace(stored, games=config.games, workers=config.workers)
+        lines = metrics.read_text().splitlines() if metrics.exists() else []
+        metrics.write_text("".join(line + "\n" for line in lines[:done]))  # games past the checkpoint replay
+    else:
+        if (run / "config.json").exists():
+            raise FileExistsError(f"{run} already holds a training run: use --resume, or another --out")
+        run.mkdir(parents=True, exist_ok=True)
+        (run / "config.json").write_text(json.dumps(asdict(config), indent=2) + "\n")
+        weights, done, decisions = None, 0, 0
+    if weights is None:
+        weights = np.zeros_like(_learner(config)[0].weights)
+    records = [json.loads(line) for line in metrics.read_text().splitlines()] if metrics.exists() else []
+
+    pool = None
+    if config.workers > 1:
+        pool = ProcessPoolExecutor(config.workers, mp_context=get_context("spawn"))
+    try:
+        while done < config.games:
+            batch = list(range(done, min(done + config.workers, config.games)))
+            if pool is None:
+                outcomes = [play_training_game(config, weights, g, decisions) for g in batch]
+            else:
+                futures = [pool.submit(play_training_game, config, weights, g, decisions) for g in batch]
+                outcomes = [f.result() for f in futures]
+            for outcome in outcomes:  # in game order, so the sum is the same however the round ran
+                weights = weights + outcome["delta"]
+            decisions = max(o["decisions"] for o in outcomes)
+            done = batch[-1] + 1
+            save_checkpoint(run, config, weights, done, decisions)
+            with metrics.open("a") as f:
+                for outcome in outcomes:
+                    f.write(json.dumps(outcome["record"]) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
+            for outcome in outcomes:
+                records.append(outcome["record"])
+                if on_game is not None:
+                    on_game(outcome["record"])
+    finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
+    plot_learning_curve(records, run / "learning_curve.png", config)
+    return records
+
+
+def plot_learning_curve(records: list[dict], path: Path, config: TrainConfig) -> None:
+    """Goal difference per training game with a running mean, and the shared-role rates."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    games = [r["game"] + 1 for r in records]
+    gd = np.array([r["goal_difference"] for r in records], dtype=float)
+    window = max(1, min(10, len(gd)))
+    running = np.convolve(gd, np.ones(window) / window, mode="valid")
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+    top.bar(games, gd, color="#9bb7d4", label="goal difference")
+    top.plot(games[window - 1:], running, color="#1f4e79", lw=2, label=f"running mean ({window} games)")
+    top.axhline(0, color="grey", lw=0.8)
+    top.set_ylabel("goals for - against")
+    top.set_title(f"MarketQL training against {config.opponent} ({config.algorithm}, lambda {config.lambda_})")
+    top.legend(loc="upper left")
+    bottom.plot(games, [r["shared_role_attack"] for r in records], label="two players share a role, ball in attack")
+    bottom.plot(games, [r["shared_role_defence"] for r in records], label="... ball in defence")
+    bottom.set_xlabel("training game")
+    bottom.set_ylabel("share of decisions")
+    bottom.legend(loc="upper left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
