@@ -12,6 +12,7 @@ import json
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -150,6 +151,90 @@ def evaluate(
                   str(summary.goals_for), str(summary.goals_against),
                   f"{summary.mean_goal_difference:+.2f} [{lo:+.2f}, {hi:+.2f}]")
     console.print(table)
+
+
+@app.command()
+def train(
+    opponent: str = typer.Option("riy", help="Training opponent (the paper: a moderate team, RIYTeam)."),
+    games: int = typer.Option(20, min=1, help="Training games."),
+    minutes: float = typer.Option(10.0, min=0.05, help="Length of a training game in simulated minutes."),
+    seed: int = typer.Option(0, help="Seed of the run: the same seed and options train the same weights."),
+    algorithm: str = typer.Option("peng", help="peng (Peng and Williams, as the paper) or watkins."),
+    lambda_: float = typer.Option(0.9, "--lambda", help="Trace decay lambda."),
+    alpha: float = typer.Option(0.1, help="Step size, divided by the number of active tiles."),
+    gamma: float = typer.Option(0.999, help="Discount per 50 ms field step."),
+    epsilon: float = typer.Option(0.1, help="Exploration at the first game..."),
+    epsilon_final: float = typer.Option(0.01, help="...decaying linearly to this at the last game."),
+    tiling: str = typer.Option("fine", help="Tile preset: fine, or paper (the paper's coarse bands)."),
+    decision_interval: int = typer.Option(1, min=1, help="Field steps per role decision (paper: 1)."),
+    shaping: float = typer.Option(0.0, help="Reward per metre of ball progress towards the goal (0: goals only)."),
+    workers: int = typer.Option(2, min=1, help="Games per round, each in its own process, feeding one learner."),
+    out: Path = typer.Option(Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."),
+    resume: bool = typer.Option(False, help="Continue the run in --out from its last checkpoint."),
+    eval_games: int = typer.Option(10, min=0, help="Games against the opponent after training (0: none)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the final summary as one JSON object."),
+) -> None:
+    """Train MarketQL: the market team with its passive players' roles chosen by CMAC Q(lambda),
+    then evaluate it against the opponent. Writes everything to the --out folder."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from cli.train import TrainConfig
+    from cli.train import train as run_training
+
+    check_team(opponent)
+    try:
+        config = TrainConfig(opponent=opponent, games=games, minutes=minutes, seed=seed,
+                             algorithm=algorithm, lambda_=lambda_, alpha=alpha, gamma=gamma,
+                             epsilon=epsilon, epsilon_final=epsilon_final, tiling=tiling,
+                             decision_interval=decision_interval, ball_progress_reward=shaping,
+                             workers=workers)
+    except ValueError as err:
+        fail(str(err))
+    tally = {"W": 0, "T": 0, "L": 0}
+    recent: list[str] = []
+    with Progress(TextColumn("[bold]training"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("W-T-L {task.fields[record]}  last {task.fields[recent]}"),
+                  TimeRemainingColumn(), console=Console(stderr=True)) as progress:
+        task = progress.add_task("train", total=games, record="0-0-0", recent="")
+
+        def on_game(record: dict) -> None:
+            gd = record["goal_difference"]
+            outcome = "W" if gd > 0 else "L" if gd < 0 else "T"
+            tally[outcome] += 1
+            recent[:] = (recent + [outcome])[-10:]
+            progress.update(task, completed=record["game"] + 1, record=f"{tally['W']}-{tally['T']}-{tally['L']}",
+                            recent="".join(recent))
+
+        try:
+            records = run_training(config, out, resume=resume, on_game=on_game)
+        except (FileExistsError, FileNotFoundError, ValueError) as err:
+            fail(str(err))
+    summary = {"run": str(out), "games": len(records),
+               "goals_for": sum(r["goals_for"] for r in records),
+               "goals_against": sum(r["goals_against"] for r in records),
+               "last_10_mean_goal_difference": float(np.mean([r["goal_difference"] for r in records[-10:]])),
+               "steps_per_s": float(np.mean([r["steps_per_s"] for r in records]))}
+    if as_json:
+        print(json.dumps(summary))
+    else:
+        table = Table("run", "games", "goals for", "goals against", "mean GD, last 10", "steps/s",
+                      title="MarketQL training")
+        table.add_row(summary["run"], str(summary["games"]), str(summary["goals_for"]),
+                      str(summary["goals_against"]), f"{summary['last_10_mean_goal_difference']:+.2f}",
+                      f"{summary['steps_per_s']:.0f}")
+        console.print(table)
+        console.print(f"learning curve: {out / 'learning_curve.png'}")
+    if eval_games:
+        evaluate(team="marketql", opponent=opponent, checkpoint=latest_checkpoint(out), games=eval_games,
+                 seed=10_000 + seed, minutes=minutes, workers=workers, ray_address=None,
+                 results=out / f"eval_{opponent}.jsonl", as_json=as_json)
+
+
+def latest_checkpoint(run: Path) -> Path:
+    found = sorted((run / "checkpoints").glob("games_*.npz"))
+    if not found:
+        fail(f"no checkpoint in {run / 'checkpoints'}")
+    return found[-1]
 
 
 @app.command()
