@@ -1,0 +1,160 @@
+"""The team skills against hand-worked geometry (own frame: the opponents' goal at +x)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from soccer_env.config import FieldConfig
+from soccer_env.teams import skills as S
+
+C = FieldConfig()
+R = C.robot_radius
+GOAL = complex(C.half_length, 0.0)
+
+
+def test_points_and_coordinates_round_trip():
+    xy = np.array([[0.1, -0.2], [0.3, 0.4]])
+    assert S.points(xy).tolist() == [0.1 - 0.2j, 0.3 + 0.4j]
+    assert np.array_equal(S.coordinates(S.points(xy)), xy)
+
+
+def test_kick_spot_lies_behind_the_ball_on_the_line_from_the_aim():
+    assert S.kick_spot(0.2 + 0j, GOAL, 0.06) == pytest.approx(0.14 + 0j)
+    aim = complex(0.2, 0.1 + 1.0)  # aiming straight up: the spot is straight below
+    assert S.kick_spot(0.2 + 0.1j, aim, 0.05) == pytest.approx(0.2 + 0.05j)
+    assert S.kick_spot(np.array([0.2, 0.0]), C.opponents_goal, 0.06) == pytest.approx([0.14, 0.0])
+
+
+def test_behind_the_ball_cone_and_x_tests():
+    ball = 0j
+    assert S.behind_ball(-0.2 + 0j, ball, GOAL, math.cos(math.radians(30)))
+    assert not S.behind_ball(0.2 + 0j, ball, GOAL, math.cos(math.radians(30)))
+    diagonal = -0.2 - 0.2j  # 45 degrees off the line
+    assert not S.behind_ball(diagonal, ball, GOAL, math.cos(math.radians(30)))
+    assert S.behind_ball(diagonal, ball, GOAL, math.cos(math.radians(60)))
+    pos = np.array([[-0.2, 0.0], [0.2, 0.0]])
+    assert S.behind_ball(pos, np.zeros(2), C.opponents_goal, 0.9).tolist() == [True, False]
+    assert S.behind_ball_in_x(-0.05 + 0.3j, ball, R / 2)  # 5 cm behind in x, wherever in y
+    assert not S.behind_ball_in_x(-0.02 + 0j, ball, R / 2)  # less than R/2
+
+
+def test_curl_behind_goes_straight_from_behind_and_round_from_in_front():
+    ball = 0j
+    assert S.curl_behind(-0.3 + 0j, ball, GOAL, 0.04, 0.1, math.pi / 2) == pytest.approx(-0.04)
+    # just in front of the ball, a touch to the left: circle round the left, a quarter turn on
+    left = S.curl_behind(0.3 + 0.01j, ball, GOAL, 0.04, 0.1, math.pi / 2)
+    assert left.imag == pytest.approx(0.1, abs=0.005) and abs(left.real) < 0.005
+    right = S.curl_behind(0.3 - 0.01j, ball, GOAL, 0.04, 0.1, math.pi / 2)
+    assert right.imag == pytest.approx(-0.1, abs=0.005)
+    # a 60-degree swing from 90 degrees off: 30 degrees off behind, on the circle
+    p = S.curl_behind(0.3j, ball, GOAL, 0.04, 0.1, math.radians(60))
+    assert p == pytest.approx(0.1 * complex(-math.cos(math.radians(30)), math.sin(math.radians(30))))
+
+
+def test_goalie_spot_follows_the_ball_bearing_across_the_mouth():
+    spot = S.goalie_spot(complex(0.3 - C.half_length, 0.3), C, R)  # 45 degrees up from the goal
+    assert spot == pytest.approx(complex(R - C.half_length, C.goal_half_width * math.sqrt(0.5)))
+    assert S.goalie_spot(0j, C, R).imag == pytest.approx(0.0)
+    beside = S.goalie_spot(complex(-C.half_length, -0.5), C, R)  # level with the goal line
+    assert beside.imag == pytest.approx(-C.goal_half_width)
+
+
+def _free(robots, reach=0.3):
+    return math.degrees(S.free_direction(np.array([0j]), 1 + 0j, np.array(robots), C, reach)[0])
+
+
+def test_free_direction_is_straight_when_nothing_blocks():
+    assert _free([0j]) == pytest.approx(0.0)  # the player itself does not block
+    assert _free([0.5 + 0j]) == pytest.approx(0.0)  # beyond reach
+    assert _free([-0.2 + 0j]) == pytest.approx(0.0)  # behind, not touching
+
+
+def test_free_direction_passes_the_edge_of_a_blocking_robot():
+    half = math.degrees(math.asin((R + C.ball_radius) / 0.2))  # 23.6 degrees
+    assert abs(_free([0.2 + 0j])) == pytest.approx(half)
+    # a second robot covering the left edge: the free direction is the right one
+    second = 0.2 * complex(math.cos(math.radians(40)), math.sin(math.radians(40)))
+    assert _free([0.2 + 0j, second]) == pytest.approx(-half)
+
+
+def _at(degrees, d=0.2):
+    return d * complex(math.cos(math.radians(degrees)), math.sin(math.radians(degrees)))
+
+
+def test_free_direction_counts_touching_robots_even_behind():
+    half = math.degrees(math.asin((R + C.ball_radius) / 0.2))
+    ahead = [_at(0), _at(40), _at(-40), _at(-80)]  # blocked from -80 - half to 40 + half
+    assert _free(ahead) == pytest.approx(40 + half)
+    assert _free(ahead + [_at(100, 0.25)]) == pytest.approx(40 + half)  # behind, not touching
+    touching = _at(100, 2 * R)  # behind but touching: covers 100 +- 41.8 degrees
+    assert _free(ahead + [touching]) == pytest.approx(-80 - half)
+
+
+def test_steer_clear_turns_to_the_tangent_of_the_robot_in_the_way():
+    robot = np.array([0.2 + 0.05j])
+    turned = S.steer_clear(np.array([0j]), np.array([0.0]), robot, C, 0.3, np.array([np.inf]))[0]
+    d = abs(robot[0])
+    assert turned == pytest.approx(math.atan2(0.05, 0.2) - math.asin(2 * R / d))
+    short = S.steer_clear(np.array([0j]), np.array([0.0]), robot, C, 0.3, np.array([0.1]))[0]
+    assert short == 0.0  # the target is nearer than the robot: keep going
+    aside = S.steer_clear(np.array([0j]), np.array([0.0]), np.array([0.2 + 0.2j]), C, 0.3,
+                          np.array([np.inf]))[0]
+    assert aside == 0.0  # clear of the path already
+
+
+def test_back_away_from_the_nearest_robot_too_close():
+    crowded, away = S.back_away(np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), C,
+                                np.full(3, 1.4 * R))
+    assert crowded.tolist() == [True, False]
+    assert away[0] == pytest.approx(math.pi)
+
+
+def test_clear_shot_sees_robots_on_the_line_only():
+    pos = np.array([0j])
+    assert S.clear_shot(pos, 1 + 0j, np.array([0.5 + 0.05j]), C).tolist() == [False]
+    assert S.clear_shot(pos, 1 + 0j, np.array([0.5 + 0.09j]), C).tolist() == [True]
+    assert S.clear_shot(pos, 1 + 0j, np.array([-0.5 + 0j, 1.5 + 0j]), C).tolist() == [True]
+
+
+def test_inverse_square_and_wall_forces():
+    pos = np.array([0j])
+    push = S.inverse_square(pos, np.array([1 + 0j]), np.ones((1, 1)), 0.0)[0]
+    assert push == pytest.approx(-1 + 0j)
+    rim = S.inverse_square(pos, np.array([1 + 0j]), np.full((1, 1), -2.0), 0.5)[0]
+    assert rim == pytest.approx(8 + 0j)  # attraction 2 / 0.5^2 towards the source
+    assert S.wall_forces(pos, C, 1.0)[0] == pytest.approx(0j)  # the centre: balanced
+    x = C.half_length - 0.1
+    expected = 1 / (x + C.half_length) ** 2 - 1 / 0.1 ** 2
+    assert S.wall_forces(np.array([complex(x, 0)]), C, 1.0)[0] == pytest.approx(expected)
+
+
+def test_attraction_avoid_and_swirl_lengths():
+    assert S.attraction(0j, 1 + 0j, 0.0, 0.5) == pytest.approx(1 + 0j)
+    assert S.attraction(0j, 0.25 + 0j, 0.0, 0.5) == pytest.approx(0.5 + 0j)
+    assert S.attraction(0j, 0.1j, 0.2, 0.3) == 0j  # inside the dead zone
+    near = S.avoid(np.array([0j]), np.array([0.2 + 0j]), C, 0.16, 1.0)[0]
+    assert near == pytest.approx(-1 + 0j)  # rim 0.14 away, inside safety
+    mid = S.avoid(np.array([0j]), np.array([0.64 + 0j]), C, 0.16, 1.0)[0]
+    assert mid == pytest.approx(-(1.0 - 0.58) / (1.0 - 0.16) + 0j)
+    # in front of the ball, a touch to the left: swirl round the left, towards behind
+    s = S.swirl(0.1 + 0.01j, 0j, -0.06 + 0j, 0.12, 0.5)
+    assert s.imag > 0.9 and abs(s) == pytest.approx(1.0)
+    assert S.swirl(0.6 + 0j, 0j, -0.06 + 0j, 0.08, 0.5) == 0j
+
+
+def test_approach_keeps_the_coordinate_form_of_the_chaser():
+    pos = np.array([[-0.3, 0.0], [0.3, 0.01]])
+    way = S.approach(pos, np.zeros(2), C.opponents_goal, R)
+    assert way.shape == (2, 2)
+    assert way[0] == pytest.approx([0.0, 0.0])  # behind: straight through the ball
+    assert way[1] == pytest.approx([-R, 2.5 * R])  # in front: beside the ball, on its side
+
+
+def test_ball_watch_predicts_and_forgets_a_ball_put_back():
+    watch = S.BallWatch(C)
+    watch.update(0.1 + 0j, False)
+    assert watch.update(0.11 + 0j, False) == pytest.approx(0.2 + 0j)  # 1 cm in 50 ms
+    assert watch.predict(0.2) == pytest.approx(0.15 + 0j)
+    assert watch.update(0j, False) == 0j  # a jump back to the centre is no motion
+    assert watch.update(0.01j, True) == 0j  # nor is a kick-off

@@ -1,0 +1,147 @@
+"""The classic teams: they beat idle, keep playing, play either end alike, and replay from a seed."""
+
+import dataclasses
+import itertools
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from soccer_env.match import play_match
+from soccer_env.teams import Team, list_teams, make_team
+from soccer_env.teams.riy import RIYTeam, RIYWeights
+from soccer_env.tournament import round_robin
+
+CLASSIC = ["aikhomog", "riy", "basic", "schema", "dteam", "brian", "kechze"]
+FULL_GAME = 12_000
+STILL_FOR = 60.0
+#: Players whose rule lets them wait: DTeam's goalie, blocker and centre; Kechze's goalie, centre
+#: waiter and blocker. AIKHomoG's standing goalie and strikers never wait a minute against idle.
+MAY_WAIT = {"dteam": {0, 2, 4}, "kechze": {0, 3, 4}}
+#: Goals they concede to idle, from the field's squeezed ball (the ball a robot pushes into a wall
+#: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
+#: (it kicks whenever it can, towards its own goal too).
+CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included",
+                    "brian": "a squeezed ball at 0.95 m/s", "kechze": "a squeezed ball at 0.8 m/s"}
+
+
+class Recorder(Team):
+    """Plays a registered team and keeps what it saw and did."""
+
+    def __init__(self, team: str):
+        self.team = make_team(team)
+        self.name = self.team.name
+        self.positions, self.commands = [], []
+
+    def reset(self, config, rng):
+        self.team.reset(config, rng)
+
+    def act(self, view):
+        out = self.team.act(view)
+        self.positions.append(view.own_pos.copy())
+        self.commands.append(out.copy())
+        return out
+
+
+_games = {}
+
+
+def game_against_idle(team: str):
+    if team not in _games:
+        rec = Recorder(team)
+        _games[team] = rec, play_match(rec, "idle", seed=0, max_cycles=FULL_GAME)
+    return _games[team]
+
+
+def longest_still(positions: np.ndarray, dt: float) -> np.ndarray:
+    """(n,) the longest time each player stood still (moved under 1 mm a step), seconds."""
+    moved = np.hypot(*np.diff(positions, axis=0).transpose(2, 0, 1)) > 1e-3
+    longest = np.zeros(moved.shape[1])
+    run = np.zeros(moved.shape[1])
+    for step in moved:
+        run = np.where(step, 0.0, run + 1)
+        longest = np.maximum(longest, run)
+    return longest * dt
+
+
+def test_the_teams_are_registered():
+    assert set(CLASSIC + ["idle", "chaser", "random"]) <= set(list_teams())
+
+
+@pytest.mark.parametrize("team", CLASSIC)
+def test_scores_against_idle_in_a_full_game(team):
+    _, result = game_against_idle(team)
+    assert result.score[0] > 0
+    assert result.score[0] > result.score[1]
+
+
+@pytest.mark.parametrize("team", [
+    pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=CONCEDES_TO_IDLE[t]))
+    if t in CONCEDES_TO_IDLE else t for t in CLASSIC])
+def test_concedes_nothing_to_idle(team):
+    _, result = game_against_idle(team)
+    assert result.score[1] == 0
+
+
+@pytest.mark.parametrize("team", CLASSIC)
+def test_keeps_playing(team):
+    rec, _ = game_against_idle(team)
+    still = longest_still(np.array(rec.positions), 0.05)
+    waiting = [i for i, s in enumerate(still) if s > STILL_FOR]
+    assert set(waiting) <= MAY_WAIT.get(team, set()), f"stood still: {still.round(0)} s"
+
+
+def test_random_team_moves_and_draws_from_its_generator():
+    a, b, c = Recorder("random"), Recorder("random"), Recorder("random")
+    play_match(a, "idle", seed=1, max_cycles=600)
+    play_match(b, "idle", seed=1, max_cycles=600)
+    play_match(c, "idle", seed=2, max_cycles=600)
+    assert np.array_equal(np.array(a.commands), np.array(b.commands))
+    assert not np.array_equal(np.array(a.commands), np.array(c.commands))
+    assert longest_still(np.array(a.positions), 0.05).max() < STILL_FOR
+
+
+@pytest.mark.parametrize("home, away", [("aikhomog", "riy"), ("kechze", "dteam")])
+def test_same_score_from_either_end(home, away):
+    """Ends swapped over the same seeds: the goal differences come from one distribution."""
+    seeds = range(12)
+    west = [play_match(home, away, seed=s, max_cycles=2400).goal_difference for s in seeds]
+    east = [play_match(home, away, seed=s, max_cycles=2400, home_side="east").goal_difference
+            for s in seeds]
+    assert stats.mannwhitneyu(west, east).pvalue > 0.01, (west, east)
+    assert abs(np.mean(west) - np.mean(east)) < 1.5, (west, east)
+
+
+@pytest.mark.parametrize("home, away", list(itertools.combinations(
+    CLASSIC + ["idle", "chaser", "random"], 2)))
+def test_a_match_replays_from_its_seed(home, away):
+    runs = []
+    for _ in range(2):
+        rec = Recorder(home)
+        runs.append((rec, play_match(rec, away, seed=7, max_cycles=300, home_side="east")))
+    (a, first), (b, second) = runs
+    assert first.to_dict() == second.to_dict()
+    assert np.array_equal(np.array(a.positions), np.array(b.positions))
+    assert np.array_equal(np.array(a.commands), np.array(b.commands))
+
+
+def test_riy_weights_are_one_frozen_parameter_object():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        RIYWeights().target = 2.0
+    timid = RIYTeam(RIYWeights(target=0.0, mates=0.0, opponents=0.0, walls=0.0))
+    assert play_match(timid, "idle", seed=0, max_cycles=600).score == (0, 0)  # no pull, no play
+    assert play_match("riy", "idle", seed=0, max_cycles=600).score[0] > 0
+
+
+def test_round_robin_in_processes_matches_serial():
+    teams = ["aikhomog", "basic", "idle"]
+    serial = round_robin(teams, [0], minutes=0.25, workers=1)
+    parallel = round_robin(teams, [0], minutes=0.25, workers=2)
+    assert serial.to_dict() == parallel.to_dict()
+    assert [g.to_dict() for g in serial.games] == [g.to_dict() for g in parallel.games]
+    assert len(serial.games) == 3 * 2  # every pair from both ends
+    for r in serial.table:
+        assert r.played == 4
+    assert sum(r.goals_for for r in serial.table) == sum(r.goals_against for r in serial.table)
+    h2h = serial.head_to_head
+    assert h2h["aikhomog"]["idle"].goals_for == h2h["idle"]["aikhomog"].goals_against
