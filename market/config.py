@@ -50,6 +50,8 @@ class MarketConfig:
     mu_7: float = 1.0
     """C_defender: weight of clear_defense."""
 
+    role_inertia: float = 0.5
+    """Seconds off a robot's cost for keeping the role it had (hysteresis, ours: see roles.py)."""
     aim_points: int = 7
     """Points across the goal mouth a shot may aim at; clear_goal takes the clearest."""
     aim_span: float = 0.7

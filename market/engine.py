@@ -77,6 +77,8 @@ class Market:
         self.awards_out: dict[int, Award] = {}
         """Each robot's own pass in the air, broadcast until it expires."""
         self.last: Decision | None = None
+        self.previous: list[list[Role] | None] = [None] * self.field.n_players
+        """Each robot's assignment of the previous step, for role inertia."""
 
     def decide(self, view: TeamView) -> Decision:
         """Costs, broadcasts, roles and the auction for this step's ``view`` (own frame)."""
@@ -105,7 +107,8 @@ class Market:
             if playing[k]:
                 box = self.radio.mailboxes[k]
                 beliefs[k] = assign_roles(box.c_es, box.c_defender, playing,
-                                          box.winner(step, playing, reached))
+                                          box.winner(step, playing, reached), self.previous[k],
+                                          self.config.role_inertia)
                 roles[k] = beliefs[k][k]
 
         aims = costs.aim.copy()
@@ -122,6 +125,7 @@ class Market:
                 receiver = auction(c_auctioneer, bidders, bids)
             if receiver is not None:
                 aims[auctioneer] = self.costs.reception_point(view, receiver)
+        self.previous = beliefs
         self.last = Decision(roles, beliefs, costs, auctioneer, receiver, c_auctioneer, c_bidders, aims)
         return self.last
 

@@ -22,7 +22,7 @@ import numpy as np
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import motor
-from soccer_env.teams.skills import approach, goalie_spot
+from soccer_env.teams.skills import curl_behind, goalie_spot
 
 from market.config import MarketConfig
 from market.kernels import wrap
@@ -41,6 +41,19 @@ SUPPORT = 0.25
 """How far the third attacker stays behind the ball, m."""
 MIRROR_Y = 0.35
 """The secondary attacker stays at least this far off the long axis, m."""
+SECOND_X = -0.3
+"""The secondary attacker waits for rebounds and clearances no deeper than this x, m."""
+SUPPORT_ANGLE = math.radians(60)
+"""The third attacker stands this far round from straight behind the ball, on the side away from
+the primary attacker, so it never blocks the attacker's way to the ball."""
+CLEAR_X = -0.45
+"""In its own third (ball x below this) an attacker clears: it kicks the ball the way it comes at
+it, within CLEAR_CONE of straight down the field, instead of going round it to aim at the goal."""
+CLEAR_CONE = math.radians(70)
+BLOCK = 10.0
+"""The defender stands on the line from the ball to its goal's centre, at most this far from the
+ball (at the paper's defence point, halfway, when that is nearer): a standing robot stops a
+dribbled ball dead, and no robot can push it out of the way, m."""
 SAFE_COS = 0.2
 """A defensive kick needs a heading whose cosine with +x is at least this (never towards own goal)."""
 
@@ -58,6 +71,9 @@ class Plays:
         self.not_self[np.arange(n), np.arange(n)] = False
         self.x_max, self.y_max = field.half_length - r, field.half_width - r
         self.goal_x = -field.half_length + r + 0.02
+        self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
+        self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
+        self.box_x = -field.half_length + GOAL_AREA  # the goal area is the goalie's and the attacker's
         self.opp_goal = complex(field.half_length, 0.0)
         self.own_goal = complex(-field.half_length, 0.0)
 
@@ -76,6 +92,8 @@ class Plays:
         kick = np.zeros(n, dtype=bool)
         avoid_ball = np.ones(n, dtype=bool)
         face = np.empty(n)
+        a = roles.index(Role.ATTACKER) if Role.ATTACKER in roles else 0
+        attacker = complex(p[a, 0], p[a, 1])
         for k, role in enumerate(roles):
             pos, hk = complex(p[k, 0], p[k, 1]), float(h[k])
             can_kick = bool(view.can_kick[k])
@@ -85,27 +103,36 @@ class Plays:
                 role, aim = Role.ATTACKER, self.opp_goal
             elif role == Role.ATTACKER:
                 aim = complex(aims[k, 0], aims[k, 1])
+            if role == Role.ATTACKER and passing != k and ball.real < CLEAR_X:
+                way = min(max(math.atan2(ball.imag - pos.imag, ball.real - pos.real), -CLEAR_CONE), CLEAR_CONE)
+                aim = ball + complex(math.cos(way), math.sin(way))
             if role == Role.ATTACKER:
                 meet = intercept(pos, ball, ball_vel, f) if moving else ball
-                goal = complex(approach(np.array([pos]), meet, aim, f.robot_radius)[0])
+                goal = curl_behind(pos, meet, aim, self.behind, self.around, math.pi / 2)
                 avoid_ball[k] = False
                 shot = math.atan2(aim.imag - ball.imag, aim.real - ball.real)
-                in_range = passing == k or abs(aim - ball) <= m.shot_range or roles[k] == Role.GOALIE
+                in_range = (passing == k or abs(aim - ball) <= m.shot_range or roles[k] == Role.GOALIE
+                            or ball.real < CLEAR_X)
                 kick[k] = can_kick and abs(wrap(hk - shot)) < m.kick_tolerance and in_range
+            elif role == Role.GOALIE and ball.real < pos.real + f.ball_radius:
+                goal, speed[k] = pos, 0.0  # a ball behind it: moving could push it in, standing stops it
             elif role == Role.GOALIE:
                 goal = self._goalie_spot(ball, ball_vel)
                 kick[k] = can_kick and math.cos(hk) > SAFE_COS
             elif role == Role.DEFENDER:
-                goal = 0.5 * (self.own_goal + ball)
-                goal = complex(max(goal.real, -f.half_length + GOAL_AREA), goal.imag)
+                back = self.own_goal - ball
+                goal = ball + min(0.5, BLOCK / max(abs(back), 1e-12)) * back
+                goal = complex(max(goal.real, self.box_x), goal.imag)
                 kick[k] = can_kick and math.cos(hk) > SAFE_COS
             elif role == Role.SECOND:
                 mirror = -1.0 if ball.imag > 0 else 1.0
-                goal = complex(ball.real - 0.15, mirror * max(abs(ball.imag), MIRROR_Y))
+                goal = complex(max(ball.real - 0.15, SECOND_X), mirror * max(abs(ball.imag), MIRROR_Y))
                 kick[k] = can_kick and self._facing_goal(pos, hk)
             elif role == Role.THIRD:
-                back = self.own_goal - ball
-                goal = ball + SUPPORT * back / max(abs(back), 1e-12)
+                back = (self.own_goal - ball) / max(abs(self.own_goal - ball), 1e-12)
+                side = 1.0 if ((attacker - ball) * back.conjugate()).imag < 0 else -1.0
+                goal = ball + SUPPORT * back * complex(math.cos(SUPPORT_ANGLE), side * math.sin(SUPPORT_ANGLE))
+                goal = complex(max(goal.real, self.box_x), goal.imag)
                 kick[k] = can_kick and self._facing_goal(pos, hk)
             else:  # OUT
                 goal, speed[k] = pos, 0.0

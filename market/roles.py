@@ -10,6 +10,10 @@ Assignment, from one robot's mailbox (every robot runs it for itself):
 With fewer players the roles are filled in that order. Ties go to the lower player number, and an
 unknown cost (nothing heard yet) is +inf, so the assignment is always a permutation.
 
+Role inertia (ours, ``MarketConfig.role_inertia``): a robot's cost for the role it held in the
+robot's previous assignment is lowered by that many seconds, so two robots with nearly equal costs
+do not swap roles every step and each walks half-way to both spots.
+
 The auction: the auctioneer shoots unless some bidder's C_bidder(i) is lower than C_auctioneer;
 then it passes to the lowest bidder (ties to the lower number). A tie with C_auctioneer shoots.
 """
@@ -36,9 +40,14 @@ class Role(IntEnum):
 N_ACTIONS = 4
 
 
-def assign_roles(c_es, c_defender, playing, winner: int | None = None) -> list[Role]:
-    """The role of every player (by number) under the rules above."""
+def assign_roles(c_es, c_defender, playing, winner: int | None = None,
+                 previous: list[Role] | None = None, inertia: float = 0.0) -> list[Role]:
+    """The role of every player (by number) under the rules above; ``previous`` is the last
+    assignment, whose holders get ``inertia`` seconds off the cost of keeping their role."""
     n = len(playing)
+    if previous is not None and inertia:
+        c_es = [c - inertia if r in (Role.ATTACKER, Role.SECOND) else c for c, r in zip(c_es, previous)]
+        c_defender = [c - inertia if r == Role.DEFENDER else c for c, r in zip(c_defender, previous)]
     roles = [Role.OUT] * n
     if playing[0]:
         roles[0] = Role.GOALIE
