@@ -14,11 +14,11 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, curl_behind, direction, free_direction, goalie_spot, inverse_square, off_angle, points,
-    steer_clear, wall_forces,
+    angle, commands, curl_behind, direction, free_direction, goalie_spot, inverse_square,
+    off_angle, points, steer_clear, wall_forces,
 )
 
 
@@ -97,7 +97,7 @@ class AIKHomoG(Team):
                 kicks.append(False)
                 reach.append(self.NEAR)
         headings = steer_clear(pos, np.array(headings), robots, c, self.NEAR, np.array(reach))
-        return motor(headings, speeds, kicks)
+        return commands(headings.tolist(), speeds, kicks)
 
 
 register_team("aikhomog", AIKHomoG,

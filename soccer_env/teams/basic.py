@@ -15,9 +15,11 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import angle, back_away, curl_behind, inside, kick_spot, points
+from soccer_env.teams.skills import (
+    angle, back_away, commands, curl_behind, inside, kick_spot, points,
+)
 
 
 class BasicTeam(Team):
@@ -64,7 +66,7 @@ class BasicTeam(Team):
                     p, ball, self.goal, self.kick_offset, self.around, math.pi / 2)
             headings.append(angle(target - p))
         n = len(headings)
-        return motor(headings, np.ones(n), np.ones(n))
+        return commands(headings, [1.0] * n, [True] * n)
 
 
 register_team("basic", BasicTeam, "BasicTeam: fixed posts far from the ball, kick spot near it, "

@@ -14,10 +14,10 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, back_away, behind_ball_in_x, clear_shot, curl_behind, kick_spot, points,
+    angle, back_away, behind_ball_in_x, clear_shot, commands, curl_behind, kick_spot, points,
 )
 
 
@@ -81,7 +81,7 @@ class BrianTeam(Team):
             headings.append(view.own_heading[i] if kick else heading)  # the field turns before kicking
             kicks.append(kick)
         n = len(headings)
-        return motor(headings, np.ones(n), kicks)
+        return commands(headings, [1.0] * n, kicks)
 
 
 register_team("brian", BrianTeam, "BrianTeam: one chaser, the others keep their distance; "

@@ -14,10 +14,10 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, back_away, behind_ball, curl_behind, direction, off_angle, points,
+    angle, back_away, behind_ball, commands, curl_behind, direction, off_angle, points,
 )
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
@@ -98,7 +98,7 @@ class DTeam(Team):
             headings.append(heading)
             speeds.append(speed)
             kicks.append(kick)
-        return motor(headings, speeds, kicks)
+        return commands(headings, speeds, kicks)
 
 
 register_team("dteam", DTeam, "DTeam: fixed roles (goalie, backup, blocker, driver, centre)")

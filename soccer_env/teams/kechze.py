@@ -12,10 +12,9 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import motor
 from soccer_env.teams.brian import BrianTeam
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import BallWatch, angle, back_away, clear_shot, points
+from soccer_env.teams.skills import BallWatch, angle, back_away, clear_shot, commands, points
 
 GOALIE, WAITER, BLOCKER = 0, 3, 4
 
@@ -85,7 +84,7 @@ class Kechze(BrianTeam):
             headings.append(view.own_heading[i] if kick else heading)  # the field turns before kicking
             speeds.append(speed)
             kicks.append(kick)
-        return motor(headings, speeds, kicks)
+        return commands(headings, speeds, kicks)
 
 
 register_team("kechze", Kechze, "Kechze: BrianTeam's chaser with a predicting goalie, a centre "

@@ -18,11 +18,11 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, attraction, curl_behind, direction, goalie_spot, inside, inverse_square, off_angle,
-    points, wall_forces,
+    angle, attraction, commands, curl_behind, direction, goalie_spot, inside, inverse_square,
+    off_angle, points, wall_forces,
 )
 
 
@@ -107,7 +107,7 @@ class RIYTeam(Team):
             headings.append(view.own_heading[i] if kick else angle(force))  # the field turns first
             speeds.append(min(abs(force), 1.0))
             kicks.append(kick)
-        return motor(headings, speeds, kicks)
+        return commands(headings, speeds, kicks)
 
 
 register_team("riy", RIYTeam, "RIYTeam (re-created): tasks bid on distance to the ball, moves "

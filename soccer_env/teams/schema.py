@@ -12,10 +12,10 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import Team, motor
+from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, attraction, avoid, behind_ball_in_x, clip_length, kick_spot, points, swirl,
+    angle, attraction, avoid, behind_ball_in_x, clip_length, commands, kick_spot, points, swirl,
 )
 
 
@@ -60,7 +60,7 @@ class SchemaDemo(Team):
             v = clip_length(v)
             headings.append(angle(v))
             speeds.append(abs(v))
-        return motor(headings, speeds, np.ones(len(headings)))
+        return commands(headings, speeds, [True] * len(headings))
 
 
 register_team("schema", SchemaDemo, "SchemaDemo: summed motor schemas (avoid, swirl, attract), "
