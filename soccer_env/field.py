@@ -204,17 +204,20 @@ class Field:
         speed fraction in [0, 1], kick (bool). Disabled robots ignore theirs."""
         c = self.config
         events = StepEvents()
+        # a robot kicks with what it sensed: the kick zone and the heading of the step's start
+        kickers = np.flatnonzero(kick_cmd & self.kickable)
+        kick_heading = self.heading[kickers]
         velocities = self._velocities
         kernels.drive(self.robot_pos, self.heading, self.speed, self.active,
                       np.asarray(heading_cmd, dtype=np.float64), np.asarray(speed_cmd, dtype=np.float64),
                       c.max_turn_rate * c.dt, c.max_speed, c.dt, 2 * c.robot_radius, velocities)
 
-        kickers = np.flatnonzero(kick_cmd & self.can_kick())
         if kickers.size:
             # of several robots able to kick at once, the one nearest the ball
-            k = int(kickers[0]) if kickers.size == 1 else int(kickers[np.argmin(np.sum(
-                (self.robot_pos[kickers] - self.ball_pos) ** 2, axis=1))])
-            a = self.heading[k] + self.rng.uniform(-c.kick_noise, c.kick_noise)
+            j = 0 if kickers.size == 1 else int(np.argmin(np.sum(
+                (self.robot_pos[kickers] - self.ball_pos) ** 2, axis=1)))
+            k = int(kickers[j])
+            a = kick_heading[j] + self.rng.uniform(-c.kick_noise, c.kick_noise)
             self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
             events.kicker = k
             self.last_toucher = k
@@ -228,13 +231,18 @@ class Field:
         L, g = c.half_length, c.goal_half_width
         ball, step = self.ball, self.space.step
         x0, y0 = self.ball_pos
+        speed = math.hypot(*ball.velocity)
         for _ in range(c.substeps):
             step(h)
             vx, vy = ball.velocity
             s = math.hypot(vx, vy)
             if s > 0.0:
-                f = max(s - slow, 0.0) / s
+                # contacts may slow the ball or bring it up to a pusher's speed, never more: a ball
+                # squeezed between a robot and a wall would otherwise shoot out faster than a kick
+                speed = min(s, max(speed, c.max_speed)) - slow
+                f = max(speed, 0.0) / s
                 ball.velocity = (vx * f, vy * f)
+                speed = max(speed, 0.0)
             x, y = ball.position
             if abs(x) > L and abs(y) < g:
                 events.goal = WEST if x > 0 else EAST

@@ -188,3 +188,31 @@ def test_invariants_over_random_play(seed):
         worst = max(worst, 2 * c.robot_radius - d.min())
     assert worst <= 0.005
     assert f.score.sum() > 0  # goals (and so kick-offs) were exercised
+
+
+def test_a_ball_squeezed_into_a_corner_never_outruns_its_pusher():
+    """pymunk alone shot a ball squeezed between a robot and the corner out at 1.07 m/s."""
+    f = open_field()
+    f.place_ball((1.30, 0.60))
+    f.place_robot(3, (1.21, 0.55), math.atan2(0.05, 0.09))
+    heading, speed = f.heading.copy(), np.zeros(2 * N)
+    speed[3] = 1.0
+    top = 0.0
+    for _ in range(40):
+        heading[3] = math.atan2(0.70 - f.robot_pos[3, 1], 1.40 - f.robot_pos[3, 0])
+        still(f, 1, heading=heading, speed=speed)
+        top = max(top, math.hypot(*f.ball_vel))
+    assert top <= CFG.max_speed + 1e-9
+
+
+def test_a_kick_uses_the_heading_the_robot_sensed_with():
+    """A robot told to turn and kick in one step kicks along the heading it had when it saw it
+    could kick, so a team never loses a kick it was told it had."""
+    f = open_field(CFG.replace(kick_noise=0.0))
+    f.place_robot(0, (-0.5, 0.0), 0.0)
+    f.place_ball((-0.5 + CFG.robot_radius + 0.01, 0.0))
+    heading, kick = f.heading.copy(), np.zeros(2 * N, bool)
+    heading[0], kick[0] = 1.0, True  # turn a full slew's worth left while kicking
+    events = still(f, 1, heading=heading, kick=kick)
+    assert events[0].kicker == 0
+    assert math.atan2(f.ball_vel[1], f.ball_vel[0]) == pytest.approx(0.0, abs=1e-9)
