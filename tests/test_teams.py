@@ -21,8 +21,8 @@ MAY_WAIT = {"dteam": {0, 2, 4}, "kechze": {0, 3, 4}}
 #: Goals they concede to idle, from the field's squeezed ball (the ball a robot pushes into a wall
 #: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
 #: (it kicks whenever it can, towards its own goal too).
-CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included",
-                    "brian": "a squeezed ball at 0.95 m/s", "kechze": "a squeezed ball at 0.8 m/s"}
+# BasicTeam's rule, kick whenever you can, kicks towards its own goal too (docs/teams.md)
+CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included"}
 
 
 class Recorder(Team):
