@@ -3,6 +3,8 @@
     marketsoccer teams                          the registered teams
     marketsoccer match chaser idle              one game between two teams
     marketsoccer eval --opponent riy            the paper's table: 30 games from both ends
+    marketsoccer tournament --teams a,b,c       a round robin with standings and head-to-head
+    marketsoccer train                          train MarketQL, then evaluate it
     marketsoccer watch market riy --record g.gif  a game on screen, or recorded headless
 """
 
@@ -151,6 +153,52 @@ def evaluate(
                   str(summary.goals_for), str(summary.goals_against),
                   f"{summary.mean_goal_difference:+.2f} [{lo:+.2f}, {hi:+.2f}]")
     console.print(table)
+
+
+@app.command()
+def tournament(
+    teams: str = typer.Option("aikhomog,riy,market,schema,kechze,dteam,brian,basic,chaser",
+                              help="Comma-separated registered teams."),
+    seeds: int = typer.Option(1, min=1, help="Every pair plays once per seed from each end."),
+    minutes: float = typer.Option(10.0, min=0.05, help="Length of each game in simulated minutes."),
+    workers: int = typer.Option(1, min=1, help="Games in parallel processes (same standings as serial)."),
+    ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
+    results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
+    as_json: bool = typer.Option(False, "--json", help="Print the standings as one JSON object."),
+) -> None:
+    """A round robin: every pair from both ends; standings (W-T-L, goals) and head-to-head."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from soccer_env.tournament import round_robin
+
+    names = [t.strip() for t in teams.split(",") if t.strip()]
+    if len(names) < 2 or len(set(names)) != len(names):
+        fail(f"--teams needs two or more different team names, got {teams!r}")
+    for name in names:
+        check_team(name)
+    total = len(names) * (len(names) - 1) * seeds
+    with Progress(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
+                  TimeRemainingColumn(), console=Console(stderr=True)) as progress:
+        task = progress.add_task("games", total=total)
+        try:
+            standings = round_robin(names, list(range(seeds)), minutes, workers, results_path=results,
+                                    ray_address=ray_address,
+                                    on_result=lambda spec, r: progress.advance(task))
+        except RuntimeError as err:
+            fail(str(err))
+    if as_json:
+        print(json.dumps(standings.to_dict()))
+        return
+    table = Table("team", "P", "W", "T", "L", "GF", "GA", "pts", title=f"round robin: {total} games of {minutes:g} min")
+    for r in standings.table:
+        table.add_row(r.team, str(r.played), str(r.won), str(r.tied), str(r.lost),
+                      str(r.goals_for), str(r.goals_against), str(r.points))
+    console.print(table)
+    h2h = Table("", *names, title="head to head: row's goals for-against column")
+    for a in names:
+        h2h.add_row(a, *("" if a == b else f"{standings.head_to_head[a][b].goals_for}-"
+                         f"{standings.head_to_head[a][b].goals_against}" for b in names))
+    console.print(h2h)
 
 
 @app.command()

@@ -1,18 +1,18 @@
 """Round robin between scripted teams: every pair, from both ends, over several seeds.
 
-Games run in worker processes; each game depends only on its own (home, away, seed, end), so the
-standings are the same whatever the number of workers.
+Each game depends only on its own (home, away, seed, end), so the standings are the same whatever
+the number of workers.
 """
 
 from __future__ import annotations
 
 import itertools
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 
 from soccer_env.config import FieldConfig
 from soccer_env.field import SIDES
-from soccer_env.match import MatchResult, play_match
+from soccer_env.match import MatchResult
+from soccer_env.runner import GameSpec, run_games
 
 
 @dataclass
@@ -57,32 +57,26 @@ class Standings:
         return {r.team: {**asdict(r), "points": r.points} for r in self.table}
 
 
-def _play(game: tuple[str, str, int, str, int, FieldConfig]) -> MatchResult:
-    home, away, seed, end, steps, config = game
-    return play_match(home, away, seed=seed, max_cycles=steps, home_side=end, config=config)
-
-
 def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
-                config: FieldConfig | None = None) -> Standings:
-    """Play every pair of ``teams`` once per seed from each end, in ``workers`` processes."""
-    config = config or FieldConfig()
-    steps = max(1, round(minutes * 60 / config.dt))
-    games = [(home, away, seed, end, steps, config)
+                results_path=None, ray_address: str | None = None, on_result=None) -> Standings:
+    """Play every pair of ``teams`` once per seed from each end, through ``runner.run_games``
+    (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes)."""
+    steps = max(1, round(minutes * 60 / FieldConfig().dt))
+    specs = [GameSpec(home, away, seed=seed, home_side=end, max_cycles=steps)
              for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
-    if workers > 1:
-        with ProcessPoolExecutor(workers) as pool:
-            results = list(pool.map(_play, games, chunksize=1))
-    else:
-        results = [_play(g) for g in games]
+    report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
+                       on_result=on_result)
+    if report.failed:
+        raise RuntimeError(f"{len(report.failed)} games failed: {next(iter(report.failed.values()))}")
 
     records = {t: Record(t) for t in teams}
     head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
-    for (home, away, *_), r in zip(games, results):
+    for spec, r in zip(specs, report.results):
         h, a = r.score
-        records[home].add(h, a)
-        records[away].add(a, h)
-        head_to_head[home][away].add(h, a)
-        head_to_head[away][home].add(a, h)
+        records[spec.home].add(h, a)
+        records[spec.away].add(a, h)
+        head_to_head[spec.home][spec.away].add(h, a)
+        head_to_head[spec.away][spec.home].add(a, h)
     table = sorted(records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for,
                                                     -r.goals_for, r.team))
-    return Standings(table, head_to_head, results)
+    return Standings(table, head_to_head, report.results)

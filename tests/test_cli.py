@@ -84,3 +84,18 @@ def test_help_teaches():
     for command in ("eval", "match", "teams", "watch"):
         assert command in out.stdout
     assert "95% confidence interval" in runner.invoke(app, ["eval", "--help"]).stdout
+
+
+def test_tournament_json_standings_and_resume(tmp_path):
+    args = ["tournament", "--teams", "chaser,idle,basic", "--minutes", "0.25", "--json",
+            "--results", str(tmp_path / "rr.jsonl")]
+    first = runner.invoke(app, args)
+    assert first.exit_code == 0, first.output
+    standings = json.loads(first.stdout)
+    assert set(standings) == {"chaser", "idle", "basic"}
+    assert all(r["won"] + r["tied"] + r["lost"] == 4 for r in standings.values())
+    assert len((tmp_path / "rr.jsonl").read_text().splitlines()) == 6
+    again = runner.invoke(app, args)  # every game is in the file: nothing is played again
+    assert json.loads(again.stdout) == standings
+    bad = runner.invoke(app, ["tournament", "--teams", "chaser"])
+    assert bad.exit_code == 2 and "two or more" in bad.output
