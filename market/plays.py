@@ -2,13 +2,15 @@
 
 | role | where it goes | when it kicks |
 | --- | --- | --- |
-| GOALIE | its goal line, at the y where the ball will cross it (or the ball's y, within the mouth); it clears a ball that enters the goal area | facing away from its goal |
-| ATTACKER | behind the ball (its interception point when it rolls), opposite its aim: the shot's aim point, or the pass's reception point | facing the aim; a shot only within ``shot_range`` of the goal, farther out it dribbles |
-| SECOND | the ball's mirror image across the long axis, a little behind it, to catch rebounds | facing the opponents' goal |
-| THIRD | 0.25 m behind the ball on the own-goal side, to take over a lost ball | facing the opponents' goal |
-| DEFENDER | the defence point, halfway between the own goal's centre and the ball | facing away from its goal |
+| GOALIE | on its goal line where a ball rolling at the goal will cross it, else at skills' goalie spot; it clears a ball in the goal area that it is behind, and stands still when the ball touches it from behind | facing away from its goal |
+| ATTACKER | curls behind the ball (its interception point when it rolls), opposite its aim: the shot's aim point, or the pass's reception point; in its own third it clears the ball the way it comes at it | facing the aim; a shot only within ``shot_range`` of the aim, farther out it dribbles |
+| SECOND | the ball's mirror image across the long axis, a little behind it (no deeper than x = -0.3), to catch rebounds | facing the opponents' goal |
+| THIRD | 0.25 m from the ball towards its own goal, 60 degrees round on the side away from the attacker, to take over a lost ball | facing the opponents' goal |
+| DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | facing away from its goal |
 | OUT | nowhere: a disabled robot stands | never |
 
+SECOND and THIRD first go back to the defence point while they are not goal-side of the ball.
+Only the goalie and the attackers enter the goal area (x < -L + 0.35).
 Every robot but the attackers treats the ball as an obstacle (so it never pushes it towards its own
 goal on its way), and every robot goes round the robots in its way (``motion.avoid``).
 """
@@ -41,6 +43,8 @@ SUPPORT = 0.25
 """How far the third attacker stays behind the ball, m."""
 MIRROR_Y = 0.35
 """The secondary attacker stays at least this far off the long axis, m."""
+SECOND_BACK = 0.15
+"""The secondary attacker stays this far behind the ball (towards its own goal), m."""
 SECOND_X = -0.3
 """The secondary attacker waits for rebounds and clearances no deeper than this x, m."""
 SUPPORT_ANGLE = math.radians(60)
@@ -50,10 +54,6 @@ CLEAR_X = -0.45
 """In its own third (ball x below this) an attacker clears: it kicks the ball the way it comes at
 it, within CLEAR_CONE of straight down the field, instead of going round it to aim at the goal."""
 CLEAR_CONE = math.radians(70)
-BLOCK = 10.0
-"""The defender stands on the line from the ball to its goal's centre, at most this far from the
-ball (at the paper's defence point, halfway, when that is nearer): a standing robot stops a
-dribbled ball dead, and no robot can push it out of the way, m."""
 SAFE_COS = 0.2
 """A defensive kick needs a heading whose cosine with +x is at least this (never towards own goal)."""
 
@@ -70,7 +70,8 @@ class Plays:
         self.not_self = np.ones((n, 2 * n + 1), dtype=bool)
         self.not_self[np.arange(n), np.arange(n)] = False
         self.x_max, self.y_max = field.half_length - r, field.half_width - r
-        self.goal_x = -field.half_length + r + 0.02
+        self.goal_x = -field.half_length + r + 0.005  # on the line: no gap for the ball behind it
+        self.touch = r + field.ball_radius + 0.02
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
         self.box_x = -field.half_length + GOAL_AREA  # the goal area is the goalie's and the attacker's
@@ -114,19 +115,19 @@ class Plays:
                 in_range = (passing == k or abs(aim - ball) <= m.shot_range or roles[k] == Role.GOALIE
                             or ball.real < CLEAR_X)
                 kick[k] = can_kick and abs(wrap(hk - shot)) < m.kick_tolerance and in_range
-            elif role == Role.GOALIE and ball.real < pos.real + f.ball_radius:
+            elif (role == Role.GOALIE and ball.real < pos.real + f.ball_radius
+                  and abs(ball - pos) < self.touch):
                 goal, speed[k] = pos, 0.0  # a ball behind it: moving could push it in, standing stops it
             elif role == Role.GOALIE:
                 goal = self._goalie_spot(ball, ball_vel)
                 kick[k] = can_kick and math.cos(hk) > SAFE_COS
             elif role == Role.DEFENDER:
-                back = self.own_goal - ball
-                goal = ball + min(0.5, BLOCK / max(abs(back), 1e-12)) * back
+                goal = 0.5 * (self.own_goal + ball)
                 goal = complex(max(goal.real, self.box_x), goal.imag)
                 kick[k] = can_kick and math.cos(hk) > SAFE_COS
             elif role == Role.SECOND:
                 mirror = -1.0 if ball.imag > 0 else 1.0
-                goal = complex(max(ball.real - 0.15, SECOND_X), mirror * max(abs(ball.imag), MIRROR_Y))
+                goal = complex(max(ball.real - SECOND_BACK, SECOND_X), mirror * max(abs(ball.imag), MIRROR_Y))
                 kick[k] = can_kick and self._facing_goal(pos, hk)
             elif role == Role.THIRD:
                 back = (self.own_goal - ball) / max(abs(self.own_goal - ball), 1e-12)
@@ -136,6 +137,8 @@ class Plays:
                 kick[k] = can_kick and self._facing_goal(pos, hk)
             else:  # OUT
                 goal, speed[k] = pos, 0.0
+            if role in (Role.SECOND, Role.THIRD) and pos.real > ball.real:
+                goal = 0.5 * (self.own_goal + ball)  # first get goal-side of the ball
             target[k, 0] = min(max(goal.real, -self.x_max), self.x_max)
             target[k, 1] = min(max(goal.imag, -self.y_max), self.y_max)
 
