@@ -24,7 +24,11 @@ What each term measures:
   clearest of the aim points across the mouth, seen from j, all other robots being obstacles.
 - C_bidder(i), computed by the auctioneer a for teammate i: t_dist for the pass from the ball to
   i's reception point (``pass_lead`` ahead of i towards the goal); t_align for a to face that
-  point; clear_teammate(i) the ball lane to it (a and i excluded); plus i's broadcast C_ES(i).
+  point; clear_teammate(i) the ball lane to it (a and i excluded); plus C_ES(i) *with the ball at
+  that reception point*: i's cost to score once the pass has arrived. (Read literally, C_ES(i)
+  would be i's broadcast cost to reach the ball where it is now; but the auctioneer is the robot
+  with the lowest C_ES, so C_bidder(i) >= C_ES(i) >= C_auctioneer and no pass could ever win.
+  The auctioneer computes it from its own sensing, as the paper says it can.)
   A teammate beyond ``pass_range`` cannot be reached by a rolling ball and does not bid (inf).
 - C_defender(j): to the defence point, halfway between the own goal's centre and the ball.
 """
@@ -121,17 +125,16 @@ class CostEngine:
         ahead = self.field.opponents_goal - p
         return p + self.market.pass_lead / max(float(np.hypot(*ahead)), 1e-12) * ahead
 
-    def bidder_costs(self, view: TeamView, auctioneer: int, c_es: np.ndarray,
-                     bidders: list[int]) -> np.ndarray:
-        """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own sensing
-        and each bidder's broadcast ``c_es[i]``; inf for a teammate out of pass range."""
+    def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
+        """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own
+        sensing; inf for a teammate out of pass range."""
         f, m = self.field, self.market
         targets = np.array([self.reception_point(view, i) for i in bidders])
         out = np.empty(len(bidders))
-        kernels.bidder_costs(np.concatenate([view.own_pos, view.opp_pos]), auctioneer,
-                             float(view.own_heading[auctioneer]), view.ball, targets,
-                             np.array(bidders, dtype=np.int64), c_es, f.max_speed, f.max_turn_rate,
-                             self.ball_lane, self.spread, m.mu_1, m.mu_2, m.mu_4, m.pass_range, out)
+        kernels.bidder_costs(np.concatenate([view.own_pos, view.opp_pos]), view.own_heading,
+                             auctioneer, view.ball, targets, np.array(bidders, dtype=np.int64),
+                             self.aims, f.max_speed, f.max_turn_rate, self.ball_lane, self.spread,
+                             self.kick_offset, self._w_es, m.mu_4, m.pass_range, out)
         return out
 
 

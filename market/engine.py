@@ -8,7 +8,7 @@ One step (``Market.decide``, then ``Market.act``):
 3. every playing robot runs the assignment (``roles.assign_roles``) on its own mailbox and takes
    its own role; no robot tells another what to do;
 4. the robot that made itself primary attacker is the auctioneer: it prices each field teammate's
-   bid C_bidder(i) from its own sensing and the teammate's broadcast C_ES(i), and shoots or passes;
+   bid C_bidder(i) from its own sensing (costs.py), and shoots or passes;
 5. ``act`` turns roles into motor commands (``plays.Plays``); when the auctioneer's pass kick goes
    off, its next broadcasts carry the award, and the receiver becomes the next winner.
 """
@@ -119,8 +119,7 @@ class Market:
             bidders = [k for k in range(1, n) if playing[k] and k != auctioneer]
             c_auctioneer = float(costs.c_es[auctioneer])
             if bidders:
-                bids = self.costs.bidder_costs(view, auctioneer, self.radio.mailboxes[auctioneer].c_es,
-                                               bidders).tolist()
+                bids = self.costs.bidder_costs(view, auctioneer, bidders).tolist()
                 c_bidders = dict(zip(bidders, bids))
                 receiver = auction(c_auctioneer, bidders, bids)
             if receiver is not None:

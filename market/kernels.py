@@ -51,31 +51,38 @@ def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
 
 
 @njit(cache=True)
+def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
+               kick_offset, w_es):
+    """Eq. (1) for robot ``j`` at (x, y) heading ``h`` with the ball at (bx, by): the cost, the
+    index of the clearest aim point and its clearance; every robot but ``j`` is an obstacle."""
+    best, best_k = np.inf, 0
+    for k in range(aims.shape[0]):
+        s = 0.0
+        for c in range(robots.shape[0]):
+            if c != j:
+                s += lane_block(x, y, aims[k, 0], aims[k, 1], robots[c, 0], robots[c, 1],
+                                ball_lane, spread)
+        if s < best:
+            best, best_k = s, k
+    shot = math.atan2(aims[best_k, 1] - by, aims[best_k, 0] - bx)
+    sx, sy = bx - kick_offset * math.cos(shot), by - kick_offset * math.sin(shot)
+    to_ball = math.atan2(by - y, bx - x)
+    t_dist = math.hypot(sx - x, sy - y) / max_speed
+    t_align = (abs(wrap(to_ball - h)) + abs(wrap(shot - to_ball))) / turn_rate
+    return w_es[0] * t_dist + w_es[1] * t_align + w_es[2] * best, best_k, best
+
+
+@njit(cache=True)
 def team_costs(pos, heading, robots, ball, aims, own_goal, max_speed, turn_rate, ball_lane,
                robot_lane, spread, kick_offset, w_es, w_def, c_es, c_def, aim_index, clear_goal):
     """Eq. (1) and (4) for every player; ``robots`` holds the own players first (see costs.py)."""
-    n = pos.shape[0]
     bx, by = ball[0], ball[1]
     px_def, py_def = 0.5 * (own_goal[0] + bx), 0.5 * (own_goal[1] + by)
-    for j in range(n):
+    for j in range(pos.shape[0]):
         x, y = pos[j, 0], pos[j, 1]
-        best, best_k = np.inf, 0
-        for k in range(aims.shape[0]):
-            s = 0.0
-            for c in range(robots.shape[0]):
-                if c != j:
-                    s += lane_block(x, y, aims[k, 0], aims[k, 1], robots[c, 0], robots[c, 1],
-                                    ball_lane, spread)
-            if s < best:
-                best, best_k = s, k
-        aim_index[j], clear_goal[j] = best_k, best
-        shot = math.atan2(aims[best_k, 1] - by, aims[best_k, 0] - bx)
-        sx, sy = bx - kick_offset * math.cos(shot), by - kick_offset * math.sin(shot)
-        to_ball = math.atan2(by - y, bx - x)
-        t_dist = math.hypot(sx - x, sy - y) / max_speed
-        t_align = (abs(wrap(to_ball - heading[j])) + abs(wrap(shot - to_ball))) / turn_rate
-        c_es[j] = w_es[0] * t_dist + w_es[1] * t_align + w_es[2] * best
-
+        c_es[j], aim_index[j], clear_goal[j] = score_cost(
+            j, x, y, heading[j], bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
+            kick_offset, w_es)
         clear = 0.0
         for c in range(robots.shape[0]):
             if c != j:
@@ -114,9 +121,11 @@ def avoid(pos, target, obstacles, clearance, counts, lookahead, out):
 
 
 @njit(cache=True)
-def bidder_costs(robots, auctioneer, heading, ball, targets, bidders, c_es, max_speed, turn_rate,
-                 ball_lane, spread, mu_1, mu_2, mu_4, pass_range, out):
-    """Eq. (2) for each bidder, as the auctioneer prices it (costs.py); inf beyond pass range."""
+def bidder_costs(robots, heading, auctioneer, ball, targets, bidders, aims, max_speed, turn_rate,
+                 ball_lane, spread, kick_offset, w_es, mu_4, pass_range, out):
+    """Eq. (2) for each bidder as the auctioneer prices it (costs.py): the pass's t_dist, the
+    auctioneer's t_align and clear_teammate, plus the bidder's C_ES with the ball at its
+    reception point; inf beyond pass range."""
     ax, ay = robots[auctioneer, 0], robots[auctioneer, 1]
     for b in range(bidders.shape[0]):
         i = bidders[b]
@@ -129,5 +138,7 @@ def bidder_costs(robots, auctioneer, heading, ball, targets, bidders, c_es, max_
         for c in range(robots.shape[0]):
             if c != auctioneer and c != i:
                 clear += lane_block(ball[0], ball[1], tx, ty, robots[c, 0], robots[c, 1], ball_lane, spread)
-        turn = abs(wrap(math.atan2(ty - ay, tx - ax) - heading))
-        out[b] = mu_1 * dist / max_speed + mu_2 * turn / turn_rate + mu_4 * clear + c_es[i]
+        turn = abs(wrap(math.atan2(ty - ay, tx - ax) - heading[auctioneer]))
+        c_es_i = score_cost(i, robots[i, 0], robots[i, 1], heading[i], tx, ty, robots, aims,
+                            max_speed, turn_rate, ball_lane, spread, kick_offset, w_es)[0]
+        out[b] = w_es[0] * dist / max_speed + w_es[1] * turn / turn_rate + mu_4 * clear + c_es_i
