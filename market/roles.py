@@ -45,8 +45,10 @@ def assign_roles(c_es, c_defender, playing, winner: int | None = None,
     """The role of every player (by number) under the rules above; ``previous`` is the last
     assignment, whose holders get ``inertia`` seconds off the cost of keeping their role."""
     n = len(playing)
+    c_attack, c_support = c_es, c_es
     if previous is not None and inertia:
-        c_es = [c - inertia if r in (Role.ATTACKER, Role.SECOND) else c for c, r in zip(c_es, previous)]
+        c_attack = [c - inertia if r == Role.ATTACKER else c for c, r in zip(c_es, previous)]
+        c_support = [c - inertia if r == Role.SECOND else c for c, r in zip(c_es, previous)]
         c_defender = [c - inertia if r == Role.DEFENDER else c for c, r in zip(c_defender, previous)]
     roles = [Role.OUT] * n
     if playing[0]:
@@ -54,13 +56,13 @@ def assign_roles(c_es, c_defender, playing, winner: int | None = None,
     field = [k for k in range(1, n) if playing[k]]
     if not field:
         return roles
-    attacker = winner if winner in field else min(field, key=lambda k: (c_es[k], k))
+    attacker = winner if winner in field else min(field, key=lambda k: (c_attack[k], k))
     roles[attacker] = Role.ATTACKER
     rest = [k for k in field if k != attacker]
     if rest:
         defender = min(rest, key=lambda k: (c_defender[k], k))
         roles[defender] = Role.DEFENDER
-        rest = sorted((k for k in rest if k != defender), key=lambda k: (c_es[k], k))
+        rest = sorted((k for k in rest if k != defender), key=lambda k: (c_support[k], k))
         for rank, k in enumerate(rest):
             roles[k] = Role.SECOND if rank == 0 else Role.THIRD
     return roles

@@ -1,0 +1,138 @@
+"""MarketCoordinator: PettingZoo suites, the 33-variable state, overrides, the semi-MDP option, and
+equivalence with MarketTeam."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pettingzoo
+import pytest
+from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, render_test
+from pettingzoo.utils.conversions import parallel_to_aec
+
+import market
+from market import MarketCoordinator, MarketTeam, Role
+from soccer_env import SoccerEnv, play_match
+
+
+def test_parallel_api():
+    parallel_api_test(market.parallel_env(opponent="chaser", max_cycles=60), num_cycles=100)
+
+
+def test_aec_api():
+    api_test(parallel_to_aec(market.parallel_env(opponent="chaser", max_cycles=60)), num_cycles=100)
+
+
+def test_render():
+    render_test(lambda render_mode=None: market.env(opponent="chaser", render_mode=render_mode))
+
+
+def test_max_cycles():
+    max_cycles_test(market)
+
+
+def test_registered_and_picklable():
+    env = pettingzoo.make("parallel", market.ENV_ID, opponent="chaser", max_cycles=5)
+    assert isinstance(env.unwrapped, MarketCoordinator)
+    clone = pickle.loads(pickle.dumps(env.unwrapped))
+    assert clone.possible_agents == ["blue_1", "blue_2", "blue_3", "blue_4"]
+
+
+def test_state_layout_masks_and_overrides():
+    env = market.parallel_env(opponent="chaser", max_cycles=200)
+    obs, infos = env.reset(seed=4)
+    for _ in range(200):
+        view = env.env._views[0]
+        perceptual = env.env._observations()
+        attackers = [a for a in env.agents if infos[a]["role"] == Role.ATTACKER]
+        assert len(attackers) == 1  # the market always has one primary attacker among four
+        for a in env.agents:
+            k = int(a[5:])
+            o = obs[a]
+            assert o.shape == (33,) and o.dtype == np.float32 and env.observation_space(a).contains(o)
+            np.testing.assert_array_equal(o[:24], perceptual[a][:24])
+            box = env.market.radio.mailboxes[k]
+            np.testing.assert_allclose(o[24:28], box.c_es[1:], rtol=1e-6)
+            np.testing.assert_allclose(o[28:32], box.c_defender[1:], rtol=1e-6)
+            nearest = 1 + np.argmin(np.hypot(*(view.own_pos[1:] - view.ball).T))
+            assert o[32] == nearest
+            mask = infos[a]["action_mask"]
+            assert mask.dtype == np.int8
+            assert infos[a]["overridden"] == (a in attackers)
+            assert mask.tolist() == ([1, 0, 0, 0] if a in attackers else [1, 1, 1, 1])
+        obs, rewards, terms, truncs, infos = env.step({a: Role.DEFENDER for a in env.agents})
+    assert not env.agents
+
+
+def test_every_passive_player_plays_the_role_it_chose():
+    env = market.parallel_env(opponent="chaser", max_cycles=30)
+    env.reset(seed=2)
+    played = []
+    original = env.market.act
+
+    def spy(view, decision, roles):
+        played.append((list(decision.roles), list(roles)))
+        return original(view, decision, roles)
+
+    env.market.act = spy
+    for _ in range(30):
+        env.step({a: Role.THIRD for a in env.agents})
+    for market_roles, roles in played:
+        assert roles[0] == Role.GOALIE
+        for k in range(1, 5):
+            assert roles[k] == (Role.ATTACKER if market_roles[k] == Role.ATTACKER else Role.THIRD)
+
+
+def test_semi_mdp_decides_every_k_steps():
+    env = market.parallel_env(opponent="chaser", decision_interval=5, max_cycles=7)
+    env.reset(seed=0)
+    steps = []
+    while env.agents:
+        *_, truncs, infos = env.step({a: 1 for a in env.agents})
+        steps.append(infos["blue_1"]["steps"])
+    assert steps == [5] * 7 and env.env.field.cycle == 35
+    with pytest.raises(ValueError):
+        market.parallel_env(opponent="chaser", decision_interval=0)
+
+
+def test_bad_actions_are_refused():
+    env = market.parallel_env(opponent="chaser", max_cycles=5)
+    env.reset(seed=0)
+    for bad in ({"blue_1": 4}, {"blue_1": 1.5}, {"blue_0": 1}, {"blue_1": "x"}):
+        with pytest.raises(ValueError):
+            env.step(bad)
+
+
+def test_disabled_player_drops_out_and_the_rest_reassign():
+    env = market.parallel_env(opponent="chaser", max_cycles=300)
+    obs, infos = env.reset(seed=5)
+    for t in range(300):
+        if t == 100:
+            env.disable(3)
+        obs, rewards, terms, truncs, infos = env.step({a: infos[a]["role"] % 4 for a in env.agents})
+        roles = {int(a[5:]): infos[a]["role"] for a in infos}
+        if t >= 100:
+            assert roles[3] == Role.OUT
+            assert sorted(roles[k] for k in (1, 2, 4)) == [Role.ATTACKER, Role.SECOND, Role.DEFENDER]
+            assert obs["blue_1"][24 + 2] == env.observation_space("blue_1").high[24 + 2]
+
+
+def test_market_roles_reproduce_market_team_exactly():
+    """The coordinator, driven by the market's own roles, plays MarketTeam's game step for step."""
+    seed, steps = 11, 1500
+    coordinator = market.parallel_env(opponent="chaser", max_cycles=steps)
+    obs, infos = coordinator.reset(seed=seed)
+
+    field = SoccerEnv(opponent="chaser", max_cycles=steps)
+    field.reset(seed=seed)
+    team = MarketTeam()
+    team.reset(field.config, field.np_random.spawn(1)[0])
+    for _ in range(steps):
+        motors = team.act(field._views[0])
+        field.step({f"blue_{k}": motors[k] for k in range(5)})
+        *_, infos = coordinator.step({a: int(infos[a]["role"]) for a in coordinator.agents})
+        np.testing.assert_array_equal(coordinator.state(), field.state())
+    # and it is play_match's game too (chaser draws nothing from its generator)
+    result = play_match("market", "chaser", seed=seed, max_cycles=steps)
+    assert result.score == (int(coordinator.env.field.score[0]), int(coordinator.env.field.score[1]))
