@@ -11,6 +11,7 @@ A lost broadcast leaves the last delivered one in place: the market works on sta
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass
 
@@ -47,9 +48,10 @@ class Mailbox:
     """What one robot knows of its team's costs: the last delivered message of each robot."""
 
     def __init__(self, n: int):
-        self.c_es = np.full(n, np.inf)
-        self.c_defender = np.full(n, np.inf)
-        self.stamp = np.full(n, -1)
+        # plain lists: five numbers are read and written faster without numpy
+        self.c_es = [math.inf] * n
+        self.c_defender = [math.inf] * n
+        self.stamp = [-1] * n
         self.awards: dict[int, Award] = {}
         """Live pass awards by passer."""
         self.consumed = -1

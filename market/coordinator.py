@@ -196,19 +196,16 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         n = self.n
         gap = view.own_pos[1:] - view.ball
         dist = np.where(view.active[1:], np.hypot(gap[:, 0], gap[:, 1]), np.inf)
-        nearest = float(np.argmin(dist) + 1)
-        out = {}
-        for agent in self.possible_agents:
-            k = int(agent[5:])
-            box = self.market.radio.mailboxes[k]
-            costs = np.concatenate([box.c_es[1:], box.c_defender[1:]])
-            costs = np.where(np.concatenate([view.active[1:]] * 2), costs, np.inf)
-            obs = np.empty(N_STATE, np.float32)
-            obs[:N_PERCEPTUAL] = field_obs[f"blue_{k}"][:N_PERCEPTUAL]
-            obs[N_PERCEPTUAL:N_PERCEPTUAL + 2 * (n - 1)] = np.minimum(costs, self._cost_high)
-            obs[-1] = nearest
-            out[agent] = obs
-        return out
+        obs = np.empty((n - 1, N_STATE), np.float32)
+        for row, agent in enumerate(self.possible_agents):
+            box = self.market.radio.mailboxes[row + 1]
+            obs[row, :N_PERCEPTUAL] = field_obs[agent][:N_PERCEPTUAL]
+            obs[row, N_PERCEPTUAL:-1] = box.c_es[1:] + box.c_defender[1:]
+        costs = obs[:, N_PERCEPTUAL:-1]
+        costs[:, ~np.concatenate([view.active[1:]] * 2)] = np.inf  # a disabled player's costs
+        np.minimum(costs, self._cost_high, out=costs)
+        obs[:, -1] = np.argmin(dist) + 1
+        return dict(zip(self.possible_agents, obs))
 
     def _infos(self, field_infos: dict, steps: int) -> dict:
         out = {}

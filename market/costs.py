@@ -35,6 +35,7 @@ What each term measures:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,9 +122,10 @@ class CostEngine:
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
         """Where a pass to ``player`` is aimed: ``pass_lead`` ahead of it towards the goal."""
-        p = view.own_pos[player]
-        ahead = self.field.opponents_goal - p
-        return p + self.market.pass_lead / max(float(np.hypot(*ahead)), 1e-12) * ahead
+        x, y = view.own_pos[player].tolist()
+        dx, dy = self.field.half_length - x, -y
+        lead = self.market.pass_lead / max(math.hypot(dx, dy), 1e-12)
+        return np.array([x + lead * dx, y + lead * dy])
 
     def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
         """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own

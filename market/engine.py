@@ -90,13 +90,14 @@ class Market:
         costs = self.costs.team_costs(view)
         playing = view.active
         messages = []
+        c_es, c_def = costs.c_es.tolist(), costs.c_defender.tolist()
         for k in range(n):
             if playing[k]:
                 award = self.awards_out.get(k)
                 if award is not None and step >= award.expires:
                     del self.awards_out[k]
                     award = None
-                messages.append(Message(k, step, float(costs.c_es[k]), float(costs.c_defender[k]), award))
+                messages.append(Message(k, step, c_es[k], c_def[k], award))
         self.radio.exchange(step, messages)
 
         gap = view.own_pos - view.ball
@@ -117,7 +118,7 @@ class Market:
         if Role.ATTACKER in roles:
             auctioneer = roles.index(Role.ATTACKER)
             bidders = [k for k in range(1, n) if playing[k] and k != auctioneer]
-            c_auctioneer = float(costs.c_es[auctioneer])
+            c_auctioneer = c_es[auctioneer]
             if bidders:
                 bids = self.costs.bidder_costs(view, auctioneer, bidders).tolist()
                 c_bidders = dict(zip(bidders, bids))
