@@ -27,6 +27,8 @@ keeps the market's own role for that player; a disabled player's action is ignor
 | 32 | number (1..4) of the playing field player nearest the ball (ties: the lower number) |
 
 A cost not heard yet, or of a disabled player, reads as the space's upper bound for it.
+``market_state(view, market, cost_high)`` computes these rows for the whole team, so a team playing
+MarketQL outside the env (``cli.marketql``) sees exactly what the learner saw in training.
 
 ## Rewards
 The field's blue reward: +1 when blue scores, -1 when it concedes, summed over the field steps of
@@ -68,7 +70,7 @@ from gymnasium.utils import EzPickle
 from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
-from soccer_env.sensing import N_PERCEPTUAL
+from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
 from soccer_env.soccer import SoccerEnv
 from soccer_env.teams import Team
 
@@ -78,6 +80,35 @@ from market.roles import N_ACTIONS, Role
 
 N_LOGICAL = 9
 N_STATE = N_PERCEPTUAL + N_LOGICAL
+
+
+def cost_high(config: FieldConfig, market_config: MarketConfig) -> np.ndarray:
+    """(2 (n - 1),) the observation space's upper bounds of the field players' C_ES, then
+    C_defender: the longest drive and turn and every robot in the way."""
+    m, c, n = market_config, config, config.n_players
+    es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate \
+        + m.mu_3 * (2 * n - 1)
+    def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate \
+        + m.mu_7 * (2 * n - 1)
+    return np.concatenate([np.full(n - 1, es_max), np.full(n - 1, def_max)])
+
+
+def market_state(view: TeamView, market: Market, cost_high: np.ndarray) -> np.ndarray:
+    """(n - 1, 33) float32: the state of every field player (layout above), from the team's view
+    and each player's radio mailbox after ``market.decide(view)``."""
+    n = len(view.own_pos)
+    gap = view.own_pos[1:] - view.ball
+    dist = np.where(view.active[1:], np.hypot(gap[:, 0], gap[:, 1]), np.inf)
+    obs = np.empty((n - 1, N_STATE), np.float32)
+    obs[:, :N_PERCEPTUAL] = perception(view)[1:]
+    for row in range(n - 1):
+        box = market.radio.mailboxes[row + 1]
+        obs[row, N_PERCEPTUAL:-1] = box.c_es[1:] + box.c_defender[1:]
+    costs = obs[:, N_PERCEPTUAL:-1]
+    costs[:, ~np.concatenate([view.active[1:]] * 2)] = np.inf  # a disabled player's costs
+    np.minimum(costs, cost_high, out=costs)
+    obs[:, -1] = np.argmin(dist) + 1
+    return obs
 
 
 class MarketCoordinator(ParallelEnv, EzPickle):
@@ -115,17 +146,10 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         self.possible_agents = [f"blue_{k}" for k in range(1, n)]
         self.agents: list[str] = []
 
-        m = self.market.config
-        c = config
-        es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate \
-            + m.mu_3 * (2 * n - 1)
-        def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate \
-            + m.mu_7 * (2 * n - 1)
         perceptual = self.env.observation_space("blue_0")
+        self._cost_high = cost_high(config, self.market.config)
         low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
-        high = np.concatenate([perceptual.high[:N_PERCEPTUAL], np.full(n - 1, es_max),
-                               np.full(n - 1, def_max), [n - 1]])
-        self._cost_high = high[N_PERCEPTUAL:N_PERCEPTUAL + 2 * (n - 1)]
+        high = np.concatenate([perceptual.high[:N_PERCEPTUAL], self._cost_high, [n - 1]])
         obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
         act_space = spaces.Discrete(N_ACTIONS)
         self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
@@ -140,11 +164,11 @@ class MarketCoordinator(ParallelEnv, EzPickle):
 
     # ------------------------------------------------------------------ episode
     def reset(self, seed: int | None = None, options: dict | None = None):
-        field_obs, field_infos = self.env.reset(seed=seed, options=options)
+        _, field_infos = self.env.reset(seed=seed, options=options)
         self.market.reset(self.env.np_random.spawn(1)[0])
         self.agents = self.possible_agents[:]
         self.decision = self.market.decide(self.env._views[0])
-        return self._observations(field_obs), self._infos(field_infos, steps=0)
+        return self._observations(), self._infos(field_infos, steps=0)
 
     def step(self, actions: dict):
         if not self.agents:
@@ -155,7 +179,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
             roles = [r if r in (Role.ATTACKER, Role.GOALIE, Role.OUT) or k not in chosen else chosen[k]
                      for k, r in enumerate(self.decision.roles)]
             motors = self.market.act(self.env._views[0], self.decision, roles)
-            field_obs, field_rewards, _, field_trunc, field_infos = self.env.step(
+            _, field_rewards, _, field_trunc, field_infos = self.env.step(
                 {f"blue_{k}": motors[k] for k in range(self.n)})
             reward += field_rewards["blue_0"]
             steps += 1
@@ -166,7 +190,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         rewards = dict.fromkeys(self.agents, reward)
         terminations = dict.fromkeys(self.agents, False)
         truncations = dict.fromkeys(self.agents, done)
-        observations = self._observations(field_obs)
+        observations = self._observations()
         infos = self._infos(field_infos, steps)
         if done:
             self.agents = []
@@ -191,21 +215,8 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         return chosen
 
     # ------------------------------------------------------------------ observations
-    def _observations(self, field_obs: dict) -> dict:
-        view = self.env._views[0]
-        n = self.n
-        gap = view.own_pos[1:] - view.ball
-        dist = np.where(view.active[1:], np.hypot(gap[:, 0], gap[:, 1]), np.inf)
-        obs = np.empty((n - 1, N_STATE), np.float32)
-        for row, agent in enumerate(self.possible_agents):
-            box = self.market.radio.mailboxes[row + 1]
-            obs[row, :N_PERCEPTUAL] = field_obs[agent][:N_PERCEPTUAL]
-            obs[row, N_PERCEPTUAL:-1] = box.c_es[1:] + box.c_defender[1:]
-        costs = obs[:, N_PERCEPTUAL:-1]
-        costs[:, ~np.concatenate([view.active[1:]] * 2)] = np.inf  # a disabled player's costs
-        np.minimum(costs, self._cost_high, out=costs)
-        obs[:, -1] = np.argmin(dist) + 1
-        return dict(zip(self.possible_agents, obs))
+    def _observations(self) -> dict:
+        return dict(zip(self.possible_agents, market_state(self.env._views[0], self.market, self._cost_high)))
 
     def _infos(self, field_infos: dict, steps: int) -> dict:
         out = {}
