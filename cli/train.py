@@ -117,7 +117,7 @@ def _learner(config: TrainConfig):
 
         from market import N_ACTIONS
 
-        coder = TileCoder(paper_tiling(config.tiling, StateLayout()))
+        coder = TileCoder(paper_tiling(config.tiling, StateLayout(n_categories=5)))  # nearest player 1..4
         first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(), rng=0)
         agents = [first] + [first.teammate(rng=k) for k in range(1, 4)]
         _SESSION.update(key=key, agents=agents, envs={})
