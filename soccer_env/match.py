@@ -28,6 +28,9 @@ class MatchResult:
     kicks: tuple[int, int] = (0, 0)
     shot_clock_resets: int = 0
     stalled_resets: int = 0
+    home_stats: dict | None = None
+    """The home team's own account of the game (its ``stats()``, JSON-able), if it keeps one."""
+    away_stats: dict | None = None
 
     @property
     def goal_difference(self) -> int:
@@ -92,4 +95,6 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
             result.stalled_resets += 1
     result.score = (int(pitch.score[h]), int(pitch.score[1 - h]))
     result.kicks = (kicks[h], kicks[1 - h])
+    result.home_stats, result.away_stats = (team.stats() if hasattr(team, "stats") else None
+                                            for team in (home_team, away_team))
     return result
