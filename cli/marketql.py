@@ -1,0 +1,160 @@
+"""``MarketQLTeam``: the paper's MarketQL, a trained checkpoint playing as a soccer_env team.
+
+It plays the market exactly as ``market.MarketCoordinator`` does in training: the market keeps the
+goalie and the primary attacker (with its pass auction) every step, and every ``decision_interval``
+steps the learned Q(lambda) agent chooses, greedily, the role of each passive field player from
+``market_state``, with the training's action mask (the primary attacker may only attack). Registered
+as ``"marketql"``: ``make_team("marketql", checkpoint="runs/marketql/checkpoints/games_00020.npz")``.
+
+``stats()`` tells how the roles were used in the game: how often two passive players took the
+same role (the paper's point: the market never does that), with the ball in the opponents' half
+("attack") and in the own half ("defence"), and how often each role was chosen.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from learners import QLambdaAgent, StateLayout, checkpoint, paper_tiling
+from market.config import MarketConfig
+from market.coordinator import cost_high, market_state
+from market.engine import Market
+from market.roles import N_ACTIONS, Role
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import TeamView
+from soccer_env.teams import Team, register_team
+
+from cli.train import TrainConfig
+
+STATE_LAYOUT = StateLayout(n_categories=5)
+"""The 33-value state as cli.train tiles it (the nearest player's number, 1..4, is the category)."""
+MARKET_ROLES = (Role.ATTACKER, Role.GOALIE, Role.OUT)
+"""Roles the market keeps whatever the learner chose (as MarketCoordinator.step)."""
+SITUATIONS = ("attack", "defence")
+"""The ball in the opponents' half, and in the own half."""
+ROLE_NAMES = tuple(Role(a).name for a in range(N_ACTIONS))
+ATTACKER_ONLY = np.eye(N_ACTIONS, dtype=np.int8)[Role.ATTACKER]
+"""The primary attacker's action mask in training (MarketCoordinator's infos)."""
+
+
+def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
+    """The greedy agent of a MarketQL training checkpoint and the run's TrainConfig; a clear
+    FileNotFoundError or ValueError (naming the path and the field) for anything else."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"MarketQL checkpoint {path} not found (`marketsoccer train` writes "
+                                f"them to RUN/checkpoints/games_NNNNN.npz)")
+    try:
+        _, meta = checkpoint.read(path)
+    except (OSError, ValueError, zipfile.BadZipFile) as err:
+        message = str(err) if str(path) in str(err) else f"checkpoint {path}: not a learners checkpoint ({err})"
+        raise ValueError(message) from err
+    stored = meta.get("extra", {}).get("train_config")
+    if stored is None:
+        raise ValueError(f"checkpoint {path}: extra.train_config is missing: not a MarketQL training checkpoint")
+    known = {f.name for f in dataclasses.fields(TrainConfig)}
+    unknown = sorted(set(stored) - known)
+    if unknown:
+        raise ValueError(f"checkpoint {path}: extra.train_config.{unknown[0]} is not a TrainConfig field")
+    train_config = TrainConfig(**stored)
+    expected = json.loads(json.dumps({"tile_coder": paper_tiling(train_config.tiling, STATE_LAYOUT).to_dict(),
+                                      "n_actions": N_ACTIONS}))
+    found = checkpoint.first_difference(expected, {key: meta.get(key) for key in expected})
+    if found:
+        raise ValueError(f"checkpoint {path} does not match MarketQL's state and roles: {found}")
+    agent = QLambdaAgent.from_checkpoint(path, rng=0, config=dataclasses.replace(train_config.qlambda(), epsilon=0.0))
+    return agent, train_config
+
+
+class MarketQLTeam(Team):
+    """The market team with its passive players' roles chosen by a trained Q(lambda) agent."""
+
+    name = "marketql"
+
+    def __init__(self, checkpoint: str):
+        self.checkpoint = str(checkpoint)
+        self.agent, self.train_config = load_policy(checkpoint)
+        self.interval = self.train_config.decision_interval
+
+    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(config, rng)
+        n = config.n_players
+        self.market = Market(config, MarketConfig())
+        self.market.reset(rng)
+        # one agent per field player on the shared table, each breaking its own ties
+        self.agents = [self.agent.teammate(r) for r in rng.spawn(n - 1)]
+        self.cost_high = cost_high(config, self.market.config)
+        self.steps = 0
+        self.chosen: list[Role | None] = [None] * n
+        self.decisions = dict.fromkeys(SITUATIONS, 0)
+        self.shared_role = dict.fromkeys(SITUATIONS, 0)
+        self.doubled = {s: dict.fromkeys(ROLE_NAMES, 0) for s in SITUATIONS}
+        self.roles = {s: dict.fromkeys(ROLE_NAMES, 0) for s in SITUATIONS}
+
+    def act(self, view: TeamView) -> np.ndarray:
+        decision = self.market.decide(view)
+        if self.steps % self.interval == 0:
+            self._choose(view, decision.roles)
+        self.steps += 1
+        roles = [r if r in MARKET_ROLES else self.chosen[k] for k, r in enumerate(decision.roles)]
+        return self.market.act(view, decision, roles)
+
+    def _choose(self, view: TeamView, market_roles: list[Role]) -> None:
+        """Every field player's role for the next decision, and the game's role statistics."""
+        states = market_state(view, self.market, self.cost_high)
+        passive = []
+        for k, (agent, state) in enumerate(zip(self.agents, states), start=1):
+            primary = market_roles[k] == Role.ATTACKER
+            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None))
+            if market_roles[k] not in MARKET_ROLES:
+                passive.append(self.chosen[k].name)
+        situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]
+        self.decisions[situation] += 1
+        self.shared_role[situation] += len(passive) != len(set(passive))
+        for role in set(passive):
+            self.doubled[situation][role] += passive.count(role) > 1
+        for role in passive:
+            self.roles[situation][role] += 1
+
+    def stats(self) -> dict:
+        """Counts over this game's decisions, by situation: ``decisions``; ``shared_role``, those in
+        which two or more passive players took one role; ``doubled``, those in which a given role
+        was taken by two or more; ``roles``, the passive players' choices of each role."""
+        return {"decisions": dict(self.decisions), "shared_role": dict(self.shared_role),
+                "doubled": {s: dict(v) for s, v in self.doubled.items()},
+                "roles": {s: dict(v) for s, v in self.roles.items()}}
+
+
+def role_summary(stats: list[dict]) -> dict:
+    """Several games' ``stats()`` pooled, as rates: the share of decisions with a shared role and
+    with each role doubled, and each role's share of the passive players' choices, by situation
+    and overall ("all")."""
+    def total(key, situation):
+        return sum(s[key][situation] for s in stats)
+
+    def add(rows):
+        return {role: sum(r[role] for r in rows) for role in ROLE_NAMES}
+
+    out = {}
+    for situation in (*SITUATIONS, "all"):
+        which = SITUATIONS if situation == "all" else (situation,)
+        decisions = sum(total("decisions", s) for s in which)
+        shared = sum(total("shared_role", s) for s in which)
+        doubled = add([g["doubled"][s] for g in stats for s in which])
+        roles = add([g["roles"][s] for g in stats for s in which])
+        chosen = sum(roles.values())
+        out[situation] = {"decisions": decisions, "shared_role": shared / max(decisions, 1),
+                          "doubled": {r: c / max(decisions, 1) for r, c in doubled.items()},
+                          "role_share": {r: c / max(chosen, 1) for r, c in roles.items()}}
+    return out
+
+
+register_team("marketql", MarketQLTeam,
+              "MarketQL: the market team with its passive players' roles learned by Q(lambda) (needs checkpoint=)")
+
+__all__ = ["MarketQLTeam", "load_policy", "role_summary"]

@@ -1,0 +1,201 @@
+"""MarketQL as a team: the coordinator's state outside the env, checkpoints, equivalence with the
+training env, role statistics; and the train and eval commands with a MarketQL checkpoint."""
+
+import json
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import market
+import soccer_env
+from cli.main import app
+from cli.marketql import MarketQLTeam, load_policy, role_summary
+from cli.train import TrainConfig, _learner, train
+from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_tiling
+from market import Market, MarketConfig, Role
+from market.coordinator import cost_high, market_state
+from soccer_env import make_team, play_match
+from soccer_env.runner import GameSpec, kwargs_of, run_games
+
+runner = CliRunner()
+SHORT = 0.25  # minutes: 300 field steps
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory) -> dict[int, Path]:
+    """One-game training runs by decision interval: their checkpoints."""
+    out = {}
+    for interval in (1, 3):
+        run = tmp_path_factory.mktemp(f"interval{interval}")
+        train(TrainConfig(games=1, minutes=SHORT, decision_interval=interval), run)
+        out[interval] = run / "checkpoints" / "games_00001.npz"
+    return out
+
+
+def test_the_nearest_player_4_has_a_tile_of_its_own():
+    features = _learner(TrainConfig())[0].features
+    state = np.zeros(33)
+    nearest = {}
+    for player in (1, 2, 3, 4):
+        state[32] = player
+        nearest[player] = set(features(state).tolist())
+    assert all(len(nearest[a] ^ nearest[b]) == 2 for a in nearest for b in nearest if a < b)
+
+
+def test_market_state_is_the_envs_perception_plus_the_mailboxes():
+    env = soccer_env.parallel_env(opponent="riy", max_cycles=60)
+    obs, _ = env.reset(seed=4)
+    field = env.config
+    team = Market(field, MarketConfig())
+    ceiling = cost_high(field, team.config)
+    for _ in range(60):
+        view = env.view()
+        team.decide(view)
+        state = market_state(view, team, ceiling)
+        assert state.shape == (4, 33) and state.dtype == np.float32
+        for k in range(1, 5):
+            np.testing.assert_array_equal(state[k - 1, :24], obs[f"blue_{k}"][:24])
+            box = team.radio.mailboxes[k]
+            np.testing.assert_allclose(state[k - 1, 24:32],
+                                       np.minimum(box.c_es[1:] + box.c_defender[1:], ceiling), rtol=1e-6)
+        gap = np.hypot(*(view.own_pos[1:] - view.ball).T)
+        assert (state[:, 32] == np.argmin(gap) + 1).all()
+        obs, *_ = env.step(dict(zip(env.agents, team.act(view, team.last, team.last.roles))))
+
+
+def test_the_team_plays_a_checkpoint_and_its_stats_survive_the_results_file(runs, tmp_path):
+    ckpt = str(runs[1])
+    team = make_team("marketql", checkpoint=ckpt)
+    assert isinstance(team, MarketQLTeam) and team.interval == 1
+    spec = GameSpec("marketql", "riy", seed=2, max_cycles=600, home_kwargs=kwargs_of({"checkpoint": ckpt}))
+    first = run_games([spec], results_path=tmp_path / "games.jsonl").results[0]
+    again = run_games([spec], results_path=tmp_path / "games.jsonl")
+    assert again.resumed == 1 and again.results[0] == first
+    stats = first.home_stats
+    assert first.away_stats is None
+    assert sum(stats["decisions"].values()) == 600
+    # three passive players every decision (no robot is disabled), each choosing one role
+    chosen = sum(sum(by_role.values()) for by_role in stats["roles"].values())
+    assert chosen == 3 * 600
+    for s in ("attack", "defence"):
+        assert stats["shared_role"][s] == sum(stats["doubled"][s].values()) <= stats["decisions"][s]
+
+
+def test_role_summary_pools_games_into_rates():
+    game = {"decisions": {"attack": 3, "defence": 1}, "shared_role": {"attack": 3, "defence": 0},
+            "doubled": {"attack": {"ATTACKER": 0, "SECOND": 2, "THIRD": 0, "DEFENDER": 1},
+                        "defence": dict.fromkeys(("ATTACKER", "SECOND", "THIRD", "DEFENDER"), 0)},
+            "roles": {"attack": {"ATTACKER": 0, "SECOND": 5, "THIRD": 1, "DEFENDER": 3},
+                      "defence": {"ATTACKER": 0, "SECOND": 1, "THIRD": 1, "DEFENDER": 1}}}
+    pooled = role_summary([game, game])
+    assert pooled["attack"]["decisions"] == 6 and pooled["attack"]["shared_role"] == 1.0
+    assert pooled["attack"]["doubled"]["SECOND"] == pytest.approx(2 / 3)
+    assert pooled["defence"]["shared_role"] == 0.0
+    assert pooled["all"]["shared_role"] == pytest.approx(6 / 8)
+    assert pooled["all"]["role_share"] == pytest.approx({"ATTACKER": 0, "SECOND": 0.5, "THIRD": 1 / 6, "DEFENDER": 1 / 3})
+
+
+def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
+    with pytest.raises(FileNotFoundError, match="nowhere.npz"):
+        MarketQLTeam(str(tmp_path / "nowhere.npz"))
+    junk = tmp_path / "junk.npz"
+    junk.write_text("not a checkpoint")
+    with pytest.raises(ValueError, match="junk.npz.*not a learners checkpoint"):
+        MarketQLTeam(str(junk))
+    config = TrainConfig(games=1)
+    stale = QLambdaAgent(TileCoder(paper_tiling("fine", StateLayout())), 4, config.qlambda(), rng=0)
+    cases = {
+        "bare.npz": ({}, r"extra\.train_config is missing"),
+        "old_layout.npz": ({"train_config": asdict(config)}, r"tile_coder\.groups\[20\]\.high"),
+        "unknown_field.npz": ({"train_config": {**asdict(config), "learning_rate": 1}},
+                              r"extra\.train_config\.learning_rate"),
+    }
+    for name, (extra, message) in cases.items():
+        stale.save(tmp_path / name, extra=extra)
+        with pytest.raises(ValueError, match=f"{name}.*{message}"):
+            MarketQLTeam(str(tmp_path / name))
+    wrong_actions = QLambdaAgent(TileCoder(paper_tiling("fine", StateLayout(n_categories=5))), 3,
+                                 QLambdaConfig(), rng=0)
+    wrong_actions.save(tmp_path / "three.npz", extra={"train_config": asdict(config)})
+    with pytest.raises(ValueError, match=r"three\.npz.*n_actions"):
+        MarketQLTeam(str(tmp_path / "three.npz"))
+
+
+def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, side: str):
+    """A MarketCoordinator episode whose agents choose greedily from ``checkpoint``: score, goal
+    times, and decisions and shared-role decisions by situation, counted here from the actions."""
+    agent, config = load_policy(checkpoint)
+    env = market.parallel_env(opponent=opponent, home_side=side, decision_interval=config.decision_interval,
+                              max_cycles=steps // config.decision_interval)
+    obs, infos = env.reset(seed=seed)
+    agents = [agent.teammate(r) for r in env.env.home_rng.spawn(4)]  # the team's generators
+    goals = []
+    field_step = env.env.step
+
+    def step_recording_goals(actions):
+        out = field_step(actions)
+        info = out[4]["blue_0"]
+        if info["goal"]:
+            goals.append((info["time"], "home" if info["goal"] == "blue" else "away"))
+        return out
+
+    env.env.step = step_recording_goals
+    decisions, shared = {"attack": 0, "defence": 0}, {"attack": 0, "defence": 0}
+    while env.agents:
+        actions = {a: agents[i].greedy_action(obs[a], infos[a]["action_mask"]) for i, a in enumerate(env.agents)}
+        passive = [actions[a] for a in env.agents if not infos[a]["overridden"]]
+        situation = "attack" if env.env.view().ball[0] > 0 else "defence"
+        decisions[situation] += 1
+        shared[situation] += len(passive) != len(set(passive))
+        obs, _, _, _, infos = env.step(actions)
+    score = infos["blue_1"]["score"]
+    return (score["blue"], score["red"]), goals, decisions, shared
+
+
+@pytest.mark.parametrize("interval, side, seed, opponent", [(1, "west", 0, "riy"), (3, "east", 5, "idle")])
+def test_marketql_replays_the_coordinators_game(runs, interval, side, seed, opponent):
+    steps = 2400
+    result = play_match("marketql", opponent, seed=seed, max_cycles=steps, home_side=side,
+                        home_kwargs={"checkpoint": str(runs[interval])})
+    score, goals, decisions, shared = coordinator_game(runs[interval], opponent, seed, steps, side)
+    assert result.score == score and result.goal_times == goals
+    # where the ball was at every decision, and the learner's choices there: the whole game's trace
+    assert result.home_stats["decisions"] == decisions and result.home_stats["shared_role"] == shared
+    assert sum(decisions.values()) == steps // interval
+    if opponent == "idle":
+        assert len(goals) >= 3, "against a team that stands still the market scores"
+
+
+def test_train_command_then_resume_continues_without_replaying(tmp_path):
+    out = tmp_path / "run"
+    common = ["train", "--minutes", str(SHORT), "--workers", "1", "--out", str(out), "--json"]
+    first = runner.invoke(app, [*common, "--games", "2", "--eval-games", "0"])
+    assert first.exit_code == 0, first.output
+    assert json.loads(first.stdout)["games"] == 2
+    played = (out / "metrics.jsonl").read_text().splitlines()
+    again = runner.invoke(app, [*common, "--games", "2", "--eval-games", "0"])
+    assert again.exit_code == 2 and "--resume" in again.output
+    resumed = runner.invoke(app, [*common, "--games", "3", "--resume", "--eval-games", "2"])
+    assert resumed.exit_code == 0, resumed.output
+    summary, table = (json.loads(line) for line in resumed.stdout.splitlines())
+    lines = (out / "metrics.jsonl").read_text().splitlines()
+    # a replayed game would have been timed again
+    assert len(lines) == 3 and lines[:2] == played and summary["games"] == 3
+    assert table["team"] == "marketql" and table["games"] == 2
+    fresh = tmp_path / "fresh"
+    train(TrainConfig(games=3, minutes=SHORT), fresh)
+    with np.load(out / "checkpoints" / "games_00003.npz") as a, np.load(fresh / "checkpoints" / "games_00003.npz") as b:
+        np.testing.assert_array_equal(a["weights"], b["weights"])
+
+
+def test_eval_command_plays_a_marketql_checkpoint(runs):
+    args = ["eval", "--team", "marketql", "--opponent", "riy", "--games", "2", "--minutes", str(SHORT), "--json"]
+    out = runner.invoke(app, [*args, "--checkpoint", str(runs[1])])
+    assert out.exit_code == 0, out.output
+    table = json.loads(out.stdout)
+    assert table["team"] == "marketql" and table["games"] == 2 and table["failed"] == 0
+    missing = runner.invoke(app, [*args, "--checkpoint", "no/such.npz"])
+    assert missing.exit_code == 2 and "no/such.npz" in missing.output and "Traceback" not in missing.output
