@@ -37,10 +37,12 @@ class MarketConfig:
 
     mu_1: float = 1.0
     """C_ES and C_bidder: weight of t_dist (a second of driving costs a second)."""
-    mu_2: float = 1.0
-    """C_ES and C_bidder: weight of t_align (a second of turning costs a second)."""
-    mu_3: float = 4.0
-    """C_ES: weight of clear_goal, the seconds a robot in the shooting lane is worth."""
+    mu_2: float = 0.5
+    """C_ES and C_bidder: weight of t_align (a second of turning costs half a second: the attacker
+    curls round the ball as it drives, so turning overlaps driving)."""
+    mu_3: float = 0.5
+    """C_ES: weight of clear_goal, the seconds a robot in the shooting lane is worth (the attacker
+    shoots through the free direction, so a blocked lane costs it little)."""
     mu_4: float = 2.0
     """C_bidder: weight of clear_teammate(i), the seconds a robot in the passing lane is worth."""
     mu_5: float = 1.0
@@ -62,11 +64,6 @@ class MarketConfig:
     """Longest pass, m: a kick rolls kick_speed^2 / (2 friction) = 1.25 m, and a pass must arrive."""
     pass_lead: float = 0.12
     """A pass is aimed this far ahead of the receiver, towards the opponents' goal, m."""
-    shot_range: float = 0.9
-    """The auctioneer kicks at goal only from within this distance of the goal line; farther out it
-    dribbles towards its aim point (a kick rolls 1.25 m at most)."""
-    kick_tolerance: float = 0.25
-    """A kick leaves only when the robot faces its aim within this angle, rad."""
     comm: CommConfig = field(default_factory=CommConfig)
 
     def __post_init__(self) -> None:

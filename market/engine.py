@@ -22,14 +22,19 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.skills import BallWatch
 
 from market.comm import Award, Message, Radio
 from market.config import MarketConfig
 from market.costs import CostEngine, TeamCosts
-from market.motion import roll_time
 from market.plays import Plays
 from market.roles import Role, assign_roles, auction
+
+def roll_time(distance: float, speed: float, friction: float) -> float:
+    """Seconds a ball kicked at ``speed`` takes to roll ``distance`` under linear deceleration
+    ``friction``; inf if it stops short."""
+    disc = speed * speed - 2.0 * friction * distance
+    return math.inf if disc < 0.0 else (speed - math.sqrt(disc)) / friction
+
 
 PASS_SLACK = 1.0
 """A pass award outlives the ball's rolling time to the receiver by this, s."""
@@ -72,8 +77,6 @@ class Market:
         """A new game; the radio's loss draws come from ``rng``."""
         self.radio.reset(rng)
         self.step = -1
-        self.ball_watch = BallWatch(self.field)
-        """The ball's velocity from successive views (robots sense positions only)."""
         self.awards_out: dict[int, Award] = {}
         """Each robot's own pass in the air, broadcast until it expires."""
         self.last: Decision | None = None
@@ -84,7 +87,6 @@ class Market:
         """Costs, broadcasts, roles and the auction for this step's ``view`` (own frame)."""
         self.step += 1
         step, n = self.step, len(view.own_pos)
-        self.ball_watch.update(complex(view.ball[0], view.ball[1]), view.just_scored)
         if view.just_scored:
             self.awards_out.clear()
         costs = self.costs.team_costs(view)
@@ -134,7 +136,7 @@ class Market:
         players); records the auctioneer's pass when its kick goes off."""
         a, receiver = decision.auctioneer, decision.receiver
         passing = a if receiver is not None and roles[a] == Role.ATTACKER else None
-        motors = self.plays.motors(view, roles, decision.aims, passing, self.ball_watch.velocity)
+        motors = self.plays.motors(view, roles, decision.aims, passing)
         if passing is not None and motors[a, 2] >= 0.5:
             distance = float(np.hypot(*(decision.aims[a] - view.ball)))
             flight = roll_time(distance, self.field.kick_speed, self.field.ball_friction)

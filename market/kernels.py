@@ -2,7 +2,7 @@
 
 On a team of five numpy pays about a microsecond per operation whatever the array size, and a cost
 evaluation takes a few hundred; these loops do the same arithmetic in a few microseconds. Each
-kernel is documented, as a rule, where it is used (costs.py, motion.py).
+kernel is documented, as a rule, where it is used (costs.py).
 """
 
 from __future__ import annotations
@@ -90,34 +90,6 @@ def team_costs(pos, heading, robots, ball, aims, own_goal, max_speed, turn_rate,
         t_dist = math.hypot(px_def - x, py_def - y) / max_speed
         t_align = abs(wrap(math.atan2(py_def - y, px_def - x) - heading[j])) / turn_rate
         c_def[j] = w_def[0] * t_dist + w_def[1] * t_align + w_def[2] * clear
-
-
-@njit(cache=True)
-def avoid(pos, target, obstacles, clearance, counts, lookahead, out):
-    """out[i]: a waypoint towards target[i] round the first counted obstacle in the way (motion.py)."""
-    for i in range(pos.shape[0]):
-        x, y = pos[i, 0], pos[i, 1]
-        dx, dy = target[i, 0] - x, target[i, 1] - y
-        length = math.hypot(dx, dy)
-        out[i, 0], out[i, 1] = target[i, 0], target[i, 1]
-        if length < 1e-12:
-            continue
-        ux, uy = dx / length, dy / length
-        reach = min(length, lookahead)
-        first, first_along, first_side = -1, np.inf, 0.0
-        for c in range(obstacles.shape[0]):
-            if not counts[i, c]:
-                continue
-            rx, ry = obstacles[c, 0] - x, obstacles[c, 1] - y
-            along = rx * ux + ry * uy
-            side = ry * ux - rx * uy
-            if 0.0 < along < reach and abs(side) < clearance[c] and along < first_along:
-                first, first_along, first_side = c, along, side
-        if first >= 0:
-            away = -1.0 if first_side > 0.0 else 1.0
-            off = away * (clearance[first] + 0.01)
-            out[i, 0] = obstacles[first, 0] - off * uy
-            out[i, 1] = obstacles[first, 1] + off * ux
 
 
 @njit(cache=True)

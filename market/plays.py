@@ -1,179 +1,123 @@
 """The motor behaviour of each role, for a whole team at once, in its own frame.
 
+The paper's MarketTeam moves by "a potential field based method" (its section 5), as RIYTeam
+does; so do we: every robot but the attacker follows attraction to its role's spot plus 1/d^2
+repulsion from teammates, opponents and walls (``PlaysConfig``). The attacker shoots as the
+strongest classic team does: through the free direction towards the goal.
+
 | role | where it goes | when it kicks |
 | --- | --- | --- |
-| GOALIE | on its goal line where a ball rolling at the goal will cross it, else at skills' goalie spot; it clears a ball in the goal area that it is behind, and stands still when the ball touches it from behind | facing away from its goal |
-| ATTACKER | curls behind the ball (its interception point when it rolls), opposite its aim: the shot's aim point, or the pass's reception point; in its own third it clears the ball the way it comes at it | facing the aim; a shot only within ``shot_range`` of the aim, farther out it dribbles |
-| SECOND | the ball's mirror image across the long axis, a little behind it (no deeper than x = -0.3), to catch rebounds | facing the opponents' goal |
-| THIRD | 0.25 m from the ball towards its own goal, 60 degrees round on the side away from the attacker, to take over a lost ball | facing the opponents' goal |
-| DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | facing away from its goal |
+| GOALIE | the goalie spot a robot radius in front of its line, its y following the ball's bearing from the goal centre | never: it stands in the way |
+| ATTACKER | curls behind the ball, opposite its aim: the free direction towards the goal (the goal centre if that is more than 30 degrees off), or the pass's reception point | when the ball lies within 15 degrees of the aim |
+| SECOND | beside the ball on the roomier side and a little behind it, to catch rebounds | never |
+| THIRD | the same on the other side of the ball, to help when the attacker fails | never |
+| DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | never |
 | OUT | nowhere: a disabled robot stands | never |
 
-SECOND and THIRD first go back to the defence point while they are not goal-side of the ball.
-Only the goalie and the attackers enter the goal area (x < -L + 0.35).
-Every robot but the attackers treats the ball as an obstacle (so it never pushes it towards its own
-goal on its way), and every robot goes round the robots in its way (``motion.avoid``).
+docs/market.md tells how these were chosen: the first version (intercepting attackers, avoidance
+waypoints, a goalie on its line) lost 0-2-28 to RIYTeam; this one wins more than it loses.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.base import motor
-from soccer_env.teams.skills import curl_behind, goalie_spot
+from soccer_env.teams.skills import (
+    angle, attraction, commands, curl_behind, direction, free_direction, goalie_spot, inside,
+    inverse_square, off_angle, points, steer_clear, wall_forces,
+)
 
 from market.config import MarketConfig
-from market.kernels import wrap
-from market.motion import avoid, intercept
 from market.roles import Role
 
-ARRIVED = 0.03
-"""Within this of its spot a robot stops and faces its way, m."""
-BRAKE = 0.10
-"""A robot slows down linearly within this of its spot, m."""
-LOOKAHEAD = 0.30
-"""Obstacles farther ahead than this are not avoided yet, m."""
-GOAL_AREA = 0.35
-"""The goalie leaves its line for a ball within this of the goal line (and near the mouth), m."""
-SUPPORT = 0.25
-"""How far the third attacker stays behind the ball, m."""
-MIRROR_Y = 0.35
-"""The secondary attacker stays at least this far off the long axis, m."""
-SECOND_BACK = 0.15
-"""The secondary attacker stays this far behind the ball (towards its own goal), m."""
-SECOND_X = -0.3
-"""The secondary attacker waits for rebounds and clearances no deeper than this x, m."""
-SUPPORT_ANGLE = math.radians(60)
-"""The third attacker stands this far round from straight behind the ball, on the side away from
-the primary attacker, so it never blocks the attacker's way to the ball."""
-CLEAR_X = -0.45
-"""In its own third (ball x below this) an attacker clears: it kicks the ball the way it comes at
-it, within CLEAR_CONE of straight down the field, instead of going round it to aim at the goal."""
-CLEAR_CONE = math.radians(70)
-SAFE_COS = 0.2
-"""A defensive kick needs a heading whose cosine with +x is at least this (never towards own goal)."""
+
+@dataclass(frozen=True)
+class PlaysConfig:
+    """The potential field and the attacker's geometry (RIYTeam's and AIKHomoG's values)."""
+
+    mates: float = 0.002
+    """Repulsion gain / d^2 from each teammate (d to its rim)."""
+    opponents: float = 0.001
+    """Repulsion gain / d^2 from each opponent."""
+    walls: float = 0.0005
+    """Repulsion gain / r^2 from each wall."""
+    arrive: float = 0.1
+    """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
+    support_side: float = 0.35
+    """SECOND and THIRD stand this far beside the ball ..."""
+    support_back: float = 0.15
+    """... and this far behind it, m."""
+    near: float = 0.3
+    """Robots within this count for the attacker's free direction and steering, m."""
+    free_cone: float = math.radians(30)
+    """A free direction further than this off the goal gives way to the goal centre."""
+    kick_cone: float = math.radians(15)
+    """The attacker kicks when the ball's bearing is this close to its aim."""
 
 
 class Plays:
-    """Motor commands from roles, aims and the ball's estimated velocity."""
+    """Motor commands from roles and the auction's aims."""
 
-    def __init__(self, field: FieldConfig, market: MarketConfig):
+    def __init__(self, field: FieldConfig, market: MarketConfig, config: PlaysConfig | None = None):
         self.field, self.market = field, market
-        n = field.n_players
-        r = field.robot_radius
-        self.clearance = np.concatenate([np.full(2 * n, 2 * r + market.lane_margin),
-                                         [r + field.ball_radius + market.lane_margin]])
-        self.not_self = np.ones((n, 2 * n + 1), dtype=bool)
-        self.not_self[np.arange(n), np.arange(n)] = False
-        self.x_max, self.y_max = field.half_length - r, field.half_width - r
-        self.goal_x = -field.half_length + r + 0.005  # on the line: no gap for the ball behind it
-        self.touch = r + field.ball_radius + 0.02
+        self.config = config or PlaysConfig()
+        n, r = field.n_players, field.robot_radius
+        self.mate_gains = self.config.mates * ~np.eye(n, dtype=bool)
+        self.opp_gains = np.full((n, n), self.config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
-        self.box_x = -field.half_length + GOAL_AREA  # the goal area is the goalie's and the attacker's
         self.opp_goal = complex(field.half_length, 0.0)
         self.own_goal = complex(-field.half_length, 0.0)
 
-    def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None,
-               ball_vel: complex) -> np.ndarray:
-        """(n, 3) motor commands. ``aims[k]`` is where attacker k sends the ball; ``passing`` is the
-        attacker that is passing (its kick needs no shot range), or None."""
-        f, m = self.field, self.market
-        p, h = view.own_pos, view.own_heading
-        n = len(p)
+    def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
+        """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
+        f, c = self.field, self.config
+        R = f.robot_radius
+        pos = points(view.own_pos)
+        robots = np.concatenate([pos, points(view.opp_pos)])
         ball = complex(view.ball[0], view.ball[1])
-        moving = abs(ball_vel) > 0.05
-        target = np.empty((n, 2))
-        heading = np.empty(n)
-        speed = np.zeros(n)
-        kick = np.zeros(n, dtype=bool)
-        avoid_ball = np.ones(n, dtype=bool)
-        face = np.empty(n)
-        a = roles.index(Role.ATTACKER) if Role.ATTACKER in roles else 0
-        attacker = complex(p[a, 0], p[a, 1])
+        push = (inverse_square(pos, pos, self.mate_gains, R)
+                + inverse_square(pos, points(view.opp_pos), self.opp_gains, R)
+                + wall_forces(pos, f, c.walls)).tolist()
+        free = free_direction(pos, self.opp_goal, robots, f, c.near).tolist()
+        side = -1j if ball.imag > 0 else 1j  # SECOND takes the roomier side of the ball
+        back = ball - c.support_back
+        headings, speeds, kicks, reach = [], [], [], []
         for k, role in enumerate(roles):
-            pos, hk = complex(p[k, 0], p[k, 1]), float(h[k])
-            can_kick = bool(view.can_kick[k])
-            face[k] = math.atan2(ball.imag - pos.imag, ball.real - pos.real)  # stand facing the ball
-            speed[k] = 1.0
-            if role == Role.GOALIE and self._goalie_clears(ball, pos):
-                role, aim = Role.ATTACKER, self.opp_goal
-            elif role == Role.ATTACKER:
-                aim = complex(aims[k, 0], aims[k, 1])
-            if role == Role.ATTACKER and passing != k and ball.real < CLEAR_X:
-                way = min(max(math.atan2(ball.imag - pos.imag, ball.real - pos.real), -CLEAR_CONE), CLEAR_CONE)
-                aim = ball + complex(math.cos(way), math.sin(way))
+            p, hk = complex(*view.own_pos[k]), float(view.own_heading[k])
             if role == Role.ATTACKER:
-                meet = intercept(pos, ball, ball_vel, f) if moving else ball
-                goal = curl_behind(pos, meet, aim, self.behind, self.around, math.pi / 2)
-                avoid_ball[k] = False
-                shot = math.atan2(aim.imag - ball.imag, aim.real - ball.real)
-                in_range = (passing == k or abs(aim - ball) <= m.shot_range or roles[k] == Role.GOALIE
-                            or ball.real < CLEAR_X)
-                kick[k] = can_kick and abs(wrap(hk - shot)) < m.kick_tolerance and in_range
-            elif (role == Role.GOALIE and ball.real < pos.real + f.ball_radius
-                  and abs(ball - pos) < self.touch):
-                goal, speed[k] = pos, 0.0  # a ball behind it: moving could push it in, standing stops it
-            elif role == Role.GOALIE:
-                goal = self._goalie_spot(ball, ball_vel)
-                kick[k] = can_kick and math.cos(hk) > SAFE_COS
-            elif role == Role.DEFENDER:
-                goal = 0.5 * (self.own_goal + ball)
-                goal = complex(max(goal.real, self.box_x), goal.imag)
-                kick[k] = can_kick and math.cos(hk) > SAFE_COS
-            elif role == Role.SECOND:
-                mirror = -1.0 if ball.imag > 0 else 1.0
-                goal = complex(max(ball.real - SECOND_BACK, SECOND_X), mirror * max(abs(ball.imag), MIRROR_Y))
-                kick[k] = can_kick and self._facing_goal(pos, hk)
-            elif role == Role.THIRD:
-                back = (self.own_goal - ball) / max(abs(self.own_goal - ball), 1e-12)
-                side = 1.0 if ((attacker - ball) * back.conjugate()).imag < 0 else -1.0
-                goal = ball + SUPPORT * back * complex(math.cos(SUPPORT_ANGLE), side * math.sin(SUPPORT_ANGLE))
-                goal = complex(max(goal.real, self.box_x), goal.imag)
-                kick[k] = can_kick and self._facing_goal(pos, hk)
-            else:  # OUT
-                goal, speed[k] = pos, 0.0
-            if role in (Role.SECOND, Role.THIRD) and pos.real > ball.real:
-                goal = 0.5 * (self.own_goal + ball)  # first get goal-side of the ball
-            target[k, 0] = min(max(goal.real, -self.x_max), self.x_max)
-            target[k, 1] = min(max(goal.imag, -self.y_max), self.y_max)
-
-        obstacles = np.concatenate([p, view.opp_pos, view.ball[None, :]])
-        counts = self.not_self.copy()
-        counts[:, -1] = avoid_ball
-        waypoint = avoid(p, target, obstacles, self.clearance, counts, LOOKAHEAD)
-        for k in range(n):
-            dist = math.hypot(target[k, 0] - p[k, 0], target[k, 1] - p[k, 1])
-            if dist < ARRIVED:
-                heading[k], speed[k] = face[k], 0.0
+                if passing == k:
+                    aim = angle(complex(*aims[k]) - ball)
+                else:
+                    aim = free[k] if abs(free[k]) <= c.free_cone else angle(self.opp_goal - p)
+                target = curl_behind(p, ball, ball + direction(aim), self.behind, self.around, math.pi / 2)
+                kick = bool(view.can_kick[k]) and off_angle(ball - p, direction(aim)) < c.kick_cone
+                headings.append(hk if kick else angle(target - p))  # a kick leaves along the heading
+                speeds.append(1.0)
+                kicks.append(kick)
+                reach.append(0.0 if kick else abs(target - p))  # steer round robots short of the ball
                 continue
-            heading[k] = math.atan2(waypoint[k, 1] - p[k, 1], waypoint[k, 0] - p[k, 0])
-            if avoid_ball[k]:  # attackers drive through the ball at full speed; the others brake
-                speed[k] *= min(dist / BRAKE, 1.0)
-        return motor(heading, speed, kick)
-
-    def _facing_goal(self, pos: complex, heading: float) -> bool:
-        to_goal = self.opp_goal - pos
-        return abs(wrap(heading - math.atan2(to_goal.imag, to_goal.real))) < self.market.kick_tolerance
-
-    def _goalie_clears(self, ball: complex, pos: complex) -> bool:
-        f = self.field
-        return (ball.real < -f.half_length + GOAL_AREA and abs(ball.imag) < f.goal_half_width + 0.15
-                and pos.real < ball.real)
-
-    def _goalie_spot(self, ball: complex, ball_vel: complex) -> complex:
-        """On the goal line where a ball rolling at the goal will cross it, else at skills'
-        goalie spot (its y follows the ball's bearing from the goal centre)."""
-        f = self.field
-        if ball_vel.real >= -0.05:
-            return goalie_spot(ball, f, self.goal_x + f.half_length)
-        y = ball.imag + ball_vel.imag * (self.goal_x - ball.real) / ball_vel.real
-        edge = f.goal_half_width - 0.5 * f.robot_radius
-        return complex(self.goal_x, min(max(y, -edge), edge))
+            if role == Role.OUT:  # a disabled robot stands
+                force = 0j
+            else:
+                if role == Role.GOALIE:
+                    spot = goalie_spot(ball, f, R)
+                elif role == Role.DEFENDER:
+                    spot = 0.5 * (self.own_goal + ball)
+                else:
+                    spot = inside(back + (side if role == Role.SECOND else -side) * c.support_side, f, R)
+                force = attraction(p, spot, 0.0, c.arrive) + push[k]
+            headings.append(angle(force) if force else hk)
+            speeds.append(min(abs(force), 1.0))
+            kicks.append(False)
+            reach.append(0.0)
+        headings = steer_clear(pos, np.array(headings), robots, f, c.near, np.array(reach))
+        return commands(headings.tolist(), speeds, kicks)
 
 
-__all__ = ["Plays"]
+__all__ = ["Plays", "PlaysConfig"]

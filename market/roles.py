@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from enum import IntEnum
 
-import numpy as np
 
 
 class Role(IntEnum):

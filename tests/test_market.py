@@ -153,24 +153,31 @@ def wall_scene(blocked: bool) -> TeamView:
     return view(own, opp, (0.5, -0.25), heading=[0, to_receiver, 0, 0, 0])
 
 
+# the scene is worked out for turning at full weight and 4 s for each robot in a lane
+BLOCKING = MarketConfig(mu_2=1.0, mu_3=4.0)
+
+
 def test_the_auction_passes_when_a_teammate_has_the_clearer_shot_and_shoots_otherwise():
-    blocked = Market(FIELD)
+    blocked = Market(FIELD, BLOCKING)
     decision = blocked.decide(wall_scene(blocked=True))
     assert decision.auctioneer == 1
     assert decision.receiver == 2
     assert decision.c_bidders[2] < decision.c_auctioneer
     assert decision.aims[1] == pytest.approx(blocked.costs.reception_point(wall_scene(True), 2))
-    free = Market(FIELD).decide(wall_scene(blocked=False))
+    free = Market(FIELD, BLOCKING).decide(wall_scene(blocked=False))
     assert free.auctioneer == 1 and free.receiver is None
     assert all(c > free.c_auctioneer for c in free.c_bidders.values())
 
 
 def test_a_pass_kick_makes_the_receiver_the_next_winner():
-    m = Market(FIELD)
+    m = Market(FIELD, BLOCKING)
     scene = wall_scene(blocked=True)
     decision = m.decide(scene)
+    to_receiver = math.atan2(*(decision.aims[1] - scene.ball)[::-1])
+    behind = FIELD.robot_radius + FIELD.ball_radius  # the ball on its rim, straight towards the receiver
+    scene.own_pos[1] = scene.ball - behind * np.array([math.cos(to_receiver), math.sin(to_receiver)])
+    scene.own_heading[1] = to_receiver
     scene.can_kick[1] = True
-    scene.own_heading[1] = math.atan2(*(decision.aims[1] - scene.ball)[::-1])  # facing the receiver
     motors = m.act(scene, decision, decision.roles)
     assert motors[1, 2] >= 0.5  # the pass kick goes off
     assert m.decide(scene).roles[2] == Role.ATTACKER  # everyone heard the award: 2 is the winner
