@@ -56,8 +56,11 @@ class FieldConfig:
     """Top speed along the heading, m/s."""
     max_turn_rate: float = 2 * math.pi
     """Heading slew limit, rad/s."""
-    kick_zone: float = 0.02
-    """A robot can kick when the ball's centre is within this of the point on its rim ahead."""
+    kick_zone: float = 0.025
+    """A robot can kick when the ball's centre is within this of the point on its rim ahead.
+    SoccerBots says 0.02, the ball's radius: a ball touching the robot's front. A rigid contact
+    holds such a ball exactly 0.02 away, on the zone's edge, where rounding decides; 5 mm more
+    lets a touching ball be kicked, as SoccerBots meant (ours)."""
     kick_speed: float = 0.5
     """A kick sets the ball's speed to this, along the robot's heading."""
     kick_noise: float = 0.05
