@@ -5,6 +5,7 @@
     marketsoccer eval --opponent riy            the paper's table: 30 games from both ends
     marketsoccer tournament --teams a,b,c       a round robin with standings and head-to-head
     marketsoccer train                          train MarketQL, then evaluate it
+    marketsoccer reproduce                      the paper's experiment end to end, into docs/results.md
     marketsoccer watch market riy --record g.gif  a game on screen, or recorded headless
 """
 
@@ -276,6 +277,45 @@ def train(
         evaluate(team="marketql", opponent=opponent, checkpoint=latest_checkpoint(out), games=eval_games,
                  seed=10_000 + seed, minutes=minutes, workers=workers, ray_address=None,
                  results=out / f"eval_{opponent}.jsonl", as_json=as_json)
+
+
+@app.command()
+def reproduce(
+    games: int = typer.Option(30, min=1, help="Games per opponent in each table (the paper: 30)."),
+    train_games: int = typer.Option(60, min=1, help="MarketQL's training games against riy."),
+    minutes: float = typer.Option(10.0, min=0.05, help="Length of every game in simulated minutes."),
+    workers: int = typer.Option(2, min=1, help="Games in parallel; training rounds too, so it is part of the experiment."),
+    out: Path = typer.Option(Path("runs/reproduce"), help="Run folder: every game and the training run; rerun to resume."),
+    seed: int = typer.Option(0, help="First seed of the tables and the training run's seed."),
+    docs: Path = typer.Option(Path("docs/results.md"), help="The results page to write."),
+    as_json: bool = typer.Option(False, "--json", help="Print everything on the page as one JSON object."),
+) -> None:
+    """The paper's experiment end to end: Table 1 (MarketTeam v aikhomog and riy), MarketQL trained
+    against riy, Table 2 (MarketQL v both), significance and role statistics, all on one page."""
+    from cli.reproduce import ReproduceConfig, run
+
+    command = (f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
+               f"--workers {workers} --out {out} --seed {seed} --docs {docs}")
+    try:
+        report = run(ReproduceConfig(games=games, train_games=train_games, minutes=minutes, seed=seed,
+                                     workers=workers), out, docs, command)
+    except (ValueError, RuntimeError) as err:
+        fail(str(err))
+    if as_json:
+        print(json.dumps(report))
+        return
+    table = Table("", "Opponent", "W-T-L", "goals", "paper W-T-L", "paper goals", title="the paper's tables, reproduced")
+    for name, label in (("table1", "MarketTeam"), ("table2", "MarketQL")):
+        for opponent, s in report["tables"][name].items():
+            p = s["paper"]
+            table.add_row(label, opponent, f"{s['wins']}-{s['ties']}-{s['losses']}",
+                          f"{s['goals_for']}:{s['goals_against']}", f"{p['wins']}-{p['ties']}-{p['losses']}",
+                          f"{p['goals_for']}:{p['goals_against']}")
+    console.print(table)
+    for opponent, sig in report["significance"].items():
+        console.print(f"MarketQL - MarketTeam v {opponent}: mean goal difference {sig['difference']:+.2f}, "
+                      f"one-sided permutation p = {sig['p']:.4f}")
+    console.print(f"wrote {docs}")
 
 
 def latest_checkpoint(run: Path) -> Path:

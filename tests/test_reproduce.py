@@ -1,0 +1,91 @@
+"""``marketsoccer reproduce`` with tiny settings: the page, its numbers, and resuming after a kill."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from cli.main import app
+from cli.reproduce import difference_ci
+
+runner = CliRunner()
+TINY = ["--games", "2", "--minutes", "0.25", "--workers", "1", "--json"]
+COMPARED = ("tables", "significance", "roles", "training", "train_config")
+
+
+def reproduce(out: Path, *args: str) -> dict:
+    result = runner.invoke(app, ["reproduce", *TINY, "--out", str(out / "run"), "--docs",
+                                 str(out / "docs" / "results.md"), *args])
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)
+
+
+def test_reproduce_writes_both_tables_beside_the_papers_numbers(tmp_path):
+    report = reproduce(tmp_path, "--train-games", "1")
+    page = (tmp_path / "docs" / "results.md").read_text()
+    for paper in ("| 20-5-5 | 51:22 |", "| 20-7-3 | 51:17 |", "| 23-4-3 | 81:30 |", "| 24-4-3 | 82:19 |"):
+        assert paper in page
+    assert "## Table 1" in page and "## Table 2" in page and "marketsoccer reproduce --games 2" in page
+    assert (tmp_path / "docs" / "img" / "marketql_learning_curve.png").stat().st_size > 0
+    assert "![MarketQL learning curve](img/marketql_learning_curve.png)" in page
+    for table in ("table1", "table2"):
+        assert {opp: row["games"] for opp, row in report["tables"][table].items()} == {"aikhomog": 2, "riy": 2}
+    assert report["training"]["games"] == 1 and report["resumed"] == {"games": 0, "training_games": 0}
+    assert report["roles"]["both"]["all"]["decisions"] == 4 * 300
+    assert all(0 < sig["p"] <= 1 for sig in report["significance"].values())
+    # Table 1 is exactly what `eval` measures for the same games
+    row = report["tables"]["table1"]["riy"]
+    alone = runner.invoke(app, ["eval", "--team", "market", "--opponent", "riy", "--games", "2",
+                                "--minutes", "0.25", "--json"])
+    assert {k: v for k, v in json.loads(alone.stdout).items() if k in row} == {k: v for k, v in row.items()
+                                                                              if k != "paper"}
+    line = f"| RIYTeam | {row['wins']} | {row['ties']} | {row['losses']} | {row['goals_for']} | {row['goals_against']} |"
+    assert line in page
+
+
+def test_a_run_folder_refuses_other_options(tmp_path):
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "reproduce.json").write_text(json.dumps(
+        {"games": 4, "train_games": 1, "minutes": 0.25, "seed": 0, "workers": 1}))
+    result = runner.invoke(app, ["reproduce", *TINY, "--train-games", "1", "--out", str(tmp_path / "run"),
+                                 "--docs", str(tmp_path / "results.md")])
+    assert result.exit_code == 2 and "--games 4 (not 2)" in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "results.md").exists()
+
+
+def test_difference_ci_is_welchs_interval():
+    diff, (lo, hi) = difference_ci([3, 1, 2, 4], [0, 1, 0, 1, 0, 2])
+    assert diff == pytest.approx(2.5 - 2 / 3)
+    # variances of the means 5/12 and 1/9; Welch's 4.6 degrees of freedom round down to 4
+    assert hi - lo == pytest.approx(2 * 2.776445 * (5 / 12 + 1 / 9) ** 0.5, rel=1e-5)
+    assert difference_ci([1], [0, 2])[1] == (float("-inf"), float("inf"))
+
+
+def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
+    args = ["--train-games", "5"]
+    exe = shutil.which("marketsoccer", path=str(Path(sys.executable).parent))
+    cmd = [exe, "reproduce", *TINY, *args, "--out", str(tmp_path / "cut" / "run"),
+           "--docs", str(tmp_path / "cut" / "docs" / "results.md")]
+    checkpoints = tmp_path / "cut" / "run" / "train" / "checkpoints"
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not (checkpoints / "games_00002.npz").exists():
+        time.sleep(0.02)
+    assert proc.poll() is None, "killed while training"
+    os.kill(proc.pid, signal.SIGKILL)  # no chance to tidy up: what was written must be enough
+    proc.wait()
+    trained = int(sorted(checkpoints.glob("games_*.npz"))[-1].stem.split("_")[1])
+    assert 2 <= trained < 5
+    again = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    resumed = json.loads(again.stdout)
+    assert resumed["resumed"] == {"games": 4, "training_games": trained}
+    fresh = reproduce(tmp_path / "fresh", *args)
+    assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
+    assert "were resumed from an earlier, interrupted one" in (tmp_path / "cut" / "docs" / "results.md").read_text()
