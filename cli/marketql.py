@@ -61,7 +61,10 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
     unknown = sorted(set(stored) - known)
     if unknown:
         raise ValueError(f"checkpoint {path}: extra.train_config.{unknown[0]} is not a TrainConfig field")
-    train_config = TrainConfig(**stored)
+    try:
+        train_config = TrainConfig(**stored)
+    except ValueError as err:
+        raise ValueError(f"checkpoint {path}: extra.train_config: {err}") from err
     expected = json.loads(json.dumps({"tile_coder": paper_tiling(train_config.tiling, STATE_LAYOUT).to_dict(),
                                       "n_actions": N_ACTIONS}))
     found = checkpoint.first_difference(expected, {key: meta.get(key) for key in expected})
@@ -77,7 +80,6 @@ class MarketQLTeam(Team):
     name = "marketql"
 
     def __init__(self, checkpoint: str):
-        self.checkpoint = str(checkpoint)
         self.agent, self.train_config = load_policy(checkpoint)
         self.interval = self.train_config.decision_interval
 

@@ -112,6 +112,8 @@ def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
         "old_layout.npz": ({"train_config": asdict(config)}, r"tile_coder\.groups\[20\]\.high"),
         "unknown_field.npz": ({"train_config": {**asdict(config), "learning_rate": 1}},
                               r"extra\.train_config\.learning_rate"),
+        "bad_value.npz": ({"train_config": {**asdict(config), "games": 0}},
+                          r"extra\.train_config: games must be at least 1"),
     }
     for name, (extra, message) in cases.items():
         stale.save(tmp_path / name, extra=extra)
