@@ -106,12 +106,17 @@ class Market:
         reached = np.hypot(gap[:, 0], gap[:, 1]) < self.field.robot_radius + self.field.ball_radius + REACH
         roles: list[Role] = [Role.OUT] * n
         beliefs: list[list[Role] | None] = [None] * n
+        solved: dict[tuple, list[Role]] = {}  # robots whose mailboxes agree reach the same assignment
         for k in range(n):
             if playing[k]:
                 box = self.radio.mailboxes[k]
-                beliefs[k] = assign_roles(box.c_es, box.c_defender, playing,
-                                          box.winner(step, playing, reached), self.previous[k],
-                                          self.config.role_inertia)
+                winner, previous = box.winner(step, playing, reached), self.previous[k]
+                key = (tuple(box.c_es), tuple(box.c_defender), winner,
+                       None if previous is None else tuple(previous))
+                if key not in solved:
+                    solved[key] = assign_roles(box.c_es, box.c_defender, playing, winner, previous,
+                                               self.config.role_inertia)
+                beliefs[k] = solved[key]
                 roles[k] = beliefs[k][k]
 
         aims = costs.aim.copy()
