@@ -35,7 +35,8 @@ def main(path: str) -> None:
     for k, (x, y) in enumerate(OPP):
         field.place_robot(5 + k, (x, y), math.pi)
     field.place_ball(BALL)
-    team, idle = MarketTeam(), make_team("idle")
+    # the weights the test's scene is worked out for: turning at full weight, 4 s a blocking robot
+    team, idle = MarketTeam(mu_2=1.0, mu_3=4.0), make_team("idle")
     team.reset(config, np.random.default_rng(0))
     idle.reset(config, np.random.default_rng(0))
     renderer = Renderer(config, human=False, fps=20)
