@@ -14,8 +14,9 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
+# a short but real MarketQL training against RIYTeam, then its evaluation: a few minutes
 train: $(STAMP)
-	$(VENV)/bin/marketsoccer match chaser idle --seed 0 --minutes 1
+	$(VENV)/bin/marketsoccer train --out runs/train-$$(date +%Y%m%d-%H%M%S)
 
 test: $(STAMP)
 	SDL_VIDEODRIVER=dummy $(PY) -m pytest -n 2 -q
