@@ -244,12 +244,13 @@ def train(config: TrainConfig, run: Path, resume: bool = False,
                 weights = weights + outcome["delta"]
             decisions = max(o["decisions"] for o in outcomes)
             done = batch[-1] + 1
-            save_checkpoint(run, config, weights, done, decisions)
+            # metrics first: a crash before the checkpoint replays these games and trims their lines
             with metrics.open("a") as f:
                 for outcome in outcomes:
                     f.write(json.dumps(outcome["record"]) + "\n")
                 f.flush()
                 os.fsync(f.fileno())
+            save_checkpoint(run, config, weights, done, decisions)
             for outcome in outcomes:
                 records.append(outcome["record"])
                 if on_game is not None:
