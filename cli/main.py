@@ -20,6 +20,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from cli.train import TrainConfig
+
 app = typer.Typer(help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
                   no_args_is_help=True, add_completion=False)
 console = Console()
@@ -204,19 +206,19 @@ def tournament(
 
 @app.command()
 def train(
-    opponent: str = typer.Option("riy", help="Training opponent (the paper: a moderate team, RIYTeam)."),
+    opponent: str = typer.Option(TrainConfig.opponent, help="Training opponent (the paper: a moderate team, RIYTeam)."),
     games: int = typer.Option(20, min=1, help="Training games."),
-    minutes: float = typer.Option(10.0, min=0.05, help="Length of a training game in simulated minutes."),
-    seed: int = typer.Option(0, help="Seed of the run: the same seed and options train the same weights."),
-    algorithm: str = typer.Option("peng", help="peng (Peng and Williams, as the paper) or watkins."),
-    lambda_: float = typer.Option(0.9, "--lambda", help="Trace decay lambda."),
-    alpha: float = typer.Option(0.1, help="Step size, divided by the number of active tiles."),
-    gamma: float = typer.Option(0.999, help="Discount per 50 ms field step."),
-    epsilon: float = typer.Option(0.1, help="Exploration at the first game..."),
-    epsilon_final: float = typer.Option(0.01, help="...decaying linearly to this at the last game."),
-    tiling: str = typer.Option("fine", help="Tile preset: fine, or paper (the paper's coarse bands)."),
-    decision_interval: int = typer.Option(1, min=1, help="Field steps per role decision (paper: 1)."),
-    shaping: float = typer.Option(0.0, help="Reward per metre of ball progress towards the goal (0: goals only)."),
+    minutes: float = typer.Option(TrainConfig.minutes, min=0.05, help="Length of a training game in simulated minutes."),
+    seed: int = typer.Option(TrainConfig.seed, help="Seed of the run: the same seed and options train the same weights."),
+    algorithm: str = typer.Option(TrainConfig.algorithm, help="peng (Peng and Williams, as the paper) or watkins."),
+    lambda_: float = typer.Option(TrainConfig.lambda_, "--lambda", help="Trace decay lambda."),
+    alpha: float = typer.Option(TrainConfig.alpha, help="Step size, divided by the number of active tiles."),
+    gamma: float = typer.Option(TrainConfig.gamma, help="Discount per 50 ms field step."),
+    epsilon: float = typer.Option(TrainConfig.epsilon, help="Exploration at the first game..."),
+    epsilon_final: float = typer.Option(TrainConfig.epsilon_final, help="...decaying linearly to this at the last game."),
+    tiling: str = typer.Option(TrainConfig.tiling, help="Tile preset: fine, or paper (the paper's coarse bands)."),
+    decision_interval: int = typer.Option(TrainConfig.decision_interval, min=1, help="Field steps per role decision (the paper: 1)."),
+    shaping: float = typer.Option(TrainConfig.ball_progress_reward, help="Reward per metre of ball progress towards the goal (0: goals only)."),
     workers: int = typer.Option(2, min=1, help="Games per round, each in its own process, feeding one learner."),
     out: Path = typer.Option(Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."),
     resume: bool = typer.Option(False, help="Continue the run in --out from its last checkpoint."),
@@ -227,7 +229,6 @@ def train(
     then evaluate it against the opponent. Writes everything to the --out folder."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from cli.train import TrainConfig
     from cli.train import train as run_training
 
     check_team(opponent)

@@ -57,10 +57,12 @@ class TrainConfig:
     epsilon_final: float = 0.01
     tiling: str = "fine"
     """Tile preset of learners.paper_tiling: "fine" or "paper"."""
-    decision_interval: int = 1
-    """Field steps per role decision (1: every step, as in the paper)."""
-    ball_progress_reward: float = 0.0
-    """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only)."""
+    decision_interval: int = 10
+    """Field steps per role decision (the paper: 1, every step). A role held for 0.5 s has time to
+    show its worth; docs/training.md compares the two."""
+    ball_progress_reward: float = 1.0
+    """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
+    reward a few times a game; docs/training.md compares)."""
     workers: int = 1
     """Games played in parallel per round."""
 

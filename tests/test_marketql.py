@@ -171,14 +171,29 @@ def test_marketql_replays_the_coordinators_game(runs, interval, side, seed, oppo
         assert len(goals) >= 3, "against a team that stands still the market scores"
 
 
+class Interrupted(Exception):
+    pass
+
+
+def stop_after(n):
+    seen = []
+
+    def on_game(record):
+        seen.append(record)
+        if len(seen) == n:
+            raise Interrupted
+
+    return on_game
+
+
 def test_train_command_then_resume_continues_without_replaying(tmp_path):
     out = tmp_path / "run"
     common = ["train", "--minutes", str(SHORT), "--workers", "1", "--out", str(out), "--json"]
-    first = runner.invoke(app, [*common, "--games", "2", "--eval-games", "0"])
-    assert first.exit_code == 0, first.output
-    assert json.loads(first.stdout)["games"] == 2
+    with pytest.raises(Interrupted):  # a three-game run stopped after its second game
+        train(TrainConfig(games=3, minutes=SHORT, workers=1), out, on_game=stop_after(2))
     played = (out / "metrics.jsonl").read_text().splitlines()
-    again = runner.invoke(app, [*common, "--games", "2", "--eval-games", "0"])
+    assert len(played) == 2
+    again = runner.invoke(app, [*common, "--games", "3", "--eval-games", "0"])
     assert again.exit_code == 2 and "--resume" in again.output
     resumed = runner.invoke(app, [*common, "--games", "3", "--resume", "--eval-games", "2"])
     assert resumed.exit_code == 0, resumed.output
@@ -188,8 +203,9 @@ def test_train_command_then_resume_continues_without_replaying(tmp_path):
     assert len(lines) == 3 and lines[:2] == played and summary["games"] == 3
     assert table["team"] == "marketql" and table["games"] == 2
     fresh = tmp_path / "fresh"
-    train(TrainConfig(games=3, minutes=SHORT), fresh)
+    train(TrainConfig(games=3, minutes=SHORT, workers=1), fresh)
     with np.load(out / "checkpoints" / "games_00003.npz") as a, np.load(fresh / "checkpoints" / "games_00003.npz") as b:
+        assert a["weights"].any()  # it learnt something, so equality means something
         np.testing.assert_array_equal(a["weights"], b["weights"])
 
 

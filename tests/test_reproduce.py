@@ -13,6 +13,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
+from cli.train import TrainConfig
 from cli.reproduce import difference_ci
 
 runner = CliRunner()
@@ -38,7 +39,7 @@ def test_reproduce_writes_both_tables_beside_the_papers_numbers(tmp_path):
     for table in ("table1", "table2"):
         assert {opp: row["games"] for opp, row in report["tables"][table].items()} == {"aikhomog": 2, "riy": 2}
     assert report["training"]["games"] == 1 and report["resumed"] == {"games": 0, "training_games": 0}
-    assert report["roles"]["both"]["all"]["decisions"] == 4 * 300
+    assert report["roles"]["both"]["all"]["decisions"] == 4 * 300 // TrainConfig().decision_interval
     assert all(0 < sig["p"] <= 1 for sig in report["significance"].values())
     # Table 1 is exactly what `eval` measures for the same games
     row = report["tables"]["table1"]["riy"]
