@@ -1,0 +1,65 @@
+"""Which training design works? Short MarketQL runs against riy, each evaluated against both
+opponents beside MarketTeam on the same games.
+
+    SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_designs.py [--games 20] [--minutes 5] [--evals 12]
+
+Designs (cli.train.TrainConfig fields): the paper's every-step decisions with goals only; a
+decision every 10 steps; ball-progress shaping; both; both with Watkins's Q(lambda); both with the
+paper's coarse tiling. Evaluation games use seeds 500 on, from alternate ends. The last line is JSON.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+from cli.train import TrainConfig, train
+from soccer_env.runner import GameSpec, kwargs_of, run_games
+from soccer_env.stats import summarise
+
+DESIGNS = {
+    "every step, goals only (the paper)": {"decision_interval": 1, "ball_progress_reward": 0.0},
+    "every 10 steps, goals only": {"decision_interval": 10, "ball_progress_reward": 0.0},
+    "every step, shaping": {"decision_interval": 1, "ball_progress_reward": 1.0},
+    "every 10 steps, shaping (default)": {"decision_interval": 10, "ball_progress_reward": 1.0},
+    "... Watkins": {"decision_interval": 10, "ball_progress_reward": 1.0, "algorithm": "watkins"},
+    "... paper tiling": {"decision_interval": 10, "ball_progress_reward": 1.0, "tiling": "paper"},
+}
+
+
+def evaluate(team: str, kwargs: dict, opponent: str, games: int, minutes: float) -> str:
+    specs = [GameSpec(team, opponent, seed=500 + i // 2, home_side=("west", "east")[i % 2],
+                      max_cycles=round(minutes * 1200), home_kwargs=kwargs_of(kwargs)) for i in range(games)]
+    s = summarise(run_games(specs, workers=2).results)
+    return f"{s.record} {s.goals_for}:{s.goals_against}"
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--games", type=int, default=20, help="training games per design")
+    p.add_argument("--minutes", type=float, default=5.0)
+    p.add_argument("--evals", type=int, default=12, help="evaluation games per opponent")
+    args = p.parse_args()
+    rows = {"MarketTeam (no learning)": {opp: evaluate("market", {}, opp, args.evals, args.minutes)
+                                         for opp in ("riy", "aikhomog")}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, design in DESIGNS.items():
+            start = time.perf_counter()
+            run = Path(tmp) / str(len(rows))
+            records = train(TrainConfig(games=args.games, minutes=args.minutes, workers=2, **design), run)
+            checkpoint = str(sorted((run / "checkpoints").glob("*.npz"))[-1])
+            rows[name] = {opp: evaluate("marketql", {"checkpoint": checkpoint}, opp, args.evals, args.minutes)
+                          for opp in ("riy", "aikhomog")}
+            rows[name]["roles"] = records[-1]["role_share"]
+            rows[name]["seconds"] = round(time.perf_counter() - start)
+    print(f"{'design':38s} {'v riy':14s} {'v aikhomog':14s} roles (A, S, T, D) in the last training game")
+    for name, row in rows.items():
+        print(f"{name:38s} {row['riy']:14s} {row['aikhomog']:14s} {row.get('roles', '')}")
+    print(json.dumps({"games": args.games, "minutes": args.minutes, "evals": args.evals, "designs": rows}))
+
+
+if __name__ == "__main__":
+    main()
