@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -31,9 +32,9 @@ class Award:
     expires: int
 
 
-@dataclass(frozen=True)
-class Message:
-    """One robot's broadcast of one step."""
+class Message(NamedTuple):
+    """One robot's broadcast of one step (a named tuple: five are made every step, in a third of
+    a frozen dataclass's time)."""
 
     sender: int
     stamp: int
@@ -57,11 +58,14 @@ class Mailbox:
         self.consumed = -1
         """Kick step of the last award whose receiver reached the ball (later copies are ignored)."""
 
-    def file(self, message: Message) -> None:
-        k = message.sender
-        self.c_es[k], self.c_defender[k], self.stamp[k] = message.c_es, message.c_defender, message.stamp
-        if message.award is not None and message.award.kicked > self.consumed:
-            self.awards[k] = message.award
+    def file(self, messages: list[Message]) -> None:
+        """Keep a delivered batch of broadcasts."""
+        c_es, c_defender, stamp = self.c_es, self.c_defender, self.stamp
+        for message in messages:
+            k = message.sender
+            c_es[k], c_defender[k], stamp[k] = message.c_es, message.c_defender, message.stamp
+            if message.award is not None and message.award.kicked > self.consumed:
+                self.awards[k] = message.award
 
     def winner(self, step: int, playing: np.ndarray, reached: np.ndarray) -> int | None:
         """The receiver of the latest live pass, or None. ``reached[i]``: i is at the ball now,
@@ -97,9 +101,9 @@ class Radio:
             messages = [m for m, k in zip(messages, kept) if k]
         self.in_flight.append((step + self.comm.latency, messages))
         while self.in_flight and self.in_flight[0][0] <= step:
-            for message in self.in_flight.popleft()[1]:
-                for box in self.mailboxes:
-                    box.file(message)
+            delivered = self.in_flight.popleft()[1]
+            for box in self.mailboxes:
+                box.file(delivered)
 
 
 __all__ = ["Award", "Mailbox", "Message", "Radio"]

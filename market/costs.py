@@ -112,26 +112,34 @@ class CostEngine:
         every other robot, of either team, is an obstacle."""
         f = self.field
         n = len(view.own_pos)
-        c_es, c_def, clear = np.empty(n), np.empty(n), np.empty(n)
-        index = np.empty(n, dtype=np.int64)
+        c_es, c_def, clear, aim = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2))
         kernels.team_costs(view.own_pos, view.own_heading, np.concatenate([view.own_pos, view.opp_pos]),
                            view.ball, self.aims, self._own_goal, f.max_speed, f.max_turn_rate,
                            self.ball_lane, self.robot_lane, self.spread, self.kick_offset,
-                           self._w_es, self._w_def, c_es, c_def, index, clear)
-        return TeamCosts(c_es=c_es, c_defender=c_def, aim=self.aims[index], clear_goal=clear)
+                           self._w_es, self._w_def, c_es, c_def, aim, clear)
+        return TeamCosts(c_es=c_es, c_defender=c_def, aim=aim, clear_goal=clear)
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
         """Where a pass to ``player`` is aimed: ``pass_lead`` ahead of it towards the goal."""
-        x, y = view.own_pos[player].tolist()
-        dx, dy = self.field.half_length - x, -y
-        lead = self.market.pass_lead / max(math.hypot(dx, dy), 1e-12)
-        return np.array([x + lead * dx, y + lead * dy])
+        return np.array(self._reception_points(view, [player])[0])
+
+    def _reception_points(self, view: TeamView, players: list[int]) -> list[tuple[float, float]]:
+        """The reception points of ``players``, in Python floats: Python's math.hypot may round
+        differently from the kernels' (libm's)."""
+        own, goal_x, lead = view.own_pos.tolist(), self.field.half_length, self.market.pass_lead
+        points = []
+        for i in players:
+            x, y = own[i]
+            dx, dy = goal_x - x, -y
+            ahead = lead / max(math.hypot(dx, dy), 1e-12)
+            points.append((x + ahead * dx, y + ahead * dy))
+        return points
 
     def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
         """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own
         sensing; inf for a teammate out of pass range."""
         f, m = self.field, self.market
-        targets = np.array([self.reception_point(view, i) for i in bidders])
+        targets = np.array(self._reception_points(view, bidders))
         out = np.empty(len(bidders))
         kernels.bidder_costs(np.concatenate([view.own_pos, view.opp_pos]), view.own_heading,
                              auctioneer, view.ball, targets, np.array(bidders, dtype=np.int64),

@@ -71,6 +71,8 @@ class Market:
         self.costs = CostEngine(field, self.config)
         self.plays = Plays(field, self.config)
         self.radio = Radio(field.n_players, self.config.comm)
+        self.at_ball = field.robot_radius + field.ball_radius + REACH
+        """A receiver this close to the ball (centre to centre) has it, m."""
         self.reset(np.random.default_rng(0))
 
     def reset(self, rng: np.random.Generator) -> None:
@@ -90,34 +92,43 @@ class Market:
         if view.just_scored:
             self.awards_out.clear()
         costs = self.costs.team_costs(view)
-        playing = view.active
+        playing = view.active.tolist()  # read five times a robot: a list is faster than an array
         messages = []
         c_es, c_def = costs.c_es.tolist(), costs.c_defender.tolist()
+        awards_out = self.awards_out
         for k in range(n):
             if playing[k]:
-                award = self.awards_out.get(k)
+                award = awards_out.get(k)
                 if award is not None and step >= award.expires:
-                    del self.awards_out[k]
+                    del awards_out[k]
                     award = None
                 messages.append(Message(k, step, c_es[k], c_def[k], award))
         self.radio.exchange(step, messages)
 
-        gap = view.own_pos - view.ball
-        reached = np.hypot(gap[:, 0], gap[:, 1]) < self.field.robot_radius + self.field.ball_radius + REACH
         roles: list[Role] = [Role.OUT] * n
         beliefs: list[list[Role] | None] = [None] * n
-        solved: dict[tuple, list[Role]] = {}  # robots whose mailboxes agree reach the same assignment
+        reached = None  # who is at the ball: only a live pass award asks
+        solved = []  # robots whose mailboxes agree reach the same assignment
+        boxes = self.radio.mailboxes
         for k in range(n):
             if playing[k]:
-                box = self.radio.mailboxes[k]
-                winner, previous = box.winner(step, playing, reached), self.previous[k]
-                key = (tuple(box.c_es), tuple(box.c_defender), winner,
-                       None if previous is None else tuple(previous))
-                if key not in solved:
-                    solved[key] = assign_roles(box.c_es, box.c_defender, playing, winner, previous,
-                                               self.config.role_inertia)
-                beliefs[k] = solved[key]
-                roles[k] = beliefs[k][k]
+                box, winner = boxes[k], None
+                if box.awards:
+                    if reached is None:
+                        gap = view.own_pos - view.ball
+                        reached = np.hypot(gap[:, 0], gap[:, 1]) < self.at_ball
+                    winner = box.winner(step, playing, reached)
+                previous = self.previous[k]
+                for c_es_k, c_def_k, winner_k, previous_k, assignment in solved:
+                    if (winner_k == winner and previous_k == previous and c_es_k == box.c_es
+                            and c_def_k == box.c_defender):
+                        break
+                else:
+                    assignment = assign_roles(box.c_es, box.c_defender, playing, winner, previous,
+                                              self.config.role_inertia)
+                    solved.append((box.c_es, box.c_defender, winner, previous, assignment))
+                beliefs[k] = assignment
+                roles[k] = assignment[k]
 
         aims = costs.aim.copy()
         auctioneer = receiver = None

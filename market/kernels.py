@@ -2,7 +2,8 @@
 
 On a team of five numpy pays about a microsecond per operation whatever the array size, and a cost
 evaluation takes a few hundred; these loops do the same arithmetic in a few microseconds. Each
-kernel is documented, as a rule, where it is used (costs.py).
+kernel is documented, as a rule, where it is used (costs.py, plays.py). They reproduce the Python
+they replaced bit for bit (tests/test_market_speed_equivalence.py).
 """
 
 from __future__ import annotations
@@ -11,6 +12,10 @@ import math
 
 import numpy as np
 from numba import njit
+
+from soccer_env.teams.skills import _free_direction, _steer_clear, _wall_forces, inverse_square
+
+from market.roles import Role
 
 TWO_PI = 2.0 * math.pi
 
@@ -22,14 +27,9 @@ def wrap(a: float) -> float:
 
 
 @njit(cache=True)
-def lane_block(sx, sy, ex, ey, ox, oy, half_width, spread):
-    """How much the obstacle at (ox, oy) obstructs the lane from (sx, sy) to (ex, ey)."""
-    dx, dy = ex - sx, ey - sy
-    length = math.hypot(dx, dy)
-    if length < 1e-12:
-        return 0.0
-    ux, uy = dx / length, dy / length
-    rx, ry = ox - sx, oy - sy
+def block(ux, uy, length, rx, ry, half_width, spread):
+    """How much an obstacle at (rx, ry) from a lane's start obstructs the lane of direction
+    (ux, uy) and ``length``."""
     along = rx * ux + ry * uy
     if along <= 0.0 or along >= length:
         return 0.0
@@ -38,15 +38,39 @@ def lane_block(sx, sy, ex, ey, ox, oy, half_width, spread):
 
 
 @njit(cache=True)
+def lane(sx, sy, ex, ey, robots, skip_a, skip_b, half_width, spread, bound=np.inf):
+    """The obstruction of the lane from (sx, sy) to (ex, ey) by every robot but ``skip_a`` and
+    ``skip_b``; its length and direction are worked out once for all the robots. The count stops
+    once it reaches ``bound`` (it only grows): the caller wants only lanes clearer than that."""
+    dx, dy = ex - sx, ey - sy
+    length = math.hypot(dx, dy)
+    if length < 1e-12:
+        return 0.0
+    ux, uy = dx / length, dy / length
+    s = 0.0
+    for c in range(robots.shape[0]):
+        if c != skip_a and c != skip_b:
+            s += block(ux, uy, length, robots[c, 0] - sx, robots[c, 1] - sy, half_width, spread)
+            if s >= bound:
+                break
+    return s
+
+
+@njit(cache=True)
 def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
     """out[a, b]: obstruction of the lane from start[a] to end[a, b] by the counted obstacles."""
     for a in range(end.shape[0]):
+        sx, sy = start[a, 0], start[a, 1]
         for b in range(end.shape[1]):
+            dx, dy = end[a, b, 0] - sx, end[a, b, 1] - sy
+            length = math.hypot(dx, dy)
             s = 0.0
-            for c in range(obstacles.shape[0]):
-                if counts[a, c]:
-                    s += lane_block(start[a, 0], start[a, 1], end[a, b, 0], end[a, b, 1],
-                                    obstacles[c, 0], obstacles[c, 1], half_width, spread)
+            if length >= 1e-12:
+                ux, uy = dx / length, dy / length
+                for c in range(obstacles.shape[0]):
+                    if counts[a, c]:
+                        s += block(ux, uy, length, obstacles[c, 0] - sx, obstacles[c, 1] - sy,
+                                   half_width, spread)
             out[a, b] = s
 
 
@@ -57,13 +81,11 @@ def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane
     index of the clearest aim point and its clearance; every robot but ``j`` is an obstacle."""
     best, best_k = np.inf, 0
     for k in range(aims.shape[0]):
-        s = 0.0
-        for c in range(robots.shape[0]):
-            if c != j:
-                s += lane_block(x, y, aims[k, 0], aims[k, 1], robots[c, 0], robots[c, 1],
-                                ball_lane, spread)
+        s = lane(x, y, aims[k, 0], aims[k, 1], robots, j, j, ball_lane, spread, best)
         if s < best:
             best, best_k = s, k
+            if best == 0.0:  # a free lane: no later aim can be clearer
+                break
     shot = math.atan2(aims[best_k, 1] - by, aims[best_k, 0] - bx)
     sx, sy = bx - kick_offset * math.cos(shot), by - kick_offset * math.sin(shot)
     to_ball = math.atan2(by - y, bx - x)
@@ -74,19 +96,17 @@ def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane
 
 @njit(cache=True)
 def team_costs(pos, heading, robots, ball, aims, own_goal, max_speed, turn_rate, ball_lane,
-               robot_lane, spread, kick_offset, w_es, w_def, c_es, c_def, aim_index, clear_goal):
+               robot_lane, spread, kick_offset, w_es, w_def, c_es, c_def, aim, clear_goal):
     """Eq. (1) and (4) for every player; ``robots`` holds the own players first (see costs.py)."""
     bx, by = ball[0], ball[1]
     px_def, py_def = 0.5 * (own_goal[0] + bx), 0.5 * (own_goal[1] + by)
     for j in range(pos.shape[0]):
         x, y = pos[j, 0], pos[j, 1]
-        c_es[j], aim_index[j], clear_goal[j] = score_cost(
+        c_es[j], k, clear_goal[j] = score_cost(
             j, x, y, heading[j], bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
             kick_offset, w_es)
-        clear = 0.0
-        for c in range(robots.shape[0]):
-            if c != j:
-                clear += lane_block(x, y, px_def, py_def, robots[c, 0], robots[c, 1], robot_lane, 0.0)
+        aim[j, 0], aim[j, 1] = aims[k, 0], aims[k, 1]
+        clear = lane(x, y, px_def, py_def, robots, j, j, robot_lane, 0.0)
         t_dist = math.hypot(px_def - x, py_def - y) / max_speed
         t_align = abs(wrap(math.atan2(py_def - y, px_def - x) - heading[j])) / turn_rate
         c_def[j] = w_def[0] * t_dist + w_def[1] * t_align + w_def[2] * clear
@@ -106,11 +126,107 @@ def bidder_costs(robots, heading, auctioneer, ball, targets, bidders, aims, max_
         if dist > pass_range:
             out[b] = np.inf
             continue
-        clear = 0.0
-        for c in range(robots.shape[0]):
-            if c != auctioneer and c != i:
-                clear += lane_block(ball[0], ball[1], tx, ty, robots[c, 0], robots[c, 1], ball_lane, spread)
+        clear = lane(ball[0], ball[1], tx, ty, robots, auctioneer, i, ball_lane, spread)
         turn = abs(wrap(math.atan2(ty - ay, tx - ax) - heading[auctioneer]))
         c_es_i = score_cost(i, robots[i, 0], robots[i, 1], heading[i], tx, ty, robots, aims,
                             max_speed, turn_rate, ball_lane, spread, kick_offset, w_es)[0]
         out[b] = w_es[0] * dist / max_speed + w_es[1] * turn / turn_rate + mu_4 * clear + c_es_i
+
+
+# ------------------------------------------------------------------ the plays (plays.py)
+# The point skills of soccer_env.teams.skills, compiled with the same complex arithmetic (numba's
+# complex operations round as CPython's), so the motors are bit-identical to the skills'.
+ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = map(int, Role)  # plain ints: numba constants
+TINY = 1e-12
+
+
+@njit(cache=True)
+def angle(v):
+    return math.atan2(v.imag, v.real)
+
+
+@njit(cache=True)
+def direction(heading):
+    return complex(math.cos(heading), math.sin(heading))
+
+
+@njit(cache=True)
+def curl_behind(pos, ball, aim, offset, around, swing):
+    back = ball - aim
+    back /= max(abs(back), TINY)
+    rel = angle((pos - ball) * back.conjugate())
+    if abs(rel) <= swing:
+        return ball + offset * back
+    return ball + around * back * direction(rel - swing if rel > 0 else rel + swing)
+
+
+@njit(cache=True)
+def attraction(pos, target, zero_within, full_beyond):
+    v = target - pos
+    d = abs(v)
+    if d <= zero_within:
+        return 0j
+    return min((d - zero_within) / (full_beyond - zero_within), 1.0) / d * v
+
+
+@njit(cache=True)
+def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, mate_gains,
+           opp_gains, radius, ball_radius, kick_zone, half_length, half_width, goal_half_width,
+           walls, near, behind, around, free_cone, kick_cone, arrive, support_back, support_side,
+           out):
+    """out (n, 3): the motor commands of plays.py's table for ``roles``.
+
+    It calls the team skills' kernels of soccer_env.teams.skills. numba's cache checks only this
+    file, so after an edit of skills.py delete market/__pycache__ (a test compares this kernel
+    with its Python to catch a stale one).
+    """
+    n = own_pos.shape[0]
+    robots = np.empty(n + opp_pos.shape[0], np.complex128)  # skills.points: own, then opponents
+    for i in range(n):
+        robots[i] = complex(own_pos[i, 0], own_pos[i, 1])
+    for i in range(opp_pos.shape[0]):
+        robots[n + i] = complex(opp_pos[i, 0], opp_pos[i, 1])
+    pos, opp_goal, own_goal = robots[:n], complex(half_length, 0.0), complex(-half_length, 0.0)
+    push = (inverse_square(pos, pos, mate_gains, radius)
+            + inverse_square(pos, robots[n:], opp_gains, radius)
+            + _wall_forces(pos, half_length, half_width, walls))
+    free = _free_direction(pos, opp_goal, robots, radius, ball_radius, radius + kick_zone, near)
+    ball = complex(ball_xy[0], ball_xy[1])
+    side = -1j if ball.imag > 0 else 1j  # SECOND takes the roomier side of the ball
+    back = ball - support_back
+    headings, reach = np.empty(n), np.empty(n)
+    for k in range(n):
+        p, hk, role = pos[k], heading[k], roles[k]
+        if role == ATTACKER:
+            if passing == k:
+                aim = angle(complex(aims[k, 0], aims[k, 1]) - ball)
+            else:
+                aim = free[k] if abs(free[k]) <= free_cone else angle(opp_goal - p)
+            target = curl_behind(p, ball, ball + direction(aim), behind, around, math.pi / 2)
+            kick = can_kick[k] and abs(angle((ball - p) * direction(aim).conjugate())) < kick_cone
+            headings[k] = hk if kick else angle(target - p)  # a kick leaves along the heading
+            out[k, 1] = 1.0
+            out[k, 2] = 1.0 if kick else 0.0
+            reach[k] = 0.0 if kick else abs(target - p)  # steer round robots short of the ball
+            continue
+        if role == OUT:  # a disabled robot stands
+            force = 0j
+        else:
+            if role == GOALIE:  # skills.goalie_spot
+                to_ball = ball + half_length
+                spot = complex(radius - half_length,
+                               goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
+            elif role == DEFENDER:
+                spot = 0.5 * (own_goal + ball)
+            else:  # skills.inside
+                z = back + (side if role == SECOND else -side) * support_side
+                spot = complex(min(max(z.real, radius - half_length), half_length - radius),
+                               min(max(z.imag, radius - half_width), half_width - radius))
+            force = attraction(p, spot, 0.0, arrive) + push[k]
+        headings[k] = angle(force) if force != 0j else hk
+        out[k, 1] = min(abs(force), 1.0)  # within [0, 1], where skills.commands clips it
+        out[k, 2] = 0.0
+        reach[k] = 0.0
+    headings = _steer_clear(pos, headings, robots, radius, near, reach)
+    for k in range(n):  # skills.commands
+        out[k, 0] = (headings[k] + math.pi) % TWO_PI / math.pi - 1.0

@@ -27,11 +27,8 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams.skills import (
-    angle, attraction, commands, curl_behind, direction, free_direction, goalie_spot, inside,
-    inverse_square, off_angle, points, steer_clear, wall_forces,
-)
 
+from market import kernels
 from market.config import MarketConfig
 from market.roles import Role
 
@@ -71,53 +68,18 @@ class Plays:
         self.opp_gains = np.full((n, n), self.config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
-        self.opp_goal = complex(field.half_length, 0.0)
-        self.own_goal = complex(-field.half_length, 0.0)
 
     def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
         f, c = self.field, self.config
-        R = f.robot_radius
-        pos = points(view.own_pos)
-        robots = np.concatenate([pos, points(view.opp_pos)])
-        ball = complex(view.ball[0], view.ball[1])
-        push = (inverse_square(pos, pos, self.mate_gains, R)
-                + inverse_square(pos, points(view.opp_pos), self.opp_gains, R)
-                + wall_forces(pos, f, c.walls)).tolist()
-        free = free_direction(pos, self.opp_goal, robots, f, c.near).tolist()
-        side = -1j if ball.imag > 0 else 1j  # SECOND takes the roomier side of the ball
-        back = ball - c.support_back
-        headings, speeds, kicks, reach = [], [], [], []
-        for k, role in enumerate(roles):
-            p, hk = complex(*view.own_pos[k]), float(view.own_heading[k])
-            if role == Role.ATTACKER:
-                if passing == k:
-                    aim = angle(complex(*aims[k]) - ball)
-                else:
-                    aim = free[k] if abs(free[k]) <= c.free_cone else angle(self.opp_goal - p)
-                target = curl_behind(p, ball, ball + direction(aim), self.behind, self.around, math.pi / 2)
-                kick = bool(view.can_kick[k]) and off_angle(ball - p, direction(aim)) < c.kick_cone
-                headings.append(hk if kick else angle(target - p))  # a kick leaves along the heading
-                speeds.append(1.0)
-                kicks.append(kick)
-                reach.append(0.0 if kick else abs(target - p))  # steer round robots short of the ball
-                continue
-            if role == Role.OUT:  # a disabled robot stands
-                force = 0j
-            else:
-                if role == Role.GOALIE:
-                    spot = goalie_spot(ball, f, R)
-                elif role == Role.DEFENDER:
-                    spot = 0.5 * (self.own_goal + ball)
-                else:
-                    spot = inside(back + (side if role == Role.SECOND else -side) * c.support_side, f, R)
-                force = attraction(p, spot, 0.0, c.arrive) + push[k]
-            headings.append(angle(force) if force else hk)
-            speeds.append(min(abs(force), 1.0))
-            kicks.append(False)
-            reach.append(0.0)
-        headings = steer_clear(pos, np.array(headings), robots, f, c.near, np.array(reach))
-        return commands(headings.tolist(), speeds, kicks)
+        out = np.empty((len(view.own_pos), 3), np.float32)
+        kernels.motors(view.own_pos, view.opp_pos, view.own_heading, view.ball, view.can_kick,
+                       np.array(roles, dtype=np.int64), aims, -1 if passing is None else passing,
+                       self.mate_gains, self.opp_gains, f.robot_radius, f.ball_radius, f.kick_zone,
+                       f.half_length, f.half_width, f.goal_half_width, c.walls, c.near, self.behind,
+                       self.around, c.free_cone, c.kick_cone, c.arrive, c.support_back,
+                       c.support_side, out)
+        return out
 
 
 __all__ = ["Plays", "PlaysConfig"]

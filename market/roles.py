@@ -37,6 +37,7 @@ class Role(IntEnum):
 
 
 N_ACTIONS = 4
+ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = Role  # plain names: read faster than Role.X
 
 
 def assign_roles(c_es, c_defender, playing, winner: int | None = None,
@@ -46,25 +47,40 @@ def assign_roles(c_es, c_defender, playing, winner: int | None = None,
     n = len(playing)
     c_attack, c_support = c_es, c_es
     if previous is not None and inertia:
-        c_attack = [c - inertia if r == Role.ATTACKER else c for c, r in zip(c_es, previous)]
-        c_support = [c - inertia if r == Role.SECOND else c for c, r in zip(c_es, previous)]
-        c_defender = [c - inertia if r == Role.DEFENDER else c for c, r in zip(c_defender, previous)]
-    roles = [Role.OUT] * n
+        c_attack, c_support, c_defender = list(c_es), list(c_es), list(c_defender)
+        for k, r in enumerate(previous):
+            if r == ATTACKER:
+                c_attack[k] -= inertia
+            elif r == SECOND:
+                c_support[k] -= inertia
+            elif r == DEFENDER:
+                c_defender[k] -= inertia
+    roles = [OUT] * n
     if playing[0]:
-        roles[0] = Role.GOALIE
+        roles[0] = GOALIE
     field = [k for k in range(1, n) if playing[k]]
     if not field:
         return roles
-    attacker = winner if winner in field else min(field, key=lambda k: (c_attack[k], k))
-    roles[attacker] = Role.ATTACKER
+    attacker = winner if winner in field else lowest(c_attack, field)
+    roles[attacker] = ATTACKER
     rest = [k for k in field if k != attacker]
     if rest:
-        defender = min(rest, key=lambda k: (c_defender[k], k))
-        roles[defender] = Role.DEFENDER
+        defender = lowest(c_defender, rest)
+        roles[defender] = DEFENDER
         rest = sorted((k for k in rest if k != defender), key=lambda k: (c_support[k], k))
         for rank, k in enumerate(rest):
-            roles[k] = Role.SECOND if rank == 0 else Role.THIRD
+            roles[k] = SECOND if rank == 0 else THIRD
     return roles
+
+
+def lowest(costs, players: list[int]):
+    """The player of ``players`` (in increasing order) with the lowest cost, ties to the lower
+    number: ``min(players, key=lambda k: (costs[k], k))`` without building the keys."""
+    best = players[0]
+    for k in players:
+        if costs[k] < costs[best]:
+            best = k
+    return best
 
 
 def auction(c_auctioneer: float, bidders, c_bidders) -> int | None:

@@ -16,7 +16,7 @@ import pytest
 
 import market
 import soccer_env
-from market import CommConfig, Market, MarketConfig, MarketTeam, Role
+from market import CommConfig, Market, MarketConfig, MarketTeam, Role, kernels
 from soccer_env import FieldConfig, TeamView, play_match
 
 STEPS = 3000
@@ -178,3 +178,26 @@ def test_coordinator_trajectories_are_bit_identical(key):
 def test_market_decisions_on_random_scenes_are_bit_identical(key):
     seed, lossy = key
     assert scene_hash(seed, LOSSY if lossy else None) == SCENE_HASHES[key]
+
+
+def test_the_plays_kernel_matches_its_python():
+    """market.kernels.motors calls soccer_env.teams.skills' kernels, which numba's cache does not
+    watch: after an edit of skills.py a stale cached kernel would differ from its own Python
+    (then delete market/__pycache__)."""
+    field = FieldConfig()
+    plays = Market(field).plays
+    rng = np.random.default_rng(0)
+    box = np.array([field.half_length, field.half_width]) - field.robot_radius
+    for _ in range(200):
+        own, opp = rng.uniform(-box, box, (5, 2)), rng.uniform(-box, box, (5, 2))
+        args = [own, opp, rng.uniform(-np.pi, np.pi, 5), own[1] + rng.normal(0.0, 0.1, 2),
+                rng.random(5) < 0.5, rng.integers(0, 6, 5), rng.uniform(-box, box, (5, 2)),
+                int(rng.integers(-1, 5)), plays.mate_gains, plays.opp_gains, field.robot_radius,
+                field.ball_radius, field.kick_zone, field.half_length, field.half_width,
+                field.goal_half_width, plays.config.walls, plays.config.near, plays.behind,
+                plays.around, plays.config.free_cone, plays.config.kick_cone, plays.config.arrive,
+                plays.config.support_back, plays.config.support_side]
+        compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
+        kernels.motors(*args, compiled)
+        kernels.motors.py_func(*args, python)
+        assert compiled.tobytes() == python.tobytes()
