@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
@@ -32,9 +31,9 @@ class Award:
     expires: int
 
 
-class Message(NamedTuple):
-    """One robot's broadcast of one step (a named tuple: five are made every step, in a third of
-    a frozen dataclass's time)."""
+@dataclass(frozen=True)
+class Message:
+    """One robot's broadcast of one step."""
 
     sender: int
     stamp: int
@@ -93,6 +92,23 @@ class Radio:
         self.rng = rng
         self.in_flight: deque[tuple[int, list[Message]]] = deque()
         self.mailboxes = [Mailbox(self.n) for _ in range(self.n)]
+
+    def broadcast(self, step: int, playing: list[bool], c_es: list[float], c_defender: list[float],
+                  awards: dict[int, Award]) -> None:
+        """Every playing robot's broadcast of this step: its costs, and its pass in the air from
+        ``awards`` (by passer). When all play on a perfect, instant radio (the paper's), they are
+        copied straight into every mailbox, as ``exchange`` would file them, without messages."""
+        n = len(playing)
+        if self.comm.loss > 0.0 or self.comm.latency > 0 or n != self.n or not all(playing):
+            self.exchange(step, [Message(k, step, c_es[k], c_defender[k], awards.get(k))
+                                 for k in range(n) if playing[k]])
+            return
+        stamp = [step] * n
+        passes = [Message(k, step, c_es[k], c_defender[k], awards[k]) for k in sorted(awards)]
+        for box in self.mailboxes:
+            box.c_es[:], box.c_defender[:], box.stamp[:] = c_es, c_defender, stamp
+            if passes:
+                box.file(passes)  # for the awards
 
     def exchange(self, step: int, messages: list[Message]) -> None:
         """Send this step's broadcasts and deliver every one that is due into every mailbox."""

@@ -113,10 +113,10 @@ class CostEngine:
         f = self.field
         n = len(view.own_pos)
         c_es, c_def, clear, aim = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2))
-        kernels.team_costs(view.own_pos, view.own_heading, np.concatenate([view.own_pos, view.opp_pos]),
-                           view.ball, self.aims, self._own_goal, f.max_speed, f.max_turn_rate,
-                           self.ball_lane, self.robot_lane, self.spread, self.kick_offset,
-                           self._w_es, self._w_def, c_es, c_def, aim, clear)
+        kernels.team_costs(view.own_pos, view.opp_pos, view.own_heading, view.ball, self.aims,
+                           self._own_goal, f.max_speed, f.max_turn_rate, self.ball_lane,
+                           self.robot_lane, self.spread, self.kick_offset, self._w_es, self._w_def,
+                           c_es, c_def, aim, clear)
         return TeamCosts(c_es=c_es, c_defender=c_def, aim=aim, clear_goal=clear)
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
@@ -141,10 +141,10 @@ class CostEngine:
         f, m = self.field, self.market
         targets = np.array(self._reception_points(view, bidders))
         out = np.empty(len(bidders))
-        kernels.bidder_costs(np.concatenate([view.own_pos, view.opp_pos]), view.own_heading,
-                             auctioneer, view.ball, targets, np.array(bidders, dtype=np.int64),
-                             self.aims, f.max_speed, f.max_turn_rate, self.ball_lane, self.spread,
-                             self.kick_offset, self._w_es, m.mu_4, m.pass_range, out)
+        kernels.bidder_costs(view.own_pos, view.opp_pos, view.own_heading, auctioneer, view.ball,
+                             targets, np.array(bidders, dtype=np.int64), self.aims, f.max_speed,
+                             f.max_turn_rate, self.ball_lane, self.spread, self.kick_offset,
+                             self._w_es, m.mu_4, m.pass_range, out)
         return out
 
 

@@ -23,7 +23,7 @@ import numpy as np
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 
-from market.comm import Award, Message, Radio
+from market.comm import Award, Radio
 from market.config import MarketConfig
 from market.costs import CostEngine, TeamCosts
 from market.plays import Plays
@@ -93,17 +93,10 @@ class Market:
             self.awards_out.clear()
         costs = self.costs.team_costs(view)
         playing = view.active.tolist()  # read five times a robot: a list is faster than an array
-        messages = []
-        c_es, c_def = costs.c_es.tolist(), costs.c_defender.tolist()
-        awards_out = self.awards_out
-        for k in range(n):
-            if playing[k]:
-                award = awards_out.get(k)
-                if award is not None and step >= award.expires:
-                    del awards_out[k]
-                    award = None
-                messages.append(Message(k, step, c_es[k], c_def[k], award))
-        self.radio.exchange(step, messages)
+        c_es, c_def, awards_out = costs.c_es.tolist(), costs.c_defender.tolist(), self.awards_out
+        for k in [k for k, award in awards_out.items() if playing[k] and step >= award.expires]:
+            del awards_out[k]  # a playing robot stops broadcasting its pass when it expires
+        self.radio.broadcast(step, playing, c_es, c_def, awards_out)
 
         roles: list[Role] = [Role.OUT] * n
         beliefs: list[list[Role] | None] = [None] * n

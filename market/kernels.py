@@ -95,13 +95,14 @@ def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane
 
 
 @njit(cache=True)
-def team_costs(pos, heading, robots, ball, aims, own_goal, max_speed, turn_rate, ball_lane,
+def team_costs(own_pos, opp_pos, heading, ball, aims, own_goal, max_speed, turn_rate, ball_lane,
                robot_lane, spread, kick_offset, w_es, w_def, c_es, c_def, aim, clear_goal):
-    """Eq. (1) and (4) for every player; ``robots`` holds the own players first (see costs.py)."""
+    """Eq. (1) and (4) for every player (see costs.py)."""
+    robots = np.concatenate((own_pos, opp_pos))  # every robot, the own players first
     bx, by = ball[0], ball[1]
     px_def, py_def = 0.5 * (own_goal[0] + bx), 0.5 * (own_goal[1] + by)
-    for j in range(pos.shape[0]):
-        x, y = pos[j, 0], pos[j, 1]
+    for j in range(own_pos.shape[0]):
+        x, y = own_pos[j, 0], own_pos[j, 1]
         c_es[j], k, clear_goal[j] = score_cost(
             j, x, y, heading[j], bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
             kick_offset, w_es)
@@ -113,11 +114,12 @@ def team_costs(pos, heading, robots, ball, aims, own_goal, max_speed, turn_rate,
 
 
 @njit(cache=True)
-def bidder_costs(robots, heading, auctioneer, ball, targets, bidders, aims, max_speed, turn_rate,
-                 ball_lane, spread, kick_offset, w_es, mu_4, pass_range, out):
+def bidder_costs(own_pos, opp_pos, heading, auctioneer, ball, targets, bidders, aims, max_speed,
+                 turn_rate, ball_lane, spread, kick_offset, w_es, mu_4, pass_range, out):
     """Eq. (2) for each bidder as the auctioneer prices it (costs.py): the pass's t_dist, the
     auctioneer's t_align and clear_teammate, plus the bidder's C_ES with the ball at its
     reception point; inf beyond pass range."""
+    robots = np.concatenate((own_pos, opp_pos))  # every robot, the own players first
     ax, ay = robots[auctioneer, 0], robots[auctioneer, 1]
     for b in range(bidders.shape[0]):
         i = bidders[b]

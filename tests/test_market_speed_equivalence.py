@@ -16,7 +16,8 @@ import pytest
 
 import market
 import soccer_env
-from market import CommConfig, Market, MarketConfig, MarketTeam, Role, kernels
+from market import (Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role,
+                    kernels)
 from soccer_env import FieldConfig, TeamView, play_match
 
 STEPS = 3000
@@ -201,3 +202,28 @@ def test_the_plays_kernel_matches_its_python():
         kernels.motors(*args, compiled)
         kernels.motors.py_func(*args, python)
         assert compiled.tobytes() == python.tobytes()
+
+
+def test_broadcast_files_what_exchange_files():
+    """Radio.broadcast's shortcut for the perfect radio leaves every mailbox as exchange does."""
+    rng = np.random.default_rng(0)
+    n = 5
+    for comm in (CommConfig(), CommConfig(latency=1)):
+        direct, messaged = Radio(n, comm), Radio(n, comm)
+        awards: dict[int, Award] = {}
+        for step in range(3000):
+            playing = (rng.random(n) > 0.1).tolist()
+            c_es, c_def = rng.random(n).tolist(), rng.random(n).tolist()
+            if rng.random() < 0.05:
+                k = int(rng.integers(1, n))
+                awards[k] = Award(k, int(rng.integers(1, n)), step, step + int(rng.integers(1, 40)))
+            for k in [k for k, a in awards.items() if step >= a.expires]:
+                del awards[k]
+            direct.broadcast(step, playing, c_es, c_def, awards)
+            messaged.exchange(step, [Message(k, step, c_es[k], c_def[k], awards.get(k))
+                                     for k in range(n) if playing[k]])
+            reached = rng.random(n) < 0.2
+            for a, b in zip(direct.mailboxes, messaged.mailboxes):
+                assert a.winner(step, playing, reached) == b.winner(step, playing, reached)
+                assert (a.c_es, a.c_defender, a.stamp, list(a.awards.items()), a.consumed) == \
+                    (b.c_es, b.c_defender, b.stamp, list(b.awards.items()), b.consumed)
