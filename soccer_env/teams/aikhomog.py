@@ -18,7 +18,7 @@ from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
     angle, commands, curl_behind, direction, free_direction, goalie_spot, inverse_square,
-    off_angle, points, steer_clear, wall_forces,
+    off_angle, scene, steer_clear, wall_forces,
 )
 
 
@@ -53,11 +53,7 @@ class AIKHomoG(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         c = self.config
-        pos = points(view.own_pos)
-        robots = np.concatenate([pos, points(view.opp_pos)])
-        ball = complex(view.ball[0], view.ball[1])
-        players = pos.tolist()
-        dist = [abs(ball - p) for p in players]
+        pos, _, robots, ball, players, dist = scene(view)
         closest = min(dist)
         # a teammate near the ball on its own-goal side covers a ball that is behind us
         covered = any(d < self.NEAR and p.real < ball.real for p, d in zip(players, dist))

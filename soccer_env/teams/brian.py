@@ -17,7 +17,7 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, back_away, behind_ball_in_x, clear_shot, commands, curl_behind, kick_spot, points,
+    angle, back_away, behind_ball_in_x, clear_shot, commands, curl_behind, kick_spot, scene,
 )
 
 
@@ -63,11 +63,7 @@ class BrianTeam(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         c = self.config
-        pos = points(view.own_pos)
-        robots = np.concatenate([pos, points(view.opp_pos)])
-        ball = complex(view.ball[0], view.ball[1])
-        players = pos.tolist()
-        dist = [abs(ball - p) for p in players]
+        pos, _, robots, ball, players, dist = scene(view)
         chasing = self.chasers(dist, range(len(players)))
         clear = clear_shot(pos, self.goal, robots, c)
         crowded, away = back_away(pos, robots, c, self.gaps)

@@ -17,7 +17,7 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, back_away, behind_ball, commands, curl_behind, direction, off_angle, points,
+    angle, back_away, behind_ball, commands, curl_behind, direction, off_angle, scene,
 )
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
@@ -49,12 +49,7 @@ class DTeam(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         c = self.config
-        pos = points(view.own_pos)
-        opp = points(view.opp_pos)
-        robots = np.concatenate([pos, opp])
-        ball = complex(view.ball[0], view.ball[1])
-        players = pos.tolist()
-        dist = [abs(ball - p) for p in players]
+        pos, opp, robots, ball, players, dist = scene(view)
         closest = dist.index(min(dist))
         crowded, away = back_away(pos, robots, c, self.gaps)
         their_goalie = min(opp.tolist(), key=lambda o: abs(self.goal - o))

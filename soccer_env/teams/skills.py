@@ -24,6 +24,7 @@ arrays and then answer in that form, as simple.py's chaser uses them.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -38,6 +39,29 @@ TAU = 2 * math.pi
 def points(xy) -> np.ndarray:
     """(..., 2) coordinates as (...,) complex points."""
     return np.ascontiguousarray(xy, dtype=np.float64).view(np.complex128)[..., 0]
+
+
+class Scene(NamedTuple):
+    """A team's view as complex points, the form every team's decision starts from."""
+
+    pos: np.ndarray
+    """(n,) own players."""
+    opp: np.ndarray
+    """(n,) opponents."""
+    robots: np.ndarray
+    """(2n,) own players, then opponents: the obstacles."""
+    ball: complex
+    players: list[complex]
+    """``pos`` as a list, for per-player loops."""
+    dist: list[float]
+    """Each own player's distance to the ball."""
+
+
+def scene(view) -> Scene:
+    pos, opp = points(view.own_pos), points(view.opp_pos)
+    ball = complex(view.ball[0], view.ball[1])
+    players = pos.tolist()
+    return Scene(pos, opp, np.concatenate([pos, opp]), ball, players, [abs(ball - p) for p in players])
 
 
 def coordinates(z) -> np.ndarray:
