@@ -30,7 +30,7 @@ def field_step_s(steps: int) -> float:
     blue.reset(env.config, np.random.default_rng(0))
     start = time.perf_counter()
     for _ in range(steps):
-        m = blue.act(env._views[0])
+        m = blue.act(env.view())
         env.step({f"blue_{k}": m[k] for k in range(5)})
     return (time.perf_counter() - start) / steps
 
@@ -53,7 +53,7 @@ def market_step_s(steps: int) -> float:
     team.reset(env.config, np.random.default_rng(0))
     spent = 0.0
     for _ in range(steps):
-        view = env._views[0]
+        view = env.view()
         start = time.perf_counter()
         m = team.act(view)
         spent += time.perf_counter() - start

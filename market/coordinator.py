@@ -167,7 +167,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         _, field_infos = self.env.reset(seed=seed, options=options)
         self.market.reset(self.env.np_random.spawn(1)[0])
         self.agents = self.possible_agents[:]
-        self.decision = self.market.decide(self.env._views[0])
+        self.decision = self.market.decide(self.env.view())
         return self._observations(), self._infos(field_infos, steps=0)
 
     def step(self, actions: dict):
@@ -178,12 +178,12 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         while True:
             roles = [r if r in (Role.ATTACKER, Role.GOALIE, Role.OUT) or k not in chosen else chosen[k]
                      for k, r in enumerate(self.decision.roles)]
-            motors = self.market.act(self.env._views[0], self.decision, roles)
+            motors = self.market.act(self.env.view(), self.decision, roles)
             _, field_rewards, _, field_trunc, field_infos = self.env.step(
                 {f"blue_{k}": motors[k] for k in range(self.n)})
             reward += field_rewards["blue_0"]
             steps += 1
-            self.decision = self.market.decide(self.env._views[0])
+            self.decision = self.market.decide(self.env.view())
             if steps == self.interval or not self.env.agents:
                 break
         done = not self.env.agents
@@ -216,7 +216,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
 
     # ------------------------------------------------------------------ observations
     def _observations(self) -> dict:
-        return dict(zip(self.possible_agents, market_state(self.env._views[0], self.market, self._cost_high)))
+        return dict(zip(self.possible_agents, market_state(self.env.view(), self.market, self._cost_high)))
 
     def _infos(self, field_infos: dict, steps: int) -> dict:
         out = {}

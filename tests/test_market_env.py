@@ -43,7 +43,7 @@ def test_state_layout_masks_and_overrides():
     env = market.parallel_env(opponent="chaser", max_cycles=200)
     obs, infos = env.reset(seed=4)
     for _ in range(200):
-        view = env.env._views[0]
+        view = env.env.view()
         perceptual = env.env._observations()
         attackers = [a for a in env.agents if infos[a]["role"] == Role.ATTACKER]
         assert len(attackers) == 1  # the market always has one primary attacker among four
@@ -129,7 +129,7 @@ def test_market_roles_reproduce_market_team_exactly():
     team = MarketTeam()
     team.reset(field.config, field.np_random.spawn(1)[0])
     for _ in range(steps):
-        motors = team.act(field._views[0])
+        motors = team.act(field.view())
         field.step({f"blue_{k}": motors[k] for k in range(5)})
         *_, infos = coordinator.step({a: int(infos[a]["role"]) for a in coordinator.agents})
         np.testing.assert_array_equal(coordinator.state(), field.state())
