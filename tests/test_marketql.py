@@ -15,7 +15,7 @@ from cli.main import app
 from cli.marketql import MarketQLTeam, load_policy, role_summary
 from cli.train import TrainConfig, _learner, train
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_tiling
-from market import Market, MarketConfig, Role
+from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
 from soccer_env import make_team, play_match
 from soccer_env.runner import GameSpec, kwargs_of, run_games
