@@ -14,6 +14,7 @@ import argparse
 import json
 import time
 
+from soccer_env.config import FieldConfig
 from soccer_env.match import play_match
 from soccer_env.teams import Team, make_team
 
@@ -54,7 +55,7 @@ def main() -> None:
     parser.add_argument("--minutes", type=float, default=3.0)
     parser.add_argument("--teams", default=",".join(TEAMS))
     args = parser.parse_args()
-    steps = round(args.minutes * 60 / 0.05)
+    steps = FieldConfig().cycles(args.minutes)
     for team in {*args.teams.split(","), *HEAVIEST}:
         play_match(team, team, seed=0, max_cycles=20)  # numba's first calls load their code
     report = {"minutes": args.minutes, "teams": {}}

@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from cli.train import TrainConfig, train
+from soccer_env import FieldConfig
 from soccer_env.runner import GameSpec, kwargs_of, run_games
 from soccer_env.stats import summarise
 
@@ -32,7 +33,7 @@ DESIGNS = {
 
 def evaluate(team: str, kwargs: dict, opponent: str, games: int, minutes: float) -> str:
     specs = [GameSpec(team, opponent, seed=500 + i // 2, home_side=("west", "east")[i % 2],
-                      max_cycles=round(minutes * 1200), home_kwargs=kwargs_of(kwargs)) for i in range(games)]
+                      max_cycles=FieldConfig().cycles(minutes), home_kwargs=kwargs_of(kwargs)) for i in range(games)]
     s = summarise(run_games(specs, workers=2).results)
     return f"{s.record} {s.goals_for}:{s.goals_against}"
 

@@ -56,7 +56,7 @@ def match(
     """Play one game between two scripted teams and print the score."""
     from soccer_env import FieldConfig, play_match
 
-    steps = max(1, round(minutes * 60 / FieldConfig().dt))
+    steps = FieldConfig().cycles(minutes)
     try:
         result = play_match(home, away, seed=seed, max_cycles=steps, home_side=home_side)
     except ValueError as err:
@@ -77,9 +77,10 @@ def match(
 def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float,
                team_kwargs: dict | None = None):
     """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
+    from soccer_env import FieldConfig
     from soccer_env.runner import GameSpec, kwargs_of
 
-    steps = max(1, round(minutes * 60 / 0.05))
+    steps = FieldConfig().cycles(minutes)
     return [GameSpec(team, opponent, seed=seed + i // 2, home_side=("west", "east")[i % 2],
                      max_cycles=steps, home_kwargs=kwargs_of(team_kwargs)) for i in range(games)]
 
@@ -320,7 +321,9 @@ def reproduce(
 
 
 def latest_checkpoint(run: Path) -> Path:
-    found = sorted((run / "checkpoints").glob("games_*.npz"))
+    from cli.train import checkpoints
+
+    found = checkpoints(run)
     if not found:
         fail(f"no checkpoint in {run / 'checkpoints'}")
     return found[-1]
@@ -336,15 +339,13 @@ def watch(
     every: int = typer.Option(2, min=1, help="With --record: keep one frame in this many steps."),
 ) -> None:
     """Show a game in a pygame window, or record it to a GIF or MP4 without a screen."""
-    import numpy as np
-
     import soccer_env
 
     if record is not None and record.suffix.lower() not in (".gif", ".mp4"):
         fail(f"--record must name a .gif or .mp4 file, got {record}")
     check_team(home)
     check_team(away)
-    steps = max(1, round(minutes * 60 / 0.05))
+    steps = soccer_env.FieldConfig().cycles(minutes)
     env = soccer_env.parallel_env(opponent=away, max_cycles=steps,
                                   render_mode="rgb_array" if record else "human")
     env.reset(seed=seed)

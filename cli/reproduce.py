@@ -30,7 +30,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from cli.main import game_specs, play_series
 from cli.marketql import ROLE_NAMES, role_summary
-from cli.train import TrainConfig, read_run, train
+from cli.train import TrainConfig, checkpoint_path, read_run, train
 from soccer_env.stats import permutation_test, summarise, t_quantile
 
 OPPONENTS = {"aikhomog": "AIKHomoG", "riy": "RIYTeam"}
@@ -155,7 +155,7 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
 
     train_run = out / "train"
     records, resumed["training_games"] = train_marketql(config, train_run)
-    checkpoint = train_run / "checkpoints" / f"games_{config.train_games:05d}.npz"
+    checkpoint = checkpoint_path(train_run, config.train_games)
     for opponent, paper_name in OPPONENTS.items():
         played, r, f = series("marketql", opponent, config, out / f"table2_{opponent}.jsonl",
                               f"Table 2: MarketQL v {paper_name}", {"checkpoint": str(checkpoint)})

@@ -85,7 +85,9 @@ class TrainConfig:
 
     @property
     def steps(self) -> int:
-        return max(1, round(self.minutes * 60 / 0.05))
+        from soccer_env import FieldConfig
+
+        return FieldConfig().cycles(self.minutes)
 
     def qlambda(self, game: int = 0):
         """The learner's hyperparameters for one game, epsilon on its schedule."""
@@ -181,7 +183,12 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
 
 
 # ---------------------------------------------------------------------- the run folder
-def _checkpoints(run: Path) -> list[Path]:
+def checkpoint_path(run: Path, games_done: int) -> Path:
+    return run / "checkpoints" / f"games_{games_done:05d}.npz"
+
+
+def checkpoints(run: Path) -> list[Path]:
+    """The run's checkpoints, oldest first."""
     return sorted((run / "checkpoints").glob("games_*.npz"))
 
 
@@ -191,7 +198,7 @@ def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_d
     np.copyto(agents[0].weights, weights)
     agents[0].decisions = decisions
     agents[0].config = config.qlambda(max(games_done - 1, 0))
-    path = run / "checkpoints" / f"games_{games_done:05d}.npz"
+    path = checkpoint_path(run, games_done)
     path.parent.mkdir(parents=True, exist_ok=True)
     agents[0].save(path, extra={"train_config": asdict(config), "games_done": games_done})
     return path
@@ -202,7 +209,7 @@ def read_run(run: Path) -> tuple[TrainConfig, np.ndarray | None, int, int]:
     from learners import checkpoint
 
     config = TrainConfig(**json.loads((run / "config.json").read_text()))
-    found = _checkpoints(run)
+    found = checkpoints(run)
     if not found:
         return config, None, 0, 0
     arrays, meta = checkpoint.read(found[-1])

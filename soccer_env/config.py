@@ -142,6 +142,10 @@ class FieldConfig:
         """Centre of the goal a team attacks, in its own frame."""
         return np.array([self.half_length, 0.0])
 
+    def cycles(self, minutes: float) -> int:
+        """Steps in ``minutes`` of game time (at least one)."""
+        return max(1, round(minutes * 60 / self.dt))
+
     def replace(self, **changes) -> "FieldConfig":
         return dataclasses.replace(self, **changes)
 

@@ -61,7 +61,7 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
                 results_path=None, ray_address: str | None = None, on_result=None) -> Standings:
     """Play every pair of ``teams`` once per seed from each end, through ``runner.run_games``
     (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes)."""
-    steps = max(1, round(minutes * 60 / FieldConfig().dt))
+    steps = FieldConfig().cycles(minutes)
     specs = [GameSpec(home, away, seed=seed, home_side=end, max_cycles=steps)
              for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
     report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,

@@ -77,7 +77,7 @@ class AIKHomoG(Team):
                 target = curl_behind(p, ball, ball + direction(aim), self.approach_offset,
                                      self.around, math.pi / 2)
                 kick = view.can_kick[i] and off_angle(ball - p, direction(aim)) < self.KICK_CONE
-                # a kicker holds its heading: the field turns a robot before it kicks
+                # a kicker holds its heading the step it kicks, following the ball's line
                 headings.append(view.own_heading[i] if kick else angle(target - p))
                 speeds.append(1.0)
                 kicks.append(kick)

@@ -74,7 +74,7 @@ class BrianTeam(Team):
             else:
                 heading, kick = (away[i] if crowded[i] else angle(ball - p)), False
             kick = kick and view.can_kick[i]
-            headings.append(view.own_heading[i] if kick else heading)  # the field turns before kicking
+            headings.append(view.own_heading[i] if kick else heading)  # a kicker follows the ball's line
             kicks.append(kick)
         n = len(headings)
         return commands(headings, [1.0] * n, kicks)

@@ -71,7 +71,7 @@ class DTeam(Team):
                 if behind_ball(p, ball, self.goal, self.LINED_UP):
                     kick = (view.can_kick[i] and abs(self.goal - p) < self.SHOT_RANGE
                             and off_angle(direction(view.own_heading[i]), self.goal - p) < self.FACING)
-                    # a kicker holds its heading: the field turns a robot before it kicks
+                    # a kicker holds its heading the step it kicks, following the ball's line
                     heading = view.own_heading[i] if kick else angle(self.goal - p)
                 else:
                     heading = angle(curl_behind(p, ball, self.goal, self.curl_offset,

@@ -81,7 +81,7 @@ class Kechze(BrianTeam):
                 else:
                     heading = angle(target - p)
             kick = kick and view.can_kick[i]
-            headings.append(view.own_heading[i] if kick else heading)  # the field turns before kicking
+            headings.append(view.own_heading[i] if kick else heading)  # a kicker follows the ball's line
             speeds.append(speed)
             kicks.append(kick)
         return commands(headings, speeds, kicks)

@@ -104,7 +104,7 @@ class RIYTeam(Team):
             force = w.target * attraction(p, target, 0.0, arrive) + push[i]
             kick = (role == ATTACKER and view.can_kick[i]
                     and off_angle(direction(view.own_heading[i]), self.goal - p) < w.kick_cone)
-            headings.append(view.own_heading[i] if kick else angle(force))  # the field turns first
+            headings.append(view.own_heading[i] if kick else angle(force))  # a kicker follows the ball's line
             speeds.append(min(abs(force), 1.0))
             kicks.append(kick)
         return commands(headings, speeds, kicks)
