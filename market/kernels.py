@@ -175,7 +175,7 @@ def attraction(pos, target, zero_within, full_beyond):
 def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, mate_gains,
            opp_gains, radius, ball_radius, kick_zone, half_length, half_width, goal_half_width,
            walls, near, behind, around, free_cone, kick_cone, arrive, support_back, support_side,
-           out):
+           goalie_depth, goalie_reach, help_reach, out):
     """out (n, 3): the motor commands of plays.py's table for ``roles``.
 
     It calls the team skills' kernels of soccer_env.teams.skills. numba's cache checks only this
@@ -194,12 +194,13 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
             + _wall_forces(pos, half_length, half_width, walls))
     free = _free_direction(pos, opp_goal, robots, radius, ball_radius, radius + kick_zone, near)
     ball = complex(ball_xy[0], ball_xy[1])
-    side = -1j if ball.imag > 0 else 1j  # SECOND takes the roomier side of the ball
+    roomy = -1j if ball.imag > 0 else 1j  # towards the field's long axis
     back = ball - support_back
     headings, reach = np.empty(n), np.empty(n)
     for k in range(n):
         p, hk, role = pos[k], heading[k], roles[k]
-        if role == ATTACKER:
+        if (role == ATTACKER or (role == GOALIE and abs(ball - own_goal) < goalie_reach)
+                or (role == THIRD and abs(ball - p) < help_reach)):  # plays the ball
             if passing == k:
                 aim = angle(complex(aims[k, 0], aims[k, 1]) - ball)
             else:
@@ -216,12 +217,14 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
         else:
             if role == GOALIE:  # skills.goalie_spot
                 to_ball = ball + half_length
-                spot = complex(radius - half_length,
+                spot = complex(goalie_depth - half_length,
                                goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
             elif role == DEFENDER:
                 spot = 0.5 * (own_goal + ball)
-            else:  # skills.inside
-                z = back + (side if role == SECOND else -side) * support_side
+            elif role == SECOND:  # the centre spot, where a stalled ball is put back
+                spot = 0j
+            else:  # THIRD, beside the ball on its wall side (skills.inside)
+                z = back - roomy * support_side
                 spot = complex(min(max(z.real, radius - half_length), half_length - radius),
                                min(max(z.imag, radius - half_width), half_width - radius))
             force = attraction(p, spot, 0.0, arrive) + push[k]

@@ -7,15 +7,14 @@ strongest classic team does: through the free direction towards the goal.
 
 | role | where it goes | when it kicks |
 | --- | --- | --- |
-| GOALIE | the goalie spot a robot radius in front of its line, its y following the ball's bearing from the goal centre | never: it stands in the way |
+| GOALIE | its spot 0.03 m in front of its line, its y following the ball's bearing from the goal centre; within 0.5 m of its goal's centre the ball is its: it plays it as the attacker does | as the attacker, when it plays the ball |
 | ATTACKER | curls behind the ball, opposite its aim: the free direction towards the goal (the goal centre if that is more than 30 degrees off), or the pass's reception point | when the ball lies within 15 degrees of the aim |
-| SECOND | beside the ball on the roomier side and a little behind it, to catch rebounds | never |
-| THIRD | the same on the other side of the ball, to help when the attacker fails | never |
+| SECOND | the centre spot, where the field puts a stalled ball back: it catches the restarts | never |
+| THIRD | beside the ball on its wall side, a little behind it; within 0.5 m of the ball it goes to the ball to help, playing it as the attacker does | as the attacker, when it plays the ball |
 | DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | never |
 | OUT | nowhere: a disabled robot stands | never |
 
-docs/market.md tells how these were chosen: the first version (intercepting attackers, avoidance
-waypoints, a goalie on its line) lost 0-2-28 to RIYTeam; this one wins more than it loses.
+docs/market.md tells how these were chosen, version by version, against RIYTeam and AIKHomoG.
 """
 
 from __future__ import annotations
@@ -46,7 +45,7 @@ class PlaysConfig:
     arrive: float = 0.1
     """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
     support_side: float = 0.35
-    """SECOND and THIRD stand this far beside the ball ..."""
+    """THIRD stands this far beside the ball ..."""
     support_back: float = 0.15
     """... and this far behind it, m."""
     near: float = 0.3
@@ -55,6 +54,13 @@ class PlaysConfig:
     """A free direction further than this off the goal gives way to the goal centre."""
     kick_cone: float = math.radians(15)
     """The attacker kicks when the ball's bearing is this close to its aim."""
+    goalie_depth: float = 0.03
+    """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
+    line, so a ball pushed along the line meets it instead of slipping behind it."""
+    goalie_reach: float = 0.5
+    """Within this of its goal's centre the goalie plays the ball as the attacker does, m."""
+    help_reach: float = 0.5
+    """Within this of the ball THIRD plays it as the attacker does, m."""
 
 
 class Plays:
@@ -78,7 +84,7 @@ class Plays:
                        self.mate_gains, self.opp_gains, f.robot_radius, f.ball_radius, f.kick_zone,
                        f.half_length, f.half_width, f.goal_half_width, c.walls, c.near, self.behind,
                        self.around, c.free_cone, c.kick_cone, c.arrive, c.support_back,
-                       c.support_side, out)
+                       c.support_side, c.goalie_depth, c.goalie_reach, c.help_reach, out)
         return out
 
 

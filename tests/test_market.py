@@ -242,3 +242,32 @@ def test_market_team_is_registered_and_changes_plan_with_its_weights():
     assert a.score == b.score and a.kicks == b.kicks  # deterministic
     plan = play_match("market", "chaser", seed=0, max_cycles=600, home_kwargs={"mu_1": 0.0, "mu_3": 20.0})
     assert (plan.score, plan.kicks) != (a.score, a.kicks)
+
+
+def play(roles, own, ball, kickers=(), opp=PARKED_OPP):
+    """The plays' motor commands for ``roles`` with every robot facing +x; ``kickers`` can kick."""
+    scene = view(own, opp, ball)
+    scene.can_kick[list(kickers)] = True
+    plays = Market(FIELD).plays
+    return plays.motors(scene, list(roles), np.zeros((5, 2)), None)
+
+
+def test_the_goalie_plays_the_ball_near_its_goal_and_keeps_its_spot_further_out():
+    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
+    near = [(-1.2, 0.0)] + PARKED_OWN[1:]
+    assert play(roles, near, (-1.12, 0.0), kickers=[0])[0, 2] == 1.0  # 0.25 m from its goal: it clears
+    out = [(-0.7, 0.0)] + PARKED_OWN[1:]
+    goalie = play(roles, out, (-0.62, 0.0), kickers=[0])[0]
+    assert goalie[2] == 0.0 and abs(abs(goalie[0]) - 1.0) < 0.1  # 0.75 m out: back to its spot
+
+
+def test_third_goes_to_the_ball_to_help_and_second_waits_at_the_centre_spot():
+    own = PARKED_OWN[:3] + [(0.6, -0.3), (0.0, 0.0)]
+    for third, kicks in ((4, 1.0), (3, 0.0)):  # the robot at the ball plays it only as THIRD
+        roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.SECOND]
+        roles[third] = Role.THIRD
+        assert play(roles, own, (0.08, 0.0), kickers=[4])[4, 2] == kicks
+    second = play([Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD],
+                  own, (0.08, 0.0))[3]
+    heading = second[0] * math.pi
+    assert abs(heading - math.atan2(0.3, -0.6)) < math.radians(15) and second[2] == 0.0

@@ -1,10 +1,12 @@
-"""The market's speed work changes no behaviour: games and trajectories match the code before it.
+"""Speed work changes no behaviour: games and trajectories match recorded references, bit for bit.
 
-The references were recorded from the market as it was before it was optimised (commit that added
-this file): game results against RIYTeam and AIKHomoG from both ends, and sha256 hashes of whole
-trajectories (every env state, every motor command, the field's float64 positions and the
-market's whole decision), for MarketTeam with the paper's radio and a lossy, late one, for
-MarketCoordinator with random roles, and for the bare Market on random scenes where passes go off.
+The references were first recorded before the market was optimised, and held through that work;
+they were recorded again, deliberately, when the plays changed (the goalie that clears, SECOND at
+the centre spot and THIRD that helps at the ball: docs/market.md). They hold game results
+against RIYTeam and AIKHomoG from both ends, and sha256 hashes of whole trajectories (every env
+state, every motor command, the field's float64 positions and the market's whole decision), for
+MarketTeam with the paper's radio and a lossy, late one, for MarketCoordinator with random roles,
+and for the bare Market on random scenes where passes go off.
 """
 
 from __future__ import annotations
@@ -24,59 +26,59 @@ STEPS = 3000
 
 # (opponent, seed, home_side) -> (score, goal_times, kicks)
 RESULTS = {
-    ('riy', 0, 'west'): [[0, 0], [], [0, 3]],
-    ('riy', 0, 'east'): [[0, 0], [], [15, 1]],
-    ('riy', 1, 'west'): [[0, 0], [], [20, 2]],
-    ('riy', 1, 'east'): [[0, 0], [], [5, 5]],
-    ('riy', 2, 'west'): [[0, 0], [], [5, 0]],
-    ('riy', 2, 'east'): [[0, 0], [], [0, 2]],
-    ('riy', 3, 'west'): [[0, 0], [], [0, 3]],
-    ('riy', 3, 'east'): [[0, 0], [], [20, 2]],
-    ('aikhomog', 0, 'west'): [[0, 1], [[119.05000000000001, 'away']], [10, 64]],
-    ('aikhomog', 0, 'east'): [[0, 2], [[56.400000000000006, 'away'], [72.75, 'away']], [5, 49]],
-    ('aikhomog', 1, 'west'): [[0, 1], [[11.25, 'away']], [7, 10]],
-    ('aikhomog', 1, 'east'): [[0, 1], [[48.300000000000004, 'away']], [4, 10]],
-    ('aikhomog', 2, 'west'): [[0, 0], [], [5, 15]],
-    ('aikhomog', 2, 'east'): [[0, 0], [], [20, 49]],
-    ('aikhomog', 3, 'west'): [[0, 0], [], [8, 54]],
-    ('aikhomog', 3, 'east'): [[0, 1], [[45.6, 'away']], [5, 12]],
+    ('riy', 0, 'west'): [[0, 0], [], [6, 1]],
+    ('riy', 0, 'east'): [[2, 0], [[80.5, 'home'], [94.05000000000001, 'home']], [32, 3]],
+    ('riy', 1, 'west'): [[1, 0], [[7.800000000000001, 'home']], [16, 1]],
+    ('riy', 1, 'east'): [[0, 0], [], [9, 1]],
+    ('riy', 2, 'west'): [[0, 0], [], [13, 1]],
+    ('riy', 2, 'east'): [[0, 0], [], [14, 4]],
+    ('riy', 3, 'west'): [[0, 0], [], [5, 1]],
+    ('riy', 3, 'east'): [[0, 0], [], [13, 1]],
+    ('aikhomog', 0, 'west'): [[0, 0], [], [15, 40]],
+    ('aikhomog', 0, 'east'): [[0, 0], [], [21, 38]],
+    ('aikhomog', 1, 'west'): [[0, 0], [], [34, 125]],
+    ('aikhomog', 1, 'east'): [[0, 0], [], [35, 11]],
+    ('aikhomog', 2, 'west'): [[0, 0], [], [10, 61]],
+    ('aikhomog', 2, 'east'): [[0, 0], [], [10, 5]],
+    ('aikhomog', 3, 'west'): [[0, 0], [], [154, 242]],
+    ('aikhomog', 3, 'east'): [[0, 0], [], [205, 24]],
 }
 
 TEAM_HASHES = {
-    (0, 'west', False): '7aea533cdf807e10e580e0a3d42f9f8d25d1bebca543cdba659dbfc2db459a99',
-    (0, 'east', False): '7aa6c62906965a0834db03277664a4286c139eca91728d4250ee0ea465e143fc',
-    (1, 'west', False): '5d330f79f505cf4512ff8c58de90047c23bd425454add2451fb2309f1173e3e9',
-    (1, 'east', False): '508dca7fa06fdc33a7616cc2d0df82065f205d52d49498278a3e32119efc3f70',
-    (2, 'west', False): '1be220c1a26da599578a9923afc1f1b383d0393df2961eccfe73d93ff15d90b4',
-    (2, 'east', False): '8c044ae4c3d37a6b64647a25565cff8a97dbe27486a8965439f246edddabaceb',
-    (3, 'west', False): 'fa9d95421d64c6e31f13972771e5667bc5dc67a40e07e3ec2631ced673af1341',
-    (3, 'east', False): 'ffa2906446d673b6b2056f36f0c2db213ffb93d59cdeacfc485bac470b92bbd4',
-    (0, 'west', True): '16fe2e0a00196bb799c2bbc25c29ecb1fb053084453c21aa8c498a33955dd422',
-    (0, 'east', True): '199848da466381fd485a0a56834686cc16712be3988e545da7c6d7f98749d510',
-    (1, 'west', True): 'd366246a4d9b4d46020a63d2db26d96e7c103adf5893e0be77960ed33de32e7d',
-    (1, 'east', True): '4109c398595a54020006cc520d81db45d309a3116f44c5257bdc22634ab60ebb',
+    (0, 'west', False): '3eeadaf864e73fc73e085ec426de761cf12b78cd64b5cc0e883fa4ba2bd10f96',
+    (0, 'east', False): 'c810d360fd91ab4e5af811415bbbfb586de47990a322ee09f192374a81e5d136',
+    (1, 'west', False): '50f8729ef0978eea8b67df0500a0c5f7a31b5a7330aeffc08041b59ae76c52ef',
+    (1, 'east', False): '669f77d342411d8b1f44b43cd06848af8239fe439ff518ae8e8559e8877aa316',
+    (2, 'west', False): 'd2340a453991bfe74bde44337ff9876e3417ca9aaf8d91ce0d607430464ee652',
+    (2, 'east', False): 'b9f1819e7f591fbf62271d136c2bba636c63a7bd3b9181fd4b2cc0e3e679dac9',
+    (3, 'west', False): 'e5458dff25e849b365379bf4b0e7c3275d9cb0cef4b48cf2c150d9aff01cc9d1',
+    (3, 'east', False): '547e4bcf8df13e2d0218eddc348a23313c51d25731d459d520442fcfbb25bd1d',
+    (0, 'west', True): '3142cae25931839c92f0ddba37b72d433b9a7e05918ffa4a9c435d15392c3342',
+    (0, 'east', True): '7df6b955e9c4246ae8e20b9c00e326bc0833bd74f9333240c881167aa45a75d4',
+    (1, 'west', True): '4222fe2613972e8f481c495745392e354dea535a20f7ede6b06d3bedb4a3bda6',
+    (1, 'east', True): '2721ed79f2bb756ca665b5d5d6938580d28f6739d99c9ea2e91d6bafdd54a9f9',
 }
 
 COORDINATOR_HASHES = {
-    (0, 'west'): 'ac78f508c118614395b59a2e622fdc8df1e047a9cf08991fbfe71addbe1b0981',
-    (0, 'east'): '6f833972557ee7f716e84083b187a3d476ed67cb2aee2c913c395e1cfb27a2a8',
-    (1, 'west'): '6c39b88a596871a5cfa85cfe7308e7702348b13cde861ea894b344cd1c7a5d19',
-    (1, 'east'): '91e00a2dd23974f07c54aed15330a27dc405c277019e4a1237243c86d400a74c',
-    (2, 'west'): '51aa2bb042f7cdb7dc87396f3efe5a0f8129391a45ab0e9e99789f8cfbf5342f',
-    (2, 'east'): '7a47ade9eda0b6c1faba4959b5df8c5ba856f9a299daa13b4f77980c00384c1c',
-    (3, 'west'): '344123fe097de72381f4e7d70b070cffb9fef21d1a3ce6c7cf3534d25fa4fff8',
-    (3, 'east'): '9808e43e4b7b7aa92ffb1383f7158a6b6966696299d0a92b14e993bf53e722c7',
+    (0, 'west'): '9902ec11091ea96c0a60d91d7967aef55bb8920da7cf3f6e1c463dcace7151fa',
+    (0, 'east'): '715e3727dd04b6b4fb85d3e313deba45307498f2e80bbced62e6b85ad3744fdc',
+    (1, 'west'): '8109969216d77a1b11f65f74fc0506ba637a5fa7c3b220c5d8d51162934f29e8',
+    (1, 'east'): 'adfbd6578f08a1072466ea25ead64bdfe1b4104dbd909c973a6351165dddce03',
+    (2, 'west'): '3e97f00b8e3a677fb80d5b40db72f9eb1fdda33c9cba216cf160135fc21b2bb9',
+    (2, 'east'): '8ffb34c6596f9f6713029a835bb100dca149bed0d59679850f572dc9c51109a5',
+    (3, 'west'): '6c7c96811647ebedcdc8772a54d325f8acad636166ff1a42e60b8ff45e322ebc',
+    (3, 'east'): '84abad9c93042a2e88ab0bf3953462868042cef0a2f9d7b759877848a921c24f',
 }
 
 SCENE_HASHES = {
-    (0, False): '45f98b08c8ca38a59e8e9addd1d6e6b0c7f45ccd3084d31b27d63ac1dfc459fd',
-    (0, True): 'ed66513d112096c3cc5f6e5a53950002f177e85d4f3e38f92fba8dac6f98f451',
-    (1, False): '71a93b89ba781a518b0562f233205b845220b5821ee13ff8604cd542028e41fd',
-    (1, True): '6a590652a34104c1f6f890abcd5773a44244c09404239a964b81b3a753e5369a',
-    (2, False): '86ecf7eda0ad6924ee7125abe899c6528aed8329015dc6a967c8aed0e9381d54',
-    (2, True): 'b0b1562487e580fb6824f110dcfa77321f6b3f6070f4f7ac106a36e93be0bac8',
-    (3, False): 'cde5ece7496044f99d16ad402797d570f5420e7f53cd6e2afcdca7243c961e9a',
-    (3, True): '79893d841e4809af5e5cb8279e134ccbfee770da4e976946822e53f19c70780d',
+    (0, False): '7a978c854dde7c5130aa0d22e1578f8d5ea368bf292396d837882db8c9f3cd54',
+    (0, True): '565775b03a1c43c248b6e437115f5804613a4669b8d1e9b2c48feeff315799b7',
+    (1, False): '1851edf5f7c2d4fdcc00f8422cdea35ba9ddb1444434becb70cd01e45be2131b',
+    (1, True): '9943f8dab440e456cbf6c2330420f103d661b50bd26e7c8b633536b4ee083638',
+    (2, False): '47c6aa26cd4d85198ce18180ea06002d32ba22061c881bb51223f7e0e2aec903',
+    (2, True): 'b49a6776c4bf5fc9e4a07f6ce5aea8031160c3dd5e93dada9cb7320a77907746',
+    (3, False): 'debbcf23215c806ea5f08ad8487439075f8a01f55436fb0c05276b3641d68d6d',
+    (3, True): '289d9669e364fff9ccfc67c5f43c55318617ddce37069aa72584918a2a2a61c0',
 }
 
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
@@ -197,7 +199,8 @@ def test_the_plays_kernel_matches_its_python():
                 field.ball_radius, field.kick_zone, field.half_length, field.half_width,
                 field.goal_half_width, plays.config.walls, plays.config.near, plays.behind,
                 plays.around, plays.config.free_cone, plays.config.kick_cone, plays.config.arrive,
-                plays.config.support_back, plays.config.support_side]
+                plays.config.support_back, plays.config.support_side, plays.config.goalie_depth,
+                plays.config.goalie_reach, plays.config.help_reach]
         compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
         kernels.motors(*args, compiled)
         kernels.motors.py_func(*args, python)
