@@ -28,6 +28,9 @@ DESIGNS = {
     "every 10 steps, shaping (default)": {"decision_interval": 10, "ball_progress_reward": 1.0},
     "... Watkins": {"decision_interval": 10, "ball_progress_reward": 1.0, "algorithm": "watkins"},
     "... paper tiling": {"decision_interval": 10, "ball_progress_reward": 1.0, "tiling": "paper"},
+    "... market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 1.0, "market_heuristic": 0.1},
+    "... market heuristic 1": {"decision_interval": 10, "ball_progress_reward": 1.0, "market_heuristic": 1.0},
+    "goals only, market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 0.0, "market_heuristic": 0.1},
 }
 
 

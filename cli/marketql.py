@@ -112,7 +112,8 @@ class MarketQLTeam(Team):
         passive = []
         for k, (agent, state) in enumerate(zip(self.agents, states), start=1):
             primary = market_roles[k] == Role.ATTACKER
-            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None))
+            heuristic = market_roles[k] if market_roles[k] < N_ACTIONS else None
+            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None, heuristic))
             if market_roles[k] not in MARKET_ROLES:
                 passive.append(self.chosen[k].name)
         situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]

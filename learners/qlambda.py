@@ -25,6 +25,7 @@ class QLambdaConfig:
     epsilon_final: float | None = None  # None: constant epsilon; else reached after epsilon_decay_decisions
     epsilon_decay_decisions: int = 0  # decisions over which epsilon moves linearly to epsilon_final
     trace_cutoff: float = 0.01  # traces below this are dropped
+    heuristic_weight: float = 0.0  # HAQL's xi: the greedy choice maximises Q(s, a) + xi [a == heuristic]
 
     def __post_init__(self):
         if self.algorithm not in ALGORITHMS:
@@ -34,6 +35,8 @@ class QLambdaConfig:
                 raise ValueError(f"{name}: expected a number in [0, 1], got {getattr(self, name)}")
         if not self.alpha > 0:
             raise ValueError(f"alpha: expected a positive number, got {self.alpha}")
+        if not self.heuristic_weight >= 0.0:
+            raise ValueError(f"heuristic_weight: expected a number >= 0, got {self.heuristic_weight}")
         if not 0.0 < self.trace_cutoff < 1.0:
             raise ValueError(f"trace_cutoff: expected a number in (0, 1), got {self.trace_cutoff}")
         if self.epsilon_final is not None and not (0.0 <= self.epsilon_final <= 1.0 and self.epsilon_decay_decisions > 0):
@@ -48,6 +51,12 @@ class QLambdaAgent:
     decision; it learns from the transition and returns the next action (None once the episode is over).
     The weight table has shape (n_features, n_actions); pass another agent's `weights` (or use
     `teammate`) to let several agents learn one table together.
+
+    A `heuristic` action (any call that chooses) makes the choice heuristically accelerated, as in
+    Bianchi, Ribeiro and Costa's HAQL: the greedy action maximises Q(s, a) + heuristic_weight for the
+    heuristic's action and Q(s, a) for the others, so an agent with an empty table follows the
+    heuristic and leaves it where it has learnt better. Learning itself is unchanged (the targets
+    bootstrap on max Q); for Watkins's version, following the heuristic against Q is exploring.
     """
 
     def __init__(self, coder: TileCoder, n_actions: int, config: QLambdaConfig = QLambdaConfig(), *,
@@ -98,18 +107,18 @@ class QLambdaAgent:
     def q_values(self, obs) -> np.ndarray:
         return self._k["q"](self.weights, self.features(obs))
 
-    def greedy_action(self, obs, mask=None) -> int:
+    def greedy_action(self, obs, mask=None, heuristic: int | None = None) -> int:
         """The best allowed action, without learning or exploring (ties broken at random)."""
-        return self._greedy(self.q_values(obs).tolist(), self._allowed_actions(mask))
+        return self._greedy(self.q_values(obs).tolist(), self._allowed_actions(mask), heuristic)
 
-    def begin_episode(self, obs, mask=None) -> int:
+    def begin_episode(self, obs, mask=None, heuristic: int | None = None) -> int:
         self._n_live = self._k["clear"](self._e, self._live, self._n_live)
         self._idx, self._allowed = self.features(obs), self._allowed_actions(mask)
-        self._action = self._choose(self._k["q"](self.weights, self._idx).tolist(), self._allowed)
+        self._action = self._choose(self._k["q"](self.weights, self._idx).tolist(), self._allowed, heuristic)
         return self._action
 
     def step(self, reward: float, next_obs, terminated: bool = False, truncated: bool = False,
-             mask=None, duration: float = 1) -> int | None:
+             mask=None, duration: float = 1, heuristic: int | None = None) -> int | None:
         """Learn from the last decision's outcome and return the next action (None when the episode ends).
 
         For a semi-MDP step, `reward` is the discounted sum over the decision's `duration` steps, and the
@@ -130,7 +139,7 @@ class QLambdaAgent:
             next_idx, next_allowed = self.features(next_obs), self._allowed_actions(mask)
             next_q = k["q"](self.weights, next_idx).tolist()
             next_value = max(next_q[b] for b in next_allowed)  # never bootstrap on a masked action
-            next_action = None if truncated else self._choose(next_q, next_allowed)
+            next_action = None if truncated else self._choose(next_q, next_allowed, heuristic)
         target = reward + discount * next_value
         over = terminated or truncated
         if c.algorithm == "watkins":
@@ -162,18 +171,23 @@ class QLambdaAgent:
             raise ValueError(f"action_mask: expected {self.n_actions} values of 0 or 1 with at least one 1, got {m!r}")
         return np.flatnonzero(m).tolist()
 
-    def _greedy(self, q: list[float], allowed: list[int]) -> int:
+    def _greedy(self, q: list[float], allowed: list[int], heuristic: int | None = None) -> int:
+        if heuristic is not None and self.config.heuristic_weight:
+            if not 0 <= heuristic < self.n_actions:
+                raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1}, got {heuristic!r}")
+            q = list(q)
+            q[heuristic] += self.config.heuristic_weight
         best = max(q[b] for b in allowed)
         ties = [b for b in allowed if q[b] == best]
         return ties[0] if len(ties) == 1 else ties[self.rng.integers(len(ties))]
 
-    def _choose(self, q: list[float], allowed: list[int]) -> int:
+    def _choose(self, q: list[float], allowed: list[int], heuristic: int | None = None) -> int:
         """Epsilon-greedy over the allowed actions; a masked action is never picked."""
         epsilon = self.epsilon
         self.decisions += 1
         if epsilon > 0.0 and self.rng.random() < epsilon:
             return allowed[self.rng.integers(len(allowed))]
-        return self._greedy(q, allowed)
+        return self._greedy(q, allowed, heuristic)
 
     def _meta(self) -> dict:
         return {"tile_coder": self.coder.config.to_dict(), "qlambda": asdict(self.config), "n_actions": self.n_actions}

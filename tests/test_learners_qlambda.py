@@ -317,3 +317,22 @@ print("ok")
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.strip() == "ok", out.stderr
+
+
+def test_a_heuristic_leads_an_empty_table_and_gives_way_to_a_learnt_difference():
+    """HAQL: greedy maximises Q + heuristic_weight for the heuristic's action; 0 leaves plain Q."""
+    coder = table_coder(2)
+    agent = QLambdaAgent(coder, 3, QLambdaConfig(epsilon=0.0, heuristic_weight=0.5), rng=0)
+    assert {agent.greedy_action([0], heuristic=2) for _ in range(20)} == {2}
+    assert agent.begin_episode([0], heuristic=1) == 1
+    agent.weights[coder.indices(np.array([1.0])), 0] = 0.4  # learnt: action 0 is worth 0.4 more
+    assert agent.greedy_action([1], heuristic=2) == 2  # less than the weight: the heuristic holds
+    agent.weights[coder.indices(np.array([1.0])), 0] = 0.6
+    assert agent.greedy_action([1], heuristic=2) == 0  # more: the learnt action wins
+    assert agent.greedy_action([1], mask=[0, 1, 1], heuristic=2) == 2  # a mask still binds
+    plain = QLambdaAgent(coder, 3, QLambdaConfig(epsilon=0.0), rng=0)
+    assert len({plain.greedy_action([0], heuristic=2) for _ in range(40)}) == 3  # ties stay random
+    with pytest.raises(ValueError, match="heuristic"):
+        agent.greedy_action([0], heuristic=3)
+    with pytest.raises(ValueError, match="heuristic_weight"):
+        QLambdaConfig(heuristic_weight=-1.0)
