@@ -241,6 +241,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
     def close(self):
         self.env.close()
 
-    def disable(self, player: int) -> None:
-        """Disable home player ``player`` for the rest of the game (it stands as an obstacle)."""
-        self.env.field.disable(self.env.home * self.n + player)
+    def disable(self, player: int, remove: bool = False) -> None:
+        """Disable home player ``player`` for the rest of the game: it stands as an obstacle, or
+        with ``remove`` leaves the field (``Field.disable``)."""
+        self.env.field.disable(self.env.home * self.n + player, remove)

@@ -58,6 +58,7 @@ class Field:
         self.heading = np.zeros(2 * n)
         self.speed = np.zeros(2 * n)
         self.active = np.ones(2 * n, dtype=bool)
+        self.removed = np.zeros(2 * n, dtype=bool)
         self._velocities = np.zeros((2 * n, 2))
         self.ball_pos = np.zeros(2)
         self.ball_vel = np.zeros(2)
@@ -91,6 +92,7 @@ class Field:
         self.score[:] = 0
         self.cycle = 0
         self.active[:] = True
+        self.removed[:] = False
         self.last_toucher = None
         self.kickoff(kickoff_side)
 
@@ -148,6 +150,8 @@ class Field:
             facing = 0.0 if side == WEST else math.pi
             for k in range(self.n):
                 i = side * self.n + k
+                if self.removed[i]:
+                    continue
                 body = self.robots[i]
                 body.position = tuple(own[k])
                 body.velocity = (0.0, 0.0)
@@ -179,9 +183,20 @@ class Field:
         self.stall_sum = self.config.stall_initial
         self._read_state()
 
-    def disable(self, robot: int) -> None:
-        """Stop a robot for the rest of the game; it stays on the field as an obstacle."""
+    def disable(self, robot: int, remove: bool = False) -> None:
+        """Stop a robot for the rest of the game. It stays on the field as an obstacle or, with
+        ``remove``, leaves it: its body goes out of the space, so nothing meets it, and it waits on
+        its team's bench outside the south wall, so every distance to it stays finite."""
         self.active[robot] = False
+        if remove and not self.removed[robot]:
+            self.removed[robot] = True
+            body = self.robots[robot]
+            self.space.remove(body, *body.shapes)
+            side, k = divmod(robot, self.n)
+            c = self.config
+            body.position = (-SIDE_SIGN[side] * 0.15 * (k + 1), -(c.half_width + 0.3))
+            body.velocity = (0.0, 0.0)
+            self._read_state()
 
     # ------------------------------------------------------------------ sensing helpers
     def can_kick(self) -> np.ndarray:

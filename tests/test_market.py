@@ -202,8 +202,9 @@ def test_radio_latency_and_whole_broadcast_loss():
     assert 60 < heard < 140
 
 
-@pytest.mark.parametrize("comm", [CommConfig(), CommConfig(loss=0.5, latency=3)])
-def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm):
+@pytest.mark.parametrize("comm, remove", [(CommConfig(), False), (CommConfig(loss=0.5, latency=3), False),
+                                          (CommConfig(), True)])
+def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm, remove):
     from soccer_env import Field
     from soccer_env.sensing import team_view
     from soccer_env.teams import make_team
@@ -217,9 +218,9 @@ def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm):
     opponent.reset(FIELD, rng.spawn(1)[0])
     for step in range(900):
         if step == 300:
-            field.disable(2)
+            field.disable(2, remove)
         if step == 600:
-            field.disable(0)  # even the goalie
+            field.disable(0, remove)  # even the goalie
         home = team_view(field, 0)
         motors = team.act(home)
         d = team.market.last

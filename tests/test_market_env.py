@@ -104,18 +104,22 @@ def test_bad_actions_are_refused():
             env.step(bad)
 
 
-def test_disabled_player_drops_out_and_the_rest_reassign():
-    env = market.parallel_env(opponent="chaser", max_cycles=300)
+@pytest.mark.parametrize("remove", [False, True])
+def test_disabled_player_drops_out_and_the_rest_reassign(remove):
+    env = market.parallel_env(opponent="chaser", max_cycles=300, render_mode="rgb_array" if remove else None)
     obs, infos = env.reset(seed=5)
     for t in range(300):
         if t == 100:
-            env.disable(3)
+            env.disable(3, remove)
         obs, rewards, terms, truncs, infos = env.step({a: infos[a]["role"] % 4 for a in env.agents})
         roles = {int(a[5:]): infos[a]["role"] for a in infos}
         if t >= 100:
             assert roles[3] == Role.OUT
             assert sorted(roles[k] for k in (1, 2, 4)) == [Role.ATTACKER, Role.SECOND, Role.DEFENDER]
             assert obs["blue_1"][24 + 2] == env.observation_space("blue_1").high[24 + 2]
+            assert all(env.observation_space(a).contains(obs[a]) for a in obs)  # a benched robot too
+    if remove:
+        assert env.render().shape[2] == 3  # it still draws, without the removed robot
 
 
 def test_market_roles_reproduce_market_team_exactly():

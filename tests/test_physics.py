@@ -216,3 +216,20 @@ def test_a_kick_uses_the_heading_the_robot_sensed_with():
     events = still(f, 1, heading=heading, kick=kick)
     assert events[0].kicker == 0
     assert math.atan2(f.ball_vel[1], f.ball_vel[0]) == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("remove", [False, True])
+def test_a_failed_robot_stands_as_an_obstacle_or_leaves_the_field(remove):
+    f = open_field(CFG.replace(kick_noise=0.0))
+    f.place_robot(2, (0.5, 0.0), math.pi)
+    f.disable(2, remove=remove)
+    f.place_ball((0.0, 0.0), (0.4, 0.0))
+    still(f, 40, speed=np.ones(2 * N))  # a disabled robot ignores its commands
+    assert not f.active[2] and f.removed[2] == remove
+    if remove:
+        assert f.ball_pos[0] > 0.6  # rolled through where it stood
+        assert f.robot_pos[2, 1] < -CFG.half_width  # on the bench, outside the field
+    else:
+        assert f.ball_pos[0] < 0.5 and np.allclose(f.robot_pos[2], (0.5, 0.0))
+    f.kickoff(WEST)  # a kick-off brings back the obstacle, never the removed robot
+    assert (f.robot_pos[2, 1] < -CFG.half_width) == remove
