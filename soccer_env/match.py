@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from soccer_env.config import FieldConfig
-from soccer_env.field import EAST, SIDES, WEST, Field
+from soccer_env.field import EAST, SIDES, WEST, Field, StepEvents
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, make_team
 
@@ -52,11 +53,14 @@ def kickoff_side(rng: np.random.Generator) -> int:
 
 def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: int | None = None,
                home_side: str = "west", config: FieldConfig | None = None,
-               home_kwargs: dict | None = None, away_kwargs: dict | None = None) -> MatchResult:
+               home_kwargs: dict | None = None, away_kwargs: dict | None = None,
+               on_step: Callable[[Field, StepEvents], None] | None = None) -> MatchResult:
     """Play one game between two scripted teams and return the result.
 
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
-    the config's (12,000 steps: ten minutes). The same seed gives the same game.
+    the config's (12,000 steps: ten minutes). The same seed gives the same game. ``on_step``, if
+    given, is called after every step with the field and the step's events (for measurements that
+    the result does not carry).
     """
     if home_side not in SIDES:
         raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
@@ -84,6 +88,8 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
         west = teams[WEST].act(team_view(pitch, WEST, just_scored))
         east = teams[EAST].act(team_view(pitch, EAST, just_scored))
         events = pitch.step_teams(west, east)
+        if on_step is not None:
+            on_step(pitch, events)
         just_scored = events.goal is not None
         if events.kicker is not None:
             kicks[events.kicker // pitch.n] += 1

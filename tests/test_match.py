@@ -46,6 +46,21 @@ def test_a_team_driving_the_env_replays_play_match(side):
     assert goals == expected.goal_times
 
 
+def test_on_step_sees_every_step_and_every_event():
+    seen = {"steps": 0, "stalled": 0, "goals": 0}
+
+    def watch(field, events):
+        seen["steps"] += 1
+        seen["stalled"] += events.ball_reset == "stalled"
+        seen["goals"] += events.goal is not None
+
+    result = play_match("chaser", "basic", seed=2, max_cycles=3000, on_step=watch)
+    assert seen["steps"] == 3000
+    assert seen["stalled"] == result.stalled_resets
+    assert seen["goals"] == sum(result.score) > 0
+    assert play_match("chaser", "basic", seed=2, max_cycles=3000) == result  # watching changes nothing
+
+
 def test_bad_arguments():
     with pytest.raises(ValueError, match="home_side"):
         play_match("idle", "idle", home_side="up")
