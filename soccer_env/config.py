@@ -68,6 +68,9 @@ class FieldConfig:
     ours is symmetric with the same spread)."""
     robot_mass: float = 20.0
     """Heavy compared to the ball, so a robot is never knocked about by it (ours)."""
+    bench_gap: float = 0.3
+    """A robot removed from the game waits this far outside the south wall, out of every robot's
+    reach (ours: the observations' y range extends down to it)."""
 
     # --- ball -----------------------------------------------------------------------------------
     ball_radius: float = 0.02

@@ -169,6 +169,8 @@ class Field:
 
     def place_robot(self, robot: int, position, heading: float) -> None:
         """Put a robot somewhere at rest (for set pieces, tests and pictures)."""
+        if self.removed[robot]:
+            raise ValueError(f"robot {robot} was removed from the game; it cannot be placed")
         body = self.robots[robot]
         body.position = (float(position[0]), float(position[1]))
         body.velocity = (0.0, 0.0)
@@ -185,16 +187,17 @@ class Field:
 
     def disable(self, robot: int, remove: bool = False) -> None:
         """Stop a robot for the rest of the game. It stays on the field as an obstacle or, with
-        ``remove``, leaves it: its body goes out of the space, so nothing meets it, and it waits on
-        its team's bench outside the south wall, so every distance to it stays finite."""
+        ``remove``, leaves it: its body goes out of the space and waits on its team's bench,
+        ``bench_gap`` outside the south wall, too far for any robot's avoidance or the ball's
+        touch to reach it, while every distance to it stays finite."""
         self.active[robot] = False
         if remove and not self.removed[robot]:
             self.removed[robot] = True
             body = self.robots[robot]
             self.space.remove(body, *body.shapes)
             side, k = divmod(robot, self.n)
-            c = self.config
-            body.position = (-SIDE_SIGN[side] * 0.15 * (k + 1), -(c.half_width + 0.3))
+            spacing = 2.5 * self.config.robot_radius  # benched robots side by side in their own half
+            body.position = (-SIDE_SIGN[side] * spacing * (k + 1), -(self.config.half_width + self.config.bench_gap))
             body.velocity = (0.0, 0.0)
             self._read_state()
 
@@ -286,8 +289,13 @@ class Field:
         heading[self.n:] = np.pi - heading[self.n:]  # the east team's frame is the mirror image
         return self.step(heading, cmd[:, 1], cmd[:, 2] >= 0.5)
 
-    def _note_toucher(self) -> None:
+    def toucher(self) -> int | None:
+        """The robot touching the ball now (its rim within 2 mm of the ball; the nearest), or None."""
         c = self.config
         i = kernels.nearest_within(self.robot_pos, self.ball_pos, c.robot_radius + c.ball_radius + 0.002)
-        if i >= 0:
+        return int(i) if i >= 0 else None
+
+    def _note_toucher(self) -> None:
+        i = self.toucher()
+        if i is not None:
             self.last_toucher = i

@@ -76,8 +76,8 @@ class Renderer:
         surf = self.surface
         surf.blit(self.background, (0, 0))
         r = max(int(c.robot_radius * SCALE), 2)
-        for i in np.flatnonzero(~field.removed):
-            side, k = divmod(int(i), field.n)
+        for i in range(2 * field.n):
+            side, k = divmod(i, field.n)
             team = team_names[0 if side == home else 1]
             colour = COLOURS[team] if field.active[i] else COLOURS["disabled"]
             x, y = field.robot_pos[i]

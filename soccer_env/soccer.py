@@ -27,7 +27,7 @@ teammates and the 5 opponents. Then the agent's own kinematics:
 
 | index | observation | range |
 | --- | --- | --- |
-| 24, 25 | own x, y in the team's frame, m | [-1.47, 1.47], [-0.7625, 0.7625] |
+| 24, 25 | own x, y in the team's frame, m | [-1.47, 1.47], [-1.0625, 0.7625] (below -0.7625 only on the bench, ``Field.disable``) |
 | 26, 27 | cos, sin of own heading | [-1, 1] |
 | 28 | own speed / top speed | [0, 1] |
 | 29 | can kick (1.0 or 0.0) | [0, 1] |
@@ -119,8 +119,9 @@ class SoccerEnv(ParallelEnv, EzPickle):
 
         c = self.config
         x_max = c.half_length + c.goal_depth
+        y_min = c.half_width + c.bench_gap  # a robot removed from the game sits on the bench
         low = np.concatenate([np.tile([0.0, -np.pi], N_PERCEPTUAL // 2),
-                              [-x_max, -c.half_width, -1, -1, 0, 0, 0]]).astype(np.float32)
+                              [-x_max, -y_min, -1, -1, 0, 0, 0]]).astype(np.float32)
         high = np.concatenate([np.tile([c.diagonal, np.pi], N_PERCEPTUAL // 2),
                                [x_max, c.half_width, 1, 1, 1, 1, 1]]).astype(np.float32)
         obs_space = spaces.Box(low, high, dtype=np.float32)
@@ -128,7 +129,7 @@ class SoccerEnv(ParallelEnv, EzPickle):
                                dtype=np.float32)
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
-        robot = [-x_max, -c.half_width, -1, -1, 0]
+        robot = [-x_max, -y_min, -1, -1, 0]
         robot_hi = [x_max, c.half_width, 1, 1, c.max_speed]
         v = c.kick_speed * 2
         self.state_space = spaces.Box(

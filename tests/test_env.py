@@ -63,6 +63,20 @@ def test_spaces_are_identical_objects_and_observations_fit():
     assert set(infos["blue_2"]) == {"score", "time", "goal", "last_toucher", "can_kick"}
 
 
+def test_robots_removed_from_the_game_keep_every_observation_in_its_space():
+    env = soccer_env.parallel_env(opponent=None, max_cycles=50)
+    obs, _ = env.reset(seed=3)
+    env.unwrapped.field.disable(3, remove=True)  # blue_3, west
+    env.unwrapped.field.disable(7, remove=True)  # red_2, east: the bench mirrors into its frame
+    for _ in range(20):
+        obs, *_ = env.step({a: env.action_space(a).sample() for a in env.agents})
+        assert all(env.observation_space(a).contains(obs[a]) for a in env.agents)
+        assert env.state_space.contains(env.state())
+    assert obs["blue_3"][25] < -env.unwrapped.config.half_width  # it is on the bench, not the field
+    with pytest.raises(ValueError, match="removed"):
+        env.unwrapped.field.place_robot(3, (0.0, 0.0), 0.0)
+
+
 def test_observation_layout_matches_the_geometry():
     env = soccer_env.parallel_env(opponent="idle", home_side="east")
     obs, _ = env.reset(seed=0)

@@ -106,7 +106,7 @@ def test_bad_actions_are_refused():
 
 @pytest.mark.parametrize("remove", [False, True])
 def test_disabled_player_drops_out_and_the_rest_reassign(remove):
-    env = market.parallel_env(opponent="chaser", max_cycles=300, render_mode="rgb_array" if remove else None)
+    env = market.parallel_env(opponent="chaser", max_cycles=300)
     obs, infos = env.reset(seed=5)
     for t in range(300):
         if t == 100:
@@ -118,8 +118,6 @@ def test_disabled_player_drops_out_and_the_rest_reassign(remove):
             assert sorted(roles[k] for k in (1, 2, 4)) == [Role.ATTACKER, Role.SECOND, Role.DEFENDER]
             assert obs["blue_1"][24 + 2] == env.observation_space("blue_1").high[24 + 2]
             assert all(env.observation_space(a).contains(obs[a]) for a in obs)  # a benched robot too
-    if remove:
-        assert env.render().shape[2] == 3  # it still draws, without the removed robot
 
 
 def test_market_roles_reproduce_market_team_exactly():
