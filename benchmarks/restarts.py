@@ -3,19 +3,18 @@
     .venv/bin/python benchmarks/restarts.py [--opponent aikhomog] [--games 8] [--minutes 5]
 
 On this field a ball pinned between robots stalls in about half a second and is put back at the
-centre (soccerbots.md), so restarts decide much of a game between strong teams; MarketTeam's
+centre (docs/env.md), so restarts decide much of a game between strong teams; MarketTeam's
 SECOND waits on the centre spot for them (docs/market.md). For each home team (market, and riy
 and aikhomog as baselines measured in the same run) against ``--opponent``: restarts per game and
-the share first touched by the home team (its robot's rim within 2 mm of the ball), over games
-from both ends, seed 100 + i // 2 as in the docs' experiment rows. The last line is JSON.
+the share the home team reached first (its robot kicked the ball or touched it, ``Field.toucher``,
+before any other), over games from both ends, seed 100 + i // 2 as in the docs' experiment rows.
+The last line is JSON.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-
-import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.field import SIDES
@@ -24,8 +23,6 @@ from soccer_env.match import play_match
 
 def restarts(home: str, away: str, seed: int, home_side: str, steps: int) -> tuple[int, int]:
     """(stalled restarts, restarts whose ball the home team touched first) in one game."""
-    config = FieldConfig()
-    reach = config.robot_radius + config.ball_radius + 0.002
     home_team = SIDES.index(home_side)
     tally = {"restarts": 0, "ours": 0, "waiting": False}
 
@@ -33,13 +30,15 @@ def restarts(home: str, away: str, seed: int, home_side: str, steps: int) -> tup
         if events.ball_reset == "stalled":
             tally["restarts"] += 1
             tally["waiting"] = True
+        elif events.goal is not None:
+            tally["waiting"] = False
         elif tally["waiting"]:
-            d = np.hypot(*(field.robot_pos - field.ball_pos).T)
-            if d.min() <= reach:
-                tally["ours"] += int(np.argmin(d)) // field.n == home_team
+            first = events.kicker if events.kicker is not None else field.toucher()
+            if first is not None:
+                tally["ours"] += first // field.n == home_team
                 tally["waiting"] = False
 
-    play_match(home, away, seed=seed, max_cycles=steps, home_side=home_side, config=config, on_step=watch)
+    play_match(home, away, seed=seed, max_cycles=steps, home_side=home_side, on_step=watch)
     return tally["restarts"], tally["ours"]
 
 

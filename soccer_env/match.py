@@ -60,7 +60,8 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
     the config's (12,000 steps: ten minutes). The same seed gives the same game. ``on_step``, if
     given, is called after every step with the field and the step's events (for measurements that
-    the result does not carry).
+    the result does not carry); it sees the field after the rules ran: after a goal the robots are
+    back on their kick-off spots, after a reset the ball is at the centre.
     """
     if home_side not in SIDES:
         raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
