@@ -1,11 +1,12 @@
 """Which training design works? Short MarketQL runs against riy, each evaluated against both
 opponents beside MarketTeam on the same games.
 
-    SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_designs.py [--games 20] [--minutes 5] [--evals 12]
+    SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_designs.py [--games 20] [--minutes 5] [--evals 32]
 
 Designs (cli.train.TrainConfig fields): the paper's every-step decisions with goals only; a
-decision every 10 steps; ball-progress shaping; both; both with Watkins's Q(lambda); both with the
-paper's coarse tiling. Evaluation games use seeds 500 on, from alternate ends. The last line is JSON.
+decision every 10 steps; ball-progress shaping; both; both with Watkins's Q(lambda), with the
+paper's coarse tiling, or with the market's role as HAQL heuristic; the heuristic with goals only.
+Evaluation games use seeds 500 on, from alternate ends. The last line is JSON.
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ DESIGNS = {
     "every 10 steps, shaping (default)": {"decision_interval": 10, "ball_progress_reward": 1.0},
     "... Watkins": {"decision_interval": 10, "ball_progress_reward": 1.0, "algorithm": "watkins"},
     "... paper tiling": {"decision_interval": 10, "ball_progress_reward": 1.0, "tiling": "paper"},
-    "... market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 1.0, "market_heuristic": 0.1},
-    "... market heuristic 1": {"decision_interval": 10, "ball_progress_reward": 1.0, "market_heuristic": 1.0},
-    "goals only, market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 0.0, "market_heuristic": 0.1},
+    "... market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 1.0, "heuristic_weight": 0.1},
+    "... market heuristic 1": {"decision_interval": 10, "ball_progress_reward": 1.0, "heuristic_weight": 1.0},
+    "goals only, market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 0.0, "heuristic_weight": 0.1},
 }
 
 
@@ -45,7 +46,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--games", type=int, default=20, help="training games per design")
     p.add_argument("--minutes", type=float, default=5.0)
-    p.add_argument("--evals", type=int, default=12, help="evaluation games per opponent")
+    p.add_argument("--evals", type=int, default=32, help="evaluation games per opponent")
     args = p.parse_args()
     rows = {"MarketTeam (no learning)": {opp: evaluate("market", {}, opp, args.evals, args.minutes)
                                          for opp in ("riy", "aikhomog")}}

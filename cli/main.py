@@ -220,7 +220,7 @@ def train(
     tiling: str = typer.Option(TrainConfig.tiling, help="Tile preset: fine, or paper (the paper's coarse bands)."),
     decision_interval: int = typer.Option(TrainConfig.decision_interval, min=1, help="Field steps per role decision (the paper: 1)."),
     shaping: float = typer.Option(TrainConfig.ball_progress_reward, help="Reward per metre of ball progress towards the goal (0: goals only)."),
-    heuristic: float = typer.Option(TrainConfig.market_heuristic, min=0.0, help="HAQL weight: the greedy role maximises Q plus this for the market's own role (0: plain Q(lambda))."),
+    heuristic_weight: float = typer.Option(TrainConfig.heuristic_weight, min=0.0, help="HAQL: the greedy role maximises Q plus this weight for the market's own role (0: plain Q(lambda))."),
     workers: int = typer.Option(2, min=1, help="Games per round, each in its own process, feeding one learner."),
     out: Path = typer.Option(Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."),
     resume: bool = typer.Option(False, help="Continue the run in --out from its last checkpoint."),
@@ -239,7 +239,7 @@ def train(
                              algorithm=algorithm, lambda_=lambda_, alpha=alpha, gamma=gamma,
                              epsilon=epsilon, epsilon_final=epsilon_final, tiling=tiling,
                              decision_interval=decision_interval, ball_progress_reward=shaping,
-                             market_heuristic=heuristic, workers=workers)
+                             heuristic_weight=heuristic_weight, workers=workers)
     except ValueError as err:
         fail(str(err))
     tally = {"W": 0, "T": 0, "L": 0}

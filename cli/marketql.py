@@ -24,7 +24,7 @@ from learners import QLambdaAgent, StateLayout, checkpoint, paper_tiling
 from market.config import MarketConfig
 from market.coordinator import cost_high, market_state
 from market.engine import Market
-from market.roles import N_ACTIONS, Role
+from market.roles import N_ACTIONS, Role, as_action
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams import Team, register_team
@@ -112,8 +112,8 @@ class MarketQLTeam(Team):
         passive = []
         for k, (agent, state) in enumerate(zip(self.agents, states), start=1):
             primary = market_roles[k] == Role.ATTACKER
-            heuristic = market_roles[k] if market_roles[k] < N_ACTIONS else None
-            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None, heuristic))
+            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None,
+                                                      as_action(market_roles[k])))
             if market_roles[k] not in MARKET_ROLES:
                 passive.append(self.chosen[k].name)
         situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]

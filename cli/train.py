@@ -63,7 +63,7 @@ class TrainConfig:
     ball_progress_reward: float = 1.0
     """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
     reward a few times a game; docs/training.md compares)."""
-    market_heuristic: float = 0.0
+    heuristic_weight: float = 0.0
     """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
     one maximising Q plus this for the role the market itself would give (0: plain Q(lambda))."""
     workers: int = 1
@@ -99,7 +99,7 @@ class TrainConfig:
         frac = game / max(self.games - 1, 1)
         epsilon = self.epsilon + frac * (self.epsilon_final - self.epsilon)
         return QLambdaConfig(algorithm=self.algorithm, alpha=self.alpha, gamma=self.gamma,
-                             lambda_=self.lambda_, epsilon=epsilon, heuristic_weight=self.market_heuristic)
+                             lambda_=self.lambda_, epsilon=epsilon, heuristic_weight=self.heuristic_weight)
 
     def env_kwargs(self, game: int) -> dict:
         """Games alternate ends, so the learner meets the field from both."""
@@ -141,15 +141,11 @@ def _env(config: TrainConfig, game: int):
     return envs[kwargs["home_side"]]
 
 
-def market_role(info: dict) -> int | None:
-    """The role the market gives this player next (the learner's heuristic), None if it is out."""
-    role = int(info["role"])
-    return role if role < 4 else None
-
-
 def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, decisions: int) -> dict:
     """Play training game number ``game`` from ``weights``; return the weight change and the game's
     figures. Everything is seeded from (config.seed, game): a game replays exactly."""
+    from market.roles import as_action  # the market's own role: the learner's heuristic
+
     agents = _learner(config)
     env = _env(config, game)
     np.copyto(agents[0].weights, weights)
@@ -160,7 +156,7 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
     names = env.possible_agents
     start = time.perf_counter()
     obs, infos = env.reset(seed=config.game_seed(game))
-    actions = {a: agent.begin_episode(obs[a], infos[a]["action_mask"], market_role(infos[a]))
+    actions = {a: agent.begin_episode(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
                for a, agent in zip(names, agents)}
     shared = {"attack": [0, 0], "defence": [0, 0]}  # [decisions with two players in one role, decisions]
     roles_taken = np.zeros(4, dtype=np.int64)
@@ -174,7 +170,7 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
         actions = {}
         for a, agent in zip(names, agents):
             nxt = agent.step(rewards[a], obs[a], terms[a], truncs[a], infos[a]["action_mask"],
-                             duration=max(infos[a]["steps"], 1), heuristic=market_role(infos[a]))
+                             duration=max(infos[a]["steps"], 1), heuristic=as_action(infos[a]["role"]))
             if nxt is not None:
                 actions[a] = nxt
     seconds = time.perf_counter() - start

@@ -172,9 +172,9 @@ class QLambdaAgent:
         return np.flatnonzero(m).tolist()
 
     def _greedy(self, q: list[float], allowed: list[int], heuristic: int | None = None) -> int:
+        if heuristic is not None and not 0 <= heuristic < self.n_actions:
+            raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1} or None, got {heuristic!r}")
         if heuristic is not None and self.config.heuristic_weight:
-            if not 0 <= heuristic < self.n_actions:
-                raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1}, got {heuristic!r}")
             q = list(q)
             q[heuristic] += self.config.heuristic_weight
         best = max(q[b] for b in allowed)
@@ -208,7 +208,10 @@ class QLambdaAgent:
         """
         arrays, meta = checkpoint.read(path)
         mine = json.loads(json.dumps(self._meta()))  # tuples as lists, as stored
-        found = checkpoint.first_difference(mine, {key: meta.get(key) for key in mine})
+        theirs = {key: meta.get(key) for key in mine}
+        # a hyperparameter added since the checkpoint was written had its default's effect then
+        theirs["qlambda"] = {**asdict(QLambdaConfig()), **(theirs["qlambda"] or {})}
+        found = checkpoint.first_difference(mine, theirs)
         if found:
             raise ValueError(f"checkpoint {path} does not match this agent: {found}")
         np.copyto(self.weights, arrays["weights"])
@@ -219,7 +222,7 @@ class QLambdaAgent:
                         backend: str = "auto") -> QLambdaAgent:
         """A new agent with the checkpoint's tile coder and weights, and its hyperparameters unless `config`."""
         arrays, meta = checkpoint.read(path)
-        stored = QLambdaConfig(**meta["qlambda"])
+        stored = QLambdaConfig(**meta["qlambda"])  # fields added since take their defaults
         agent = cls(TileCoder(TileCoderConfig(**meta["tile_coder"])), meta["n_actions"], config or stored,
                     rng=rng, backend=backend)
         np.copyto(agent.weights, arrays["weights"])

@@ -37,6 +37,13 @@ class Role(IntEnum):
 
 
 N_ACTIONS = 4
+
+
+def as_action(role: int) -> int | None:
+    """A field player's role as a MarketCoordinator action; None for GOALIE and OUT, never actions."""
+    return int(role) if role < N_ACTIONS else None
+
+
 ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = Role  # plain names: read faster than Role.X
 
 
@@ -92,4 +99,4 @@ def auction(c_auctioneer: float, bidders, c_bidders) -> int | None:
     return None if best is None else best[0]
 
 
-__all__ = ["N_ACTIONS", "Role", "assign_roles", "auction"]
+__all__ = ["N_ACTIONS", "Role", "as_action", "assign_roles", "auction"]

@@ -336,3 +336,16 @@ def test_a_heuristic_leads_an_empty_table_and_gives_way_to_a_learnt_difference()
         agent.greedy_action([0], heuristic=3)
     with pytest.raises(ValueError, match="heuristic_weight"):
         QLambdaConfig(heuristic_weight=-1.0)
+
+
+@pytest.mark.parametrize("algorithm", ["watkins", "peng"])
+def test_following_the_heuristic_against_q_counts_as_exploring(algorithm):
+    """step(heuristic=) chooses with the heuristic; Watkins's version then cuts its traces, Peng's keeps them."""
+    weights = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]])  # action 0 is greedy in states 1 and 2
+    config = QLambdaConfig(algorithm=algorithm, alpha=0.1, epsilon=0.0, heuristic_weight=2.0)
+    agent = QLambdaAgent(table_coder(3), 2, config, rng=0, weights=weights)
+    agent.begin_episode(np.array([0]))
+    assert agent.step(0.0, np.array([1]), heuristic=0) == 0  # the heuristic agrees with Q: traces kept
+    assert len(agent.traces) > 0
+    assert agent.step(0.0, np.array([2]), heuristic=1) == 1  # 1.0 short of greedy, 2.0 of heuristic
+    assert (agent.traces == {}) == (algorithm == "watkins")

@@ -171,6 +171,25 @@ def test_marketql_replays_the_coordinators_game(runs, interval, side, seed, oppo
         assert len(goals) >= 3, "against a team that stands still the market scores"
 
 
+def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
+    """HAQL's heuristic reaches the team: a weight far above any learnt difference hands every
+    passive player the market's own role, so MarketQL plays MarketTeam's game step for step; the
+    same training without it plays a game of its own."""
+    checkpoints = {}
+    for weight in (1e6, 0.0):
+        run = tmp_path / str(weight)
+        train(TrainConfig(games=1, minutes=SHORT, decision_interval=1, heuristic_weight=weight), run)
+        checkpoints[weight] = str(run / "checkpoints" / "games_00001.npz")
+    assert np.abs(load_policy(checkpoints[1e6])[0].weights).max() > 0  # learnt something to outweigh
+    steps = 2400
+    games = {w: play_match("marketql", "riy", seed=4, max_cycles=steps, home_kwargs={"checkpoint": c})
+             for w, c in checkpoints.items()}
+    market_team = play_match("market", "riy", seed=4, max_cycles=steps)
+    assert (games[1e6].score, games[1e6].kicks, games[1e6].goal_times, games[1e6].stalled_resets) == \
+        (market_team.score, market_team.kicks, market_team.goal_times, market_team.stalled_resets)
+    assert games[0.0].kicks != market_team.kicks
+
+
 class Interrupted(Exception):
     pass
 
