@@ -3,9 +3,10 @@ opponents beside MarketTeam on the same games.
 
     SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_designs.py [--games 20] [--minutes 5] [--evals 32]
 
-Designs (cli.train.TrainConfig fields): the paper's every-step decisions with goals only; a
-decision every 10 steps; ball-progress shaping; both; both with Watkins's Q(lambda), with the
-paper's coarse tiling, or with the market's role as HAQL heuristic; the heuristic with goals only.
+Designs (cli.train.TrainConfig fields): the paper's learner (Peng's Q(lambda), no heuristic) with
+every-step decisions and goals only; a decision every 10 steps; ball-progress shaping; both; both
+with the paper's coarse tiling, with Watkins's Q(lambda), or with the market's role as HAQL
+heuristic; Watkins's with the heuristic (the default), with and without shaping.
 Evaluation games use seeds 500 on, from alternate ends. The last line is JSON.
 """
 
@@ -22,16 +23,20 @@ from soccer_env import FieldConfig
 from soccer_env.runner import GameSpec, kwargs_of, run_games
 from soccer_env.stats import summarise
 
+PAPER = {"algorithm": "peng", "heuristic_weight": 0.0}  # the paper's learner: Peng's Q(lambda), no heuristic
+SHAPED = {"decision_interval": 10, "ball_progress_reward": 1.0}
 DESIGNS = {
-    "every step, goals only (the paper)": {"decision_interval": 1, "ball_progress_reward": 0.0},
-    "every 10 steps, goals only": {"decision_interval": 10, "ball_progress_reward": 0.0},
-    "every step, shaping": {"decision_interval": 1, "ball_progress_reward": 1.0},
-    "every 10 steps, shaping (default)": {"decision_interval": 10, "ball_progress_reward": 1.0},
-    "... Watkins": {"decision_interval": 10, "ball_progress_reward": 1.0, "algorithm": "watkins"},
-    "... paper tiling": {"decision_interval": 10, "ball_progress_reward": 1.0, "tiling": "paper"},
-    "... market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 1.0, "heuristic_weight": 0.1},
-    "... market heuristic 1": {"decision_interval": 10, "ball_progress_reward": 1.0, "heuristic_weight": 1.0},
-    "goals only, market heuristic 0.1": {"decision_interval": 10, "ball_progress_reward": 0.0, "heuristic_weight": 0.1},
+    "every step, goals only (the paper)": {**PAPER, "decision_interval": 1, "ball_progress_reward": 0.0},
+    "every 10 steps, goals only": {**PAPER, "decision_interval": 10, "ball_progress_reward": 0.0},
+    "every step, shaping": {**PAPER, "decision_interval": 1, "ball_progress_reward": 1.0},
+    "every 10 steps, shaping": {**PAPER, **SHAPED},
+    "... paper tiling": {**PAPER, **SHAPED, "tiling": "paper"},
+    "... Watkins": {**PAPER, **SHAPED, "algorithm": "watkins"},
+    "... market heuristic 0.1": {**PAPER, **SHAPED, "heuristic_weight": 0.1},
+    "... market heuristic 1": {**PAPER, **SHAPED, "heuristic_weight": 1.0},
+    "... Watkins, market heuristic 1 (the default)": {**SHAPED, "algorithm": "watkins", "heuristic_weight": 1.0},
+    "... Watkins, market heuristic 1, goals only": {"decision_interval": 10, "ball_progress_reward": 0.0,
+                                                    "algorithm": "watkins", "heuristic_weight": 1.0},
 }
 
 

@@ -211,7 +211,7 @@ def train(
     games: int = typer.Option(20, min=1, help="Training games."),
     minutes: float = typer.Option(TrainConfig.minutes, min=0.05, help="Length of a training game in simulated minutes."),
     seed: int = typer.Option(TrainConfig.seed, help="Seed of the run: the same seed and options train the same weights."),
-    algorithm: str = typer.Option(TrainConfig.algorithm, help="peng (Peng and Williams, as the paper) or watkins."),
+    algorithm: str = typer.Option(TrainConfig.algorithm, help="watkins, or peng (Peng and Williams, as the paper)."),
     lambda_: float = typer.Option(TrainConfig.lambda_, "--lambda", help="Trace decay lambda."),
     alpha: float = typer.Option(TrainConfig.alpha, help="Step size, divided by the number of active tiles."),
     gamma: float = typer.Option(TrainConfig.gamma, help="Discount per 50 ms field step."),

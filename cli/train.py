@@ -36,7 +36,7 @@ import numpy as np
 @dataclass(frozen=True)
 class TrainConfig:
     """Every choice of a training run. The paper gives the learner (Q(lambda), CMAC, the state, the
-    roles) and the opponent type (a moderate team); the rest is ours: docs/results.md says why."""
+    roles) and the opponent type (a moderate team); the rest is ours: docs/training.md says why."""
 
     opponent: str = "riy"
     """Training opponent; the paper found a moderate one trains best."""
@@ -45,8 +45,9 @@ class TrainConfig:
     minutes: float = 10.0
     """Length of a training game."""
     seed: int = 0
-    algorithm: str = "peng"
-    """"peng" (the paper cites Peng and Williams) or "watkins"."""
+    algorithm: str = "watkins"
+    """"watkins" or "peng" (the paper cites Peng and Williams); with the market's heuristic,
+    Watkins's learnt the better team (docs/training.md)."""
     lambda_: float = 0.9
     alpha: float = 0.1
     """Step size, divided by the number of active tiles."""
@@ -63,9 +64,11 @@ class TrainConfig:
     ball_progress_reward: float = 1.0
     """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
     reward a few times a game; docs/training.md compares)."""
-    heuristic_weight: float = 0.0
+    heuristic_weight: float = 1.0
     """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
-    one maximising Q plus this for the role the market itself would give (0: plain Q(lambda))."""
+    one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
+    the paper). 1.0 is about the return of a metre of ball progress: the learner leaves the market's
+    role only where it has learnt that much better (docs/training.md)."""
     workers: int = 1
     """Games played in parallel per round."""
 

@@ -17,6 +17,7 @@ from cli.train import TrainConfig, _learner, train
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_tiling
 from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
+from market.roles import as_action
 from soccer_env import make_team, play_match
 from soccer_env.runner import GameSpec, kwargs_of, run_games
 
@@ -127,8 +128,9 @@ def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
 
 
 def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, side: str):
-    """A MarketCoordinator episode whose agents choose greedily from ``checkpoint``: score, goal
-    times, and decisions and shared-role decisions by situation, counted here from the actions."""
+    """A MarketCoordinator episode whose agents choose greedily from ``checkpoint`` (with the
+    market's role as heuristic, as trained): score, goal times, and decisions and shared-role
+    decisions by situation, counted here from the actions."""
     agent, config = load_policy(checkpoint)
     env = market.parallel_env(opponent=opponent, home_side=side, decision_interval=config.decision_interval,
                               max_cycles=steps // config.decision_interval)
@@ -147,7 +149,8 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
     env.env.step = step_recording_goals
     decisions, shared = {"attack": 0, "defence": 0}, {"attack": 0, "defence": 0}
     while env.agents:
-        actions = {a: agents[i].greedy_action(obs[a], infos[a]["action_mask"]) for i, a in enumerate(env.agents)}
+        actions = {a: agents[i].greedy_action(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
+                   for i, a in enumerate(env.agents)}
         passive = [actions[a] for a in env.agents if not infos[a]["overridden"]]
         situation = "attack" if env.env.view().ball[0] > 0 else "defence"
         decisions[situation] += 1
