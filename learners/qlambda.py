@@ -172,9 +172,9 @@ class QLambdaAgent:
         return np.flatnonzero(m).tolist()
 
     def _greedy(self, q: list[float], allowed: list[int], heuristic: int | None = None) -> int:
-        if heuristic is not None and not 0 <= heuristic < self.n_actions:
-            raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1} or None, got {heuristic!r}")
-        if heuristic is not None and self.config.heuristic_weight:
+        if heuristic is not None:
+            if not 0 <= heuristic < self.n_actions:
+                raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1} or None, got {heuristic!r}")
             q = list(q)
             q[heuristic] += self.config.heuristic_weight
         best = max(q[b] for b in allowed)

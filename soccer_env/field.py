@@ -195,9 +195,9 @@ class Field:
             self.removed[robot] = True
             body = self.robots[robot]
             self.space.remove(body, *body.shapes)
-            side, k = divmod(robot, self.n)
-            spacing = 2.5 * self.config.robot_radius  # benched robots side by side in their own half
-            body.position = (-SIDE_SIGN[side] * spacing * (k + 1), -(self.config.half_width + self.config.bench_gap))
+            c, (side, k) = self.config, divmod(robot, self.n)
+            spacing = 2.5 * c.robot_radius  # benched robots side by side in their own half
+            body.position = (-SIDE_SIGN[side] * spacing * (k + 1), -(c.half_width + c.bench_gap))
             body.velocity = (0.0, 0.0)
             self._read_state()
 

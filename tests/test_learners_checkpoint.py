@@ -80,6 +80,22 @@ def test_a_mismatched_agent_refuses_the_checkpoint(tmp_path, other, field):
     assert not agent.weights.any()
 
 
+def test_a_checkpoint_from_before_a_new_hyperparameter_loads_with_its_default(tmp_path):
+    path, old = tmp_path / "agent.npz", tmp_path / "old.npz"
+    saved = trained_agent()
+    saved.save(path)
+    arrays, meta = ckpt.read(path)
+    del meta["qlambda"]["heuristic_weight"]  # as written before HAQL existed
+    ckpt.write(old, arrays, meta)
+    agent = QLambdaAgent(TileCoder(paper_tiling("paper")), 4, CONFIG, rng=0)
+    agent.load(old)
+    assert np.array_equal(agent.weights, saved.weights)
+    assert QLambdaAgent.from_checkpoint(old, rng=0).config == CONFIG
+    heuristic = QLambdaAgent(TileCoder(paper_tiling("paper")), 4, dataclasses.replace(CONFIG, heuristic_weight=1.0), rng=0)
+    with pytest.raises(ValueError, match=r"qlambda\.heuristic_weight: 0\.0 in the checkpoint, 1\.0 here"):
+        heuristic.load(old)
+
+
 def test_a_foreign_npz_is_refused(tmp_path):
     path = tmp_path / "other.npz"
     np.savez(path, weights=np.zeros(3))
