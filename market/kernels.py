@@ -174,8 +174,8 @@ def attraction(pos, target, zero_within, full_beyond):
 @njit(cache=True)
 def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, mate_gains,
            opp_gains, radius, ball_radius, kick_zone, half_length, half_width, goal_half_width,
-           walls, near, behind, around, free_cone, kick_cone, arrive, support_back, support_side,
-           goalie_depth, goalie_reach, help_reach, out):
+           walls, near, behind, around, free_cone, kick_cone, arrive, restart_back, hold_x, hold_y,
+           stand_within, goalie_depth, goalie_reach, help_reach, out):
     """out (n, 3): the motor commands of plays.py's table for ``roles``.
 
     It calls the team skills' kernels of soccer_env.teams.skills. numba's cache checks only this
@@ -194,8 +194,6 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
             + _wall_forces(pos, half_length, half_width, walls))
     free = _free_direction(pos, opp_goal, robots, radius, ball_radius, radius + kick_zone, near)
     ball = complex(ball_xy[0], ball_xy[1])
-    roomy = -1j if ball.imag > 0 else 1j  # towards the field's long axis
-    back = ball - support_back
     headings, reach = np.empty(n), np.empty(n)
     for k in range(n):
         p, hk, role = pos[k], heading[k], roles[k]
@@ -221,12 +219,15 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
                                goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
             elif role == DEFENDER:
                 spot = 0.5 * (own_goal + ball)
-            elif role == SECOND:  # the centre spot, where a stalled ball is put back
-                spot = 0j
-            else:  # THIRD, beside the ball on its wall side (skills.inside)
-                z = back - roomy * support_side
-                spot = complex(min(max(z.real, radius - half_length), half_length - radius),
-                               min(max(z.imag, radius - half_width), half_width - radius))
+            elif role == SECOND:  # just behind the centre spot, where a stalled ball is put back
+                spot = complex(-restart_back, 0.0)
+                if abs(p - spot) < stand_within:  # on it: face their goal, so the ball lands on the kicker
+                    headings[k], reach[k] = 0.0, 0.0
+                    out[k, 1] = 0.0
+                    out[k, 2] = 0.0
+                    continue
+            else:  # THIRD holds midfield on the ball's far side
+                spot = complex(hold_x, -hold_y if ball.imag > 0 else hold_y)
             force = attraction(p, spot, 0.0, arrive) + push[k]
         headings[k] = angle(force) if force != 0j else hk
         out[k, 1] = min(abs(force), 1.0)  # within [0, 1], where skills.commands clips it

@@ -9,8 +9,8 @@ strongest classic team does: through the free direction towards the goal.
 | --- | --- | --- |
 | GOALIE | its spot 0.03 m in front of its line, its y following the ball's bearing from the goal centre; within 0.5 m of its goal's centre the ball is its: it plays it as the attacker does | as the attacker, when it plays the ball |
 | ATTACKER | curls behind the ball, opposite its aim: the free direction towards the goal (the goal centre if that is more than 30 degrees off), or the pass's reception point | when the ball lies within 15 degrees of the aim |
-| SECOND | the centre spot, where the field puts a stalled ball back: it catches the restarts | never |
-| THIRD | beside the ball on its wall side, a little behind it; within 0.5 m of the ball it goes to the ball to help, playing it as the attacker does | as the attacker, when it plays the ball |
+| SECOND | just behind the centre spot, where the field puts a stalled ball back, standing there facing the opponents' goal: a restarted ball lands on its kicker | never: at a restart it has the lowest C_ES and becomes the attacker |
+| THIRD | holds midfield on the ball's far side, 0.274 m behind the halfway line and 0.31 m off the long axis; within 0.5 m of the ball it goes to the ball to help, playing it as the attacker does | as the attacker, when it plays the ball |
 | DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | never |
 | OUT | nowhere: a disabled robot stands | never |
 
@@ -44,10 +44,15 @@ class PlaysConfig:
     """Repulsion gain / r^2 from each wall."""
     arrive: float = 0.1
     """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
-    support_side: float = 0.35
-    """THIRD stands this far beside the ball ..."""
-    support_back: float = 0.15
-    """... and this far behind it, m."""
+    restart_back: float = 0.082
+    """SECOND waits this far behind the centre spot, facing the opponents' goal: a stalled ball put
+    back at the centre lands in its kick zone (robot radius + ball radius + 2 mm), m."""
+    stand_within: float = 0.01
+    """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
+    hold_x: float = -0.274
+    """THIRD holds midfield at this x (0.274 m behind the halfway line) ..."""
+    hold_y: float = 0.31
+    """... and this far off the long axis on the far side of the ball, m."""
     near: float = 0.3
     """Robots within this count for the attacker's free direction and steering, m."""
     free_cone: float = math.radians(30)
@@ -83,8 +88,8 @@ class Plays:
                        np.array(roles, dtype=np.int64), aims, -1 if passing is None else passing,
                        self.mate_gains, self.opp_gains, f.robot_radius, f.ball_radius, f.kick_zone,
                        f.half_length, f.half_width, f.goal_half_width, c.walls, c.near, self.behind,
-                       self.around, c.free_cone, c.kick_cone, c.arrive, c.support_back,
-                       c.support_side, c.goalie_depth, c.goalie_reach, c.help_reach, out)
+                       self.around, c.free_cone, c.kick_cone, c.arrive, c.restart_back, c.hold_x,
+                       c.hold_y, c.stand_within, c.goalie_depth, c.goalie_reach, c.help_reach, out)
         return out
 
 

@@ -11,7 +11,7 @@ import market
 from market import CommConfig, Market, MarketConfig, Role, assign_roles, auction
 from market.comm import Message, Radio
 from market.costs import CostEngine, lane_obstruction, t_align, t_dist
-from soccer_env import FieldConfig, TeamView
+from soccer_env import Field, FieldConfig, TeamView
 
 FIELD = FieldConfig()
 FIELD_ROLES = {Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD}
@@ -262,13 +262,32 @@ def test_the_goalie_plays_the_ball_near_its_goal_and_keeps_its_spot_further_out(
     assert goalie[2] == 0.0 and abs(abs(goalie[0]) - 1.0) < 0.1  # 0.75 m out: back to its spot
 
 
-def test_third_goes_to_the_ball_to_help_and_second_waits_at_the_centre_spot():
+def test_third_helps_at_the_ball_and_otherwise_holds_midfield_on_the_balls_far_side():
     own = PARKED_OWN[:3] + [(0.6, -0.3), (0.0, 0.0)]
     for third, kicks in ((4, 1.0), (3, 0.0)):  # the robot at the ball plays it only as THIRD
         roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.SECOND]
         roles[third] = Role.THIRD
         assert play(roles, own, (0.08, 0.0), kickers=[4])[4, 2] == kicks
-    second = play([Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD],
-                  own, (0.08, 0.0))[3]
-    heading = second[0] * math.pi
-    assert abs(heading - math.atan2(0.3, -0.6)) < math.radians(15) and second[2] == 0.0
+    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
+    own = PARKED_OWN[:4] + [(0.4, 0.0)]
+    for ball, spot_y in (((0.5, 0.6), -0.31), ((0.5, -0.6), 0.31)):  # 0.6 m off: it holds
+        third = play(roles, own, ball)[4]
+        assert abs(third[0] * math.pi - math.atan2(spot_y, -0.274 - 0.4)) < math.radians(10)
+        assert third[1] > 0.5 and third[2] == 0.0
+
+
+def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lands_on_its_kicker():
+    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
+    own = PARKED_OWN[:3] + [(0.6, -0.3), PARKED_OWN[4]]
+    second = play(roles, own, (0.5, 0.5))[3]
+    assert abs(second[0] * math.pi - math.atan2(0.3, -0.682)) < math.radians(10) and second[2] == 0.0
+    plays = Market(FIELD).plays
+    on_spot = view(PARKED_OWN[:3] + [(-0.082, 0.0), PARKED_OWN[4]], PARKED_OPP, (0.5, 0.5),
+                   heading=[0.0, 0.0, 0.0, 2.0, 0.0])
+    standing = plays.motors(on_spot, roles, np.zeros((5, 2)), None)[3]
+    assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
+    field = Field(FIELD)
+    field.reset(np.random.default_rng(0))
+    field.place_robot(3, (-plays.config.restart_back, 0.0), 0.0)
+    field.centre_ball()  # what the field does with a stalled ball
+    assert field.can_kick()[3]

@@ -1,8 +1,9 @@
 """Speed work changes no behaviour: games and trajectories match recorded references, bit for bit.
 
 The references were first recorded before the market was optimised, and held through that work;
-they were recorded again, deliberately, when the plays changed (the goalie that clears, SECOND at
-the centre spot and THIRD that helps at the ball: docs/market.md). They hold game results
+they were recorded again, deliberately, each time the plays changed (the goalie that clears, SECOND
+at the centre spot and THIRD that helps at the ball; then SECOND facing the opponents' goal behind
+the centre spot and THIRD holding midfield: docs/market.md). They hold game results
 against RIYTeam and AIKHomoG from both ends, and sha256 hashes of whole trajectories (every env
 state, every motor command, the field's float64 positions and the market's whole decision), for
 MarketTeam with the paper's radio and a lossy, late one, for MarketCoordinator with random roles,
@@ -26,59 +27,59 @@ STEPS = 3000
 
 # (opponent, seed, home_side) -> (score, goal_times, kicks)
 RESULTS = {
-    ('riy', 0, 'west'): [[0, 0], [], [6, 1]],
-    ('riy', 0, 'east'): [[2, 0], [[80.5, 'home'], [94.05000000000001, 'home']], [32, 3]],
-    ('riy', 1, 'west'): [[1, 0], [[7.800000000000001, 'home']], [16, 1]],
-    ('riy', 1, 'east'): [[0, 0], [], [9, 1]],
-    ('riy', 2, 'west'): [[0, 0], [], [13, 1]],
-    ('riy', 2, 'east'): [[0, 0], [], [14, 4]],
-    ('riy', 3, 'west'): [[0, 0], [], [5, 1]],
-    ('riy', 3, 'east'): [[0, 0], [], [13, 1]],
-    ('aikhomog', 0, 'west'): [[0, 0], [], [15, 40]],
-    ('aikhomog', 0, 'east'): [[0, 0], [], [21, 38]],
-    ('aikhomog', 1, 'west'): [[0, 0], [], [34, 125]],
-    ('aikhomog', 1, 'east'): [[0, 0], [], [35, 11]],
-    ('aikhomog', 2, 'west'): [[0, 0], [], [10, 61]],
-    ('aikhomog', 2, 'east'): [[0, 0], [], [10, 5]],
-    ('aikhomog', 3, 'west'): [[0, 0], [], [154, 242]],
-    ('aikhomog', 3, 'east'): [[0, 0], [], [205, 24]],
+    ('aikhomog', 0, 'east'): [[0, 0], [], [40, 15]],
+    ('aikhomog', 0, 'west'): [[0, 0], [], [29, 14]],
+    ('aikhomog', 1, 'east'): [[0, 0], [], [32, 22]],
+    ('aikhomog', 1, 'west'): [[0, 0], [], [28, 10]],
+    ('aikhomog', 2, 'east'): [[0, 0], [], [33, 10]],
+    ('aikhomog', 2, 'west'): [[0, 0], [], [26, 9]],
+    ('aikhomog', 3, 'east'): [[0, 0], [], [47, 95]],
+    ('aikhomog', 3, 'west'): [[1, 0], [[136.8, 'home']], [22, 129]],
+    ('riy', 0, 'east'): [[0, 0], [], [10, 1]],
+    ('riy', 0, 'west'): [[0, 0], [], [17, 3]],
+    ('riy', 1, 'east'): [[2, 1], [[109.25, 'home'], [113.75, 'away'], [128.25, 'home']], [24, 17]],
+    ('riy', 1, 'west'): [[0, 0], [], [20, 0]],
+    ('riy', 2, 'east'): [[1, 0], [[62.650000000000006, 'home']], [21, 2]],
+    ('riy', 2, 'west'): [[0, 0], [], [20, 0]],
+    ('riy', 3, 'east'): [[0, 0], [], [17, 1]],
+    ('riy', 3, 'west'): [[0, 0], [], [16, 1]],
 }
 
 TEAM_HASHES = {
-    (0, 'west', False): '3eeadaf864e73fc73e085ec426de761cf12b78cd64b5cc0e883fa4ba2bd10f96',
-    (0, 'east', False): 'c810d360fd91ab4e5af811415bbbfb586de47990a322ee09f192374a81e5d136',
-    (1, 'west', False): '50f8729ef0978eea8b67df0500a0c5f7a31b5a7330aeffc08041b59ae76c52ef',
-    (1, 'east', False): '669f77d342411d8b1f44b43cd06848af8239fe439ff518ae8e8559e8877aa316',
-    (2, 'west', False): 'd2340a453991bfe74bde44337ff9876e3417ca9aaf8d91ce0d607430464ee652',
-    (2, 'east', False): 'b9f1819e7f591fbf62271d136c2bba636c63a7bd3b9181fd4b2cc0e3e679dac9',
-    (3, 'west', False): 'e5458dff25e849b365379bf4b0e7c3275d9cb0cef4b48cf2c150d9aff01cc9d1',
-    (3, 'east', False): '547e4bcf8df13e2d0218eddc348a23313c51d25731d459d520442fcfbb25bd1d',
-    (0, 'west', True): '3142cae25931839c92f0ddba37b72d433b9a7e05918ffa4a9c435d15392c3342',
-    (0, 'east', True): '7df6b955e9c4246ae8e20b9c00e326bc0833bd74f9333240c881167aa45a75d4',
-    (1, 'west', True): '4222fe2613972e8f481c495745392e354dea535a20f7ede6b06d3bedb4a3bda6',
-    (1, 'east', True): '2721ed79f2bb756ca665b5d5d6938580d28f6739d99c9ea2e91d6bafdd54a9f9',
+    (0, 'east', False): '76e55227c3d252dfed7795e35e562cba7964c851f1cfc35e50463086d43fde83',
+    (0, 'east', True): '60981681103d4d9d0874bf5dd718953ce7b92b54b5440d4c28cd202c2d6b3648',
+    (0, 'west', False): 'd54d0d672c2c2ddb599ffee5819ee469e3e0f21532e91b06686767c02950649d',
+    (0, 'west', True): 'f6a0dc851778ea4e1bd88cc943146af99d952ee665cee7c3077c6dafb1e2cee4',
+    (1, 'east', False): 'ca4ccd24472e11cbf77d3937ff886bc5103acdf36e2583eaa12df6d783824032',
+    (1, 'east', True): '6dab5ccc70063d21d80025a043809bd2db4a2b87ca74012e2bbc8813a6a8eec4',
+    (1, 'west', False): 'f2c2ac2cb99bc7910717eb4f5c5574bed42ffda47773380aaa0986ea457d6597',
+    (1, 'west', True): '3665a35becabbe6c032037d301bcc33bce62f94e5f450a34801b5ca74b9bd253',
+    (2, 'east', False): '92836e930e10c3cf92c80ce5a0cb36e90c8e9f471b8018601581465bcc04068e',
+    (2, 'west', False): '679a061072f64f6adb761d607c5ac57d863799b8d76d0923acbac7b878ef9f5e',
+    (3, 'east', False): 'c7c8fe32309182d6ad4be40d3668cc96e814abedee947094f89d0113d0ba3e74',
+    (3, 'west', False): 'cfa9fa94b8619667fb0cf5039ebfb174ffdbaeaa9778d075bd904547c33acd66',
 }
 
 COORDINATOR_HASHES = {
-    (0, 'west'): '9902ec11091ea96c0a60d91d7967aef55bb8920da7cf3f6e1c463dcace7151fa',
-    (0, 'east'): '715e3727dd04b6b4fb85d3e313deba45307498f2e80bbced62e6b85ad3744fdc',
-    (1, 'west'): '8109969216d77a1b11f65f74fc0506ba637a5fa7c3b220c5d8d51162934f29e8',
-    (1, 'east'): 'adfbd6578f08a1072466ea25ead64bdfe1b4104dbd909c973a6351165dddce03',
-    (2, 'west'): '3e97f00b8e3a677fb80d5b40db72f9eb1fdda33c9cba216cf160135fc21b2bb9',
-    (2, 'east'): '8ffb34c6596f9f6713029a835bb100dca149bed0d59679850f572dc9c51109a5',
-    (3, 'west'): '6c7c96811647ebedcdc8772a54d325f8acad636166ff1a42e60b8ff45e322ebc',
-    (3, 'east'): '84abad9c93042a2e88ab0bf3953462868042cef0a2f9d7b759877848a921c24f',
+    (0, 'east'): '1261e8d345a3b4b9bb904abc814952849765d54035f19cd464771bc5ba536c0d',
+    (0, 'west'): '60f383efc1fbb35b99de329c69dfd674a97b255757a3b9ebdb5736dcf897a1a6',
+    (1, 'east'): 'a987de046485da87f994f67b9105f82d1766a0ab7570f978c5d7da8fde86bfa0',
+    (1, 'west'): '7a1f432173be3061530c4fb971ba6fedbc651932d0c7d0f6a5801cc61780099a',
+    (2, 'east'): '15f3ef13fe1f8dea312ade8a3c86ecb02fa659dd3fe8bfc036b05d9df9639254',
+    (2, 'west'): '355d48f2cdba8aa3043cf75d97945d266f86bb1db84967e9c695b1ae611e9434',
+    (3, 'east'): 'a2e7023b5d21c2d6805edb2fb61cabf642e413f4099849548da85d5c0bb8aef1',
+    (3, 'west'): 'b3ef30c1fcc51976bc057f3b6b4471ca19dbe1e3cce4a6e2424bb317a2ce5a1b',
 }
 
 SCENE_HASHES = {
-    (0, False): '7a978c854dde7c5130aa0d22e1578f8d5ea368bf292396d837882db8c9f3cd54',
-    (0, True): '565775b03a1c43c248b6e437115f5804613a4669b8d1e9b2c48feeff315799b7',
-    (1, False): '1851edf5f7c2d4fdcc00f8422cdea35ba9ddb1444434becb70cd01e45be2131b',
-    (1, True): '9943f8dab440e456cbf6c2330420f103d661b50bd26e7c8b633536b4ee083638',
-    (2, False): '47c6aa26cd4d85198ce18180ea06002d32ba22061c881bb51223f7e0e2aec903',
-    (2, True): 'b49a6776c4bf5fc9e4a07f6ce5aea8031160c3dd5e93dada9cb7320a77907746',
-    (3, False): 'debbcf23215c806ea5f08ad8487439075f8a01f55436fb0c05276b3641d68d6d',
-    (3, True): '289d9669e364fff9ccfc67c5f43c55318617ddce37069aa72584918a2a2a61c0',
+    (0, False): '6ca884e6b174b19b5874a8be4f5b8a87a06b50e379044e6262d268be2972f007',
+    (0, True): 'ea21a3ba84009509ce4c7a008b495a3d3d3644b4806f16247f8ccdc295e382ad',
+    (1, False): '699412345467f598ce6e5331a1cff1f56b11187c35375fab0adc1c5f04535451',
+    (1, True): 'bf35566c24a1f45115713ffbedc945a45add2746f1715ca8d08bad7f25ce505a',
+    (2, False): '5f06e381e622fe2312f09aba575ed456e65800768b07fd3988ee2f54e22878fa',
+    (2, True): 'e253d38c68f21d33ff18c49885a9bb41ff0c7bdd71bef780a260cdf33b8693fe',
+    (3, False): '75fa67d202335ef62eab829cd2a9983ddb90659959d5c4f6732f233f30730b20',
+    (3, True): 'bfc66da71784f526a6ae0c795698efe2c530219afaff561df283236431f15b51',
 }
 
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
@@ -199,7 +200,8 @@ def test_the_plays_kernel_matches_its_python():
                 field.ball_radius, field.kick_zone, field.half_length, field.half_width,
                 field.goal_half_width, plays.config.walls, plays.config.near, plays.behind,
                 plays.around, plays.config.free_cone, plays.config.kick_cone, plays.config.arrive,
-                plays.config.support_back, plays.config.support_side, plays.config.goalie_depth,
+                plays.config.restart_back, plays.config.hold_x, plays.config.hold_y,
+                plays.config.stand_within, plays.config.goalie_depth,
                 plays.config.goalie_reach, plays.config.help_reach]
         compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
         kernels.motors(*args, compiled)
