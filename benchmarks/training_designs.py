@@ -24,7 +24,8 @@ from soccer_env.runner import GameSpec, kwargs_of, run_games
 from soccer_env.stats import summarise
 
 PAPER = {"algorithm": "peng", "heuristic_weight": 0.0}  # the paper's learner: Peng's Q(lambda), no heuristic
-DEFAULT_LEARNER = {"algorithm": "watkins", "heuristic_weight": 1.0}
+DEFAULT_LEARNER = {"algorithm": TrainConfig.algorithm, "heuristic_weight": TrainConfig.heuristic_weight}
+H = f"{TrainConfig.heuristic_weight:g}"
 SHAPED = {"decision_interval": 10, "ball_progress_reward": 1.0}
 DESIGNS = {
     "every step, goals only (the paper)": {**PAPER, "decision_interval": 1, "ball_progress_reward": 0.0},
@@ -35,8 +36,8 @@ DESIGNS = {
     "... Watkins": {**PAPER, **SHAPED, "algorithm": "watkins"},
     "... market heuristic 0.1": {**PAPER, **SHAPED, "heuristic_weight": 0.1},
     "... market heuristic 1": {**PAPER, **SHAPED, "heuristic_weight": 1.0},
-    "... Watkins, market heuristic 1 (the default)": {**SHAPED, **DEFAULT_LEARNER},
-    "... Watkins, market heuristic 1, goals only": {**SHAPED, **DEFAULT_LEARNER, "ball_progress_reward": 0.0},
+    f"... Watkins, market heuristic {H} (the default)": {**SHAPED, **DEFAULT_LEARNER},
+    f"... Watkins, market heuristic {H}, goals only": {**SHAPED, **DEFAULT_LEARNER, "ball_progress_reward": 0.0},
 }
 
 

@@ -64,11 +64,11 @@ class TrainConfig:
     ball_progress_reward: float = 1.0
     """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
     reward a few times a game; docs/training.md compares)."""
-    heuristic_weight: float = 1.0
+    heuristic_weight: float = 3.0
     """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
     one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
-    the paper). 1.0 is about the return of a metre of ball progress: the learner leaves the market's
-    role only where it has learnt that much better (docs/training.md)."""
+    the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
+    market's role only where it has learnt that much better (docs/training.md)."""
     workers: int = 1
     """Games played in parallel per round."""
 
