@@ -46,7 +46,8 @@ class PlaysConfig:
     """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
     restart_back: float = 0.082
     """SECOND waits this far behind the centre spot, facing the opponents' goal: a stalled ball put
-    back at the centre lands in its kick zone (robot radius + ball radius + 2 mm), m."""
+    back at the centre lands in its kick zone (on the default field, robot radius + ball radius +
+    2 mm), m."""
     stand_within: float = 0.01
     """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
     hold_x: float = -0.274
