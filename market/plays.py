@@ -44,10 +44,10 @@ class PlaysConfig:
     """Repulsion gain / r^2 from each wall."""
     arrive: float = 0.1
     """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
-    restart_back: float = 0.082
-    """SECOND waits this far behind the centre spot, facing the opponents' goal: a stalled ball put
-    back at the centre lands in its kick zone (on the default field, robot radius + ball radius +
-    2 mm), m."""
+    restart_gap: float = 0.002
+    """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a ball
+    put back there, so a restarted ball lands in its kick zone (0.082 m behind the spot on the
+    default field), m."""
     stand_within: float = 0.01
     """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
     hold_x: float = -0.274
@@ -80,6 +80,7 @@ class Plays:
         self.opp_gains = np.full((n, n), self.config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
+        self.restart_back = r + field.ball_radius + self.config.restart_gap  # SECOND, behind the centre
 
     def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
@@ -89,7 +90,7 @@ class Plays:
                        np.array(roles, dtype=np.int64), aims, -1 if passing is None else passing,
                        self.mate_gains, self.opp_gains, f.robot_radius, f.ball_radius, f.kick_zone,
                        f.half_length, f.half_width, f.goal_half_width, c.walls, c.near, self.behind,
-                       self.around, c.free_cone, c.kick_cone, c.arrive, c.restart_back, c.hold_x,
+                       self.around, c.free_cone, c.kick_cone, c.arrive, self.restart_back, c.hold_x,
                        c.hold_y, c.stand_within, c.goalie_depth, c.goalie_reach, c.help_reach, out)
         return out
 

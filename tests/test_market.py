@@ -288,6 +288,6 @@ def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lan
     assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
     field = Field(FIELD)
     field.reset(np.random.default_rng(0))
-    field.place_robot(3, (-plays.config.restart_back, 0.0), 0.0)
+    field.place_robot(3, (-plays.restart_back, 0.0), 0.0)
     field.centre_ball()  # what the field does with a stalled ball
     assert field.can_kick()[3]

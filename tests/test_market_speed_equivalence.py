@@ -200,7 +200,7 @@ def test_the_plays_kernel_matches_its_python():
                 field.ball_radius, field.kick_zone, field.half_length, field.half_width,
                 field.goal_half_width, plays.config.walls, plays.config.near, plays.behind,
                 plays.around, plays.config.free_cone, plays.config.kick_cone, plays.config.arrive,
-                plays.config.restart_back, plays.config.hold_x, plays.config.hold_y,
+                plays.restart_back, plays.config.hold_x, plays.config.hold_y,
                 plays.config.stand_within, plays.config.goalie_depth,
                 plays.config.goalie_reach, plays.config.help_reach]
         compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
