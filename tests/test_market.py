@@ -245,9 +245,10 @@ def test_market_team_is_registered_and_changes_plan_with_its_weights():
     assert (plan.score, plan.kicks) != (a.score, a.kicks)
 
 
-def play(roles, own, ball, kickers=(), opp=PARKED_OPP):
-    """The plays' motor commands for ``roles`` with every robot facing +x; ``kickers`` can kick."""
-    scene = view(own, opp, ball)
+def play(roles, own, ball, kickers=(), opp=PARKED_OPP, heading=None):
+    """The plays' motor commands for ``roles``, every robot facing +x unless ``heading`` says
+    otherwise; ``kickers`` can kick."""
+    scene = view(own, opp, ball, heading)
     scene.can_kick[list(kickers)] = True
     plays = Market(FIELD).plays
     return plays.motors(scene, list(roles), np.zeros((5, 2)), None)
@@ -281,13 +282,11 @@ def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lan
     own = PARKED_OWN[:3] + [(0.6, -0.3), PARKED_OWN[4]]
     second = play(roles, own, (0.5, 0.5))[3]
     assert abs(second[0] * math.pi - math.atan2(0.3, -0.682)) < math.radians(10) and second[2] == 0.0
-    plays = Market(FIELD).plays
-    on_spot = view(PARKED_OWN[:3] + [(-0.082, 0.0), PARKED_OWN[4]], PARKED_OPP, (0.5, 0.5),
-                   heading=[0.0, 0.0, 0.0, 2.0, 0.0])
-    standing = plays.motors(on_spot, roles, np.zeros((5, 2)), None)[3]
+    standing = play(roles, PARKED_OWN[:3] + [(-0.082, 0.0), PARKED_OWN[4]], (0.5, 0.5),
+                    heading=[0.0, 0.0, 0.0, 2.0, 0.0])[3]
     assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
     field = Field(FIELD)
     field.reset(np.random.default_rng(0))
-    field.place_robot(3, (-plays.restart_back, 0.0), 0.0)
+    field.place_robot(3, (-Market(FIELD).plays.restart_back, 0.0), 0.0)
     field.centre_ball()  # what the field does with a stalled ball
     assert field.can_kick()[3]
