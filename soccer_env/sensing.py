@@ -63,6 +63,9 @@ class TeamView:
     """(own, opponents')."""
     just_scored: bool
     """A goal was scored in the previous step (the robots are back on their kick-off spots)."""
+    side: int = 0
+    """The end the team plays: 0 west (its frame is the absolute one), 1 east (mirrored). A few
+    classic teams' rules depend on it in ways the mirror cannot hide (docs/teams.md)."""
 
 
 def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:
@@ -90,6 +93,7 @@ def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
         time=field.cycle * field.config.dt,
         score=(int(field.score[side]), int(field.score[1 - side])),
         just_scored=just_scored,
+        side=side,
     )
 
 
