@@ -24,13 +24,34 @@ RECEIVE_SPOTS = (
 )
 
 
+#: Players per team. Five is the game (the paper's 33-value state, the teams' numbering, the
+#: kick-off spots), so it is a constant, not a knob.
+N_PLAYERS = 5
+
+PHYSICS = ("soccerbots", "rigid")
+UPDATE_ORDERS = ("alternate", "west_first")
+
+
 @dataclass(frozen=True)
 class FieldConfig:
     """Geometry, robots, ball, time and rules of the field.
 
-    Every field has the SoccerBots value as its default; the few that are ours (physics sub-steps,
-    masses, the net, the stall filter's constants) are marked "ours".
+    Every number has SoccerBots' value as its default (soccerbots.md); the fields marked "rigid"
+    are read only by the rigid-body physics, those marked "ours" are our choices (docs/env.md).
+    Every field is validated: a bad value raises ValueError naming it and the expected range.
     """
+
+    # --- physics --------------------------------------------------------------------------------
+    physics: str = "soccerbots"
+    """"soccerbots": SoccerBots' own kinematic rules (soccer_env/rules.py); "rigid": a pymunk
+    rigid-body field with momentum and restitution (soccer_env/rigid.py)."""
+    update_order: str = "alternate"
+    """Who acts and moves first in a step. "west_first" is SoccerBots' order, in which the east
+    team, updated last, wins contested pushes and kicks; "alternate" (ours) swaps the teams every
+    step, so neither end is favoured."""
+    west_end_slip: bool = False
+    """SoccerBots' west end wall reflects the ball 4 cm deeper than the east one (a sign slip,
+    soccerbots.md 6.2); True reproduces it (ours: off, so the two ends are the same)."""
 
     # --- geometry -------------------------------------------------------------------------------
     half_length: float = 1.37
@@ -39,88 +60,133 @@ class FieldConfig:
     """Half the width of the playing area (y in [-0.7625, 0.7625])."""
     goal_half_width: float = 0.25
     """Half the width of each goal mouth (a goal needs abs(y) < 0.25 at the line)."""
-    goal_depth: float = 0.10
-    """Depth of the shallow net behind each goal line (ours: SoccerBots draws it, has none)."""
     corner_radius: float = 1.0
     """Radius of the circle that cuts each corner."""
     corner_centre: tuple[float, float] = (2.047, 1.4396)
     """Centre of the north-east corner circle; the other three are its mirror images."""
+    goal_depth: float = 0.10
+    """Depth of the shallow net behind each goal line (rigid; SoccerBots has none)."""
     corner_segments: int = 6
-    """Straight pieces approximating each corner arc (ours)."""
+    """Straight pieces approximating each corner arc (rigid)."""
 
     # --- robots ---------------------------------------------------------------------------------
-    n_players: int = 5
-    """Players per team; player 0 is the goalie."""
     robot_radius: float = 0.06
     max_speed: float = 0.30
     """Top speed along the heading, m/s."""
     max_turn_rate: float = 2 * math.pi
     """Heading slew limit, rad/s."""
-    kick_zone: float = 0.025
-    """A robot can kick when the ball's centre is within this of the point on its rim ahead.
-    SoccerBots says 0.02, the ball's radius: a ball touching the robot's front. A rigid contact
-    holds such a ball exactly 0.02 away, on the zone's edge, where rounding decides; 5 mm more
-    lets a touching ball be kicked, as SoccerBots meant (ours)."""
+    kick_zone: float = 0.02
+    """A robot can kick when the ball's centre is within this of its kick spot: the point on its
+    rim straight ahead (with the rigid physics, where the ball is a disc, the point where the
+    centre of a ball touching its front lies)."""
     kick_speed: float = 0.5
     """A kick sets the ball's speed to this, along the robot's heading."""
-    kick_noise: float = 0.05
-    """Half-width of the uniform angle noise added to a kick, rad (SoccerBots: [0, 0.1) one-sided;
-    ours is symmetric with the same spread)."""
+    kick_noise: float = 0.1
+    """A kick's direction turns counter-clockwise by U * kick_noise rad, U uniform in [0, 1)."""
+    push_noise: float = 0.1
+    """The same for every push of the ball by a robot (soccerbots; the rigid physics has none)."""
     robot_mass: float = 20.0
-    """Heavy compared to the ball, so a robot is never knocked about by it (ours)."""
+    """Heavy compared to the ball, so a robot is never knocked about by it (rigid)."""
     bench_gap: float = 0.3
     """A robot removed from the game waits this far outside the south wall, out of every robot's
     reach (ours: the observations' y range extends down to it)."""
 
     # --- ball -----------------------------------------------------------------------------------
     ball_radius: float = 0.02
-    ball_mass: float = 0.046
-    """A golf ball's mass (ours: SoccerBots moves the ball kinematically)."""
+    """Counts against walls and goal lines only: to a robot the ball is a point (soccerbots)."""
     ball_friction: float = 0.10
     """Rolling friction as a linear deceleration, m/s^2."""
+    ball_mass: float = 0.046
+    """A golf ball's mass (rigid)."""
     ball_wall_elasticity: float = 1.0
-    """Bounces off walls are elastic."""
+    """Restitution of the ball against walls (rigid; SoccerBots' walls are elastic)."""
     ball_robot_elasticity: float = 0.0
-    """0: a standing robot stops the ball dead and a moving one pushes it at its own speed, as in
-    SoccerBots, which has no dribbler (see docs/env.md on this choice)."""
+    """Restitution of the ball against robots (rigid): 0 lets a moving robot push the ball at its
+    own speed and a standing one trap it."""
 
     # --- time -----------------------------------------------------------------------------------
     dt: float = 0.05
     """One step: every controller acts once per 50 ms."""
     substeps: int = 4
-    """Physics sub-steps per step, so nothing tunnels at any reachable speed (ours)."""
-    max_cycles: int = 12_000
-    """Steps per game: 10 minutes."""
+    """Physics sub-steps per step, so nothing tunnels at any reachable speed (rigid)."""
+    max_cycles: int = 12_001
+    """Steps per game: SoccerBots plays 12,001 steps in a ten-minute game."""
 
     # --- rules ----------------------------------------------------------------------------------
     shot_clock: float = 60.0
-    """Seconds without a goal before the ball is put back at the centre (robots stay)."""
+    """Seconds without a restart before the ball is put back at the centre (robots stay)."""
     stall_decay: float = 0.9
-    """Per-step decay of the ball's movement sum (ours: a time constant of about 0.5 s)."""
+    """Per-step decay of the stall average of the ball's own movement."""
     stall_threshold: float = 0.01
-    """The ball is stalled when its decaying movement sum falls under 1 cm."""
-    stall_initial: float = 0.1
-    """The movement sum after every reset of the ball, so a ball at rest is left alone ~1 s."""
+    """The ball is put back at the centre whenever the stall average is under 1 cm."""
     kickoff_spots: tuple[tuple[float, float], ...] = KICKOFF_SPOTS
     receive_spots: tuple[tuple[float, float], ...] = RECEIVE_SPOTS
 
     def __post_init__(self) -> None:
-        checks = {
-            "half_length": self.half_length > 0,
-            "half_width": self.half_width > 0,
-            "goal_half_width": 0 < self.goal_half_width < self.half_width,
-            "goal_depth": self.goal_depth > 2 * self.ball_radius,
-            "n_players": 1 <= self.n_players <= len(self.kickoff_spots),
-            "robot_radius": self.robot_radius > 0,
-            "max_speed": self.max_speed > 0,
-            "dt": self.dt > 0,
-            "substeps": self.substeps >= 1,
-            "max_cycles": self.max_cycles >= 1,
-            "kick_noise": self.kick_noise >= 0,
-        }
-        bad = [name for name, ok in checks.items() if not ok]
-        if bad:
-            raise ValueError(f"FieldConfig: invalid value for {', '.join(bad)}")
+        problems = []
+
+        def need(name: str, ok: bool, expected: str) -> None:
+            if not ok:
+                problems.append(f"{name}={getattr(self, name)!r} (expected {expected})")
+
+        def real(name: str, lo: float, hi: float = math.inf, lo_open: bool = True) -> None:
+            v = getattr(self, name)
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and (
+                lo < v if lo_open else lo <= v) and v <= hi
+            need(name, ok, f"a finite number in {'(' if lo_open else '['}{lo}, {hi}]")
+
+        def whole(name: str, lo: int, hi: int) -> None:
+            v = getattr(self, name)
+            need(name, isinstance(v, int) and not isinstance(v, bool) and lo <= v <= hi,
+                 f"a whole number in [{lo}, {hi}]")
+
+        need("physics", self.physics in PHYSICS, f"one of {PHYSICS}")
+        need("update_order", self.update_order in UPDATE_ORDERS, f"one of {UPDATE_ORDERS}")
+        need("west_end_slip", isinstance(self.west_end_slip, bool), "True or False")
+        real("half_length", 0.5, 10.0)
+        real("half_width", 0.3, 10.0)
+        real("goal_half_width", 0.0, 0.9 * self.half_width if math.isfinite(self.half_width) else 0)
+        real("corner_radius", 0.0, 100.0, lo_open=False)
+        pair = self.corner_centre
+        need("corner_centre", isinstance(pair, tuple) and len(pair) == 2 and all(
+            isinstance(v, (int, float)) and math.isfinite(v) for v in pair), "a pair of finite numbers")
+        real("goal_depth", 0.0, 1.0)
+        whole("corner_segments", 1, 64)
+        real("robot_radius", 0.0, 0.2)
+        real("max_speed", 0.0, 10.0)
+        real("max_turn_rate", 0.0, 100.0)
+        real("kick_zone", 0.0, 0.2, lo_open=False)
+        real("kick_speed", 0.0, 10.0)
+        real("kick_noise", 0.0, math.pi, lo_open=False)
+        real("push_noise", 0.0, math.pi, lo_open=False)
+        real("robot_mass", 0.0, 1e4)
+        real("bench_gap", 0.0, 10.0)
+        real("ball_radius", 0.0, 0.2)
+        real("ball_friction", 0.0, 100.0, lo_open=False)
+        real("ball_mass", 0.0, 1e4)
+        real("ball_wall_elasticity", 0.0, 1.0, lo_open=False)
+        real("ball_robot_elasticity", 0.0, 1.0, lo_open=False)
+        real("dt", 0.0, 1.0)
+        whole("substeps", 1, 100)
+        whole("max_cycles", 1, 10**9)
+        real("shot_clock", 0.0, 1e6)
+        real("stall_decay", 0.0, 1.0, lo_open=False)
+        real("stall_threshold", 0.0, 1.0, lo_open=False)
+        for name in ("kickoff_spots", "receive_spots"):
+            spots = getattr(self, name)
+            need(name, isinstance(spots, tuple) and len(spots) == N_PLAYERS and all(
+                len(s) == 2 and all(isinstance(v, (int, float)) and math.isfinite(v) for v in s)
+                for s in spots), f"{N_PLAYERS} (x, y) pairs")
+        if not problems:
+            need("robot_radius", 2 * self.robot_radius < min(self.half_width, self.goal_half_width * 4),
+                 "small enough for robots to fit on the field")
+        if problems:
+            raise ValueError("FieldConfig: invalid " + "; ".join(problems))
+
+    @property
+    def n_players(self) -> int:
+        """Players per team: always N_PLAYERS; player 0 is the goalie."""
+        return N_PLAYERS
 
     @property
     def length(self) -> float:
@@ -131,9 +197,15 @@ class FieldConfig:
         return 2 * self.half_width
 
     @property
+    def x_limit(self) -> float:
+        """How far from the centre, along x, anything on the field can be: the ball's centre
+        behind a goal line (up to one step of its fastest roll, and the rigid physics' net)."""
+        return self.half_length + max(self.goal_depth, 2 * self.ball_radius + self.kick_speed * self.dt)
+
+    @property
     def diagonal(self) -> float:
-        """The longest distance between two points of the field, net included."""
-        return math.hypot(self.length + 2 * self.goal_depth, self.width)
+        """The longest distance between two points of the field, behind the goal lines included."""
+        return math.hypot(2 * self.x_limit, self.width)
 
     @property
     def own_goal(self) -> np.ndarray:
@@ -154,4 +226,4 @@ class FieldConfig:
 
 
 DEFAULT_FIELD = FieldConfig()
-__all__ = ["FieldConfig", "DEFAULT_FIELD", "KICKOFF_SPOTS", "RECEIVE_SPOTS"]
+__all__ = ["DEFAULT_FIELD", "FieldConfig", "KICKOFF_SPOTS", "N_PLAYERS", "PHYSICS", "RECEIVE_SPOTS", "UPDATE_ORDERS"]

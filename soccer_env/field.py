@@ -1,33 +1,36 @@
-"""The SoccerBots field in pymunk: bodies, motors, kicker and rules, with no PettingZoo in sight.
+"""The field: the state of one game and what every physics shares, with no PettingZoo in sight.
 
-``Field`` is the simulation core shared by the PettingZoo env and ``play_match``. It works in the
-absolute frame (+x east); robots 0..n-1 defend the west goal, n..2n-1 the east goal. Teams talk to
-it in their own frame through ``sensing.py``.
+``Field(config)`` is the simulation core of the PettingZoo env and ``play_match``. It builds the
+engine that ``config.physics`` names, so nothing above the field knows which one runs:
 
-One step of 50 ms:
-1. each robot's heading slews towards its command by at most ``max_turn_rate * dt``;
-2. robots that asked to kick and can kick send the ball off at ``kick_speed`` (with seeded noise);
-3. each robot's velocity is set to its commanded speed along its heading;
-4. pymunk integrates ``substeps`` sub-steps; rolling friction slows the ball after each, and a goal
-   counts the moment the ball's centre is past a goal line inside the mouth;
-5. the rules: kick-off after a goal, the shot clock, the stalled ball.
+| physics | module | what it is |
+| --- | --- | --- |
+| ``"soccerbots"`` (default) | ``soccer_env/rules.py`` | SoccerBots' own kinematic rules, in their order (soccerbots.md) |
+| ``"rigid"`` | ``soccer_env/rigid.py`` | a pymunk rigid-body field, with momentum and restitution |
+
+Both work in the absolute frame (+x east): robots 0..4 defend the west goal, 5..9 the east goal.
+Teams talk to the field in their own frame through ``sensing.py``. Both keep the same state arrays
+(below), apply the same restart rules (goal, shot clock, stall) and place robots the same way;
+each engine implements ``step`` and its own geometry.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 
 import numpy as np
-import pymunk
 
 from soccer_env import kernels
-from soccer_env.config import FieldConfig
+from soccer_env.config import N_PLAYERS, FieldConfig
 
 WEST, EAST = 0, 1
 SIDES = ("west", "east")
 #: x-sign that maps a side's own frame (own goal at -x) onto the absolute frame.
 SIDE_SIGN = np.array([1.0, -1.0])
+#: SoccerBots' update order within a team: players 1, 2, 3, 4, then the goalie, 0.
+TEAM_ORDER = (1, 2, 3, 4, 0)
 
 
 @dataclass
@@ -37,9 +40,12 @@ class StepEvents:
     goal: int | None = None
     """Side (WEST or EAST) that scored, or None."""
     kicker: int | None = None
-    """Robot index that kicked the ball this step, or None."""
+    """Robot index that kicked the ball this step (the last one, if several did), or None."""
     ball_reset: str | None = None
     """"shot_clock" or "stalled" when the ball was put back at the centre."""
+    pusher: int | None = None
+    """Robot index that pushed the ball last this step, or None (the rigid physics: the robot
+    touching it)."""
 
 
 def wrap_angle(a):
@@ -48,254 +54,213 @@ def wrap_angle(a):
 
 
 class Field:
-    """Physics and rules of one game. Build with a config; ``reset`` builds a fresh pymunk space."""
+    """Physics and rules of one game. ``Field(config)`` builds the engine of ``config.physics``;
+    ``reset`` starts a game.
 
-    def __init__(self, config: FieldConfig):
-        self.config = config
-        n = config.n_players
-        self.n = n
+    State, in the absolute frame: ``robot_pos`` (10, 2), ``heading`` (10,) in [-pi, pi),
+    ``speed`` (10,) m/s, ``active`` and ``removed`` (10,) bool, ``ball_pos`` and ``ball_vel``
+    (2,), ``score`` (2,) west and east, ``cycle``, ``last_toucher``, ``kickable`` (10,) bool,
+    ``stall_sum`` (the stall average, m) and ``clock_steps`` (ball updates since the shot clock
+    last started).
+    """
+
+    _engines: dict[str, type[Field]] = {}
+    physics: str = ""
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if cls.physics:
+            Field._engines[cls.physics] = cls
+
+    def __new__(cls, config: FieldConfig | None = None):
+        if cls is Field:
+            name = (config or FieldConfig()).physics
+            if name == "rigid":
+                from soccer_env import rigid  # noqa: F401  (pymunk only when asked for)
+            else:
+                from soccer_env import rules  # noqa: F401
+            cls = Field._engines[name]
+        return super().__new__(cls)
+
+    def __init__(self, config: FieldConfig | None = None):
+        self.config = config = config or FieldConfig()
+        self.n = n = N_PLAYERS
         self.robot_pos = np.zeros((2 * n, 2))
         self.heading = np.zeros(2 * n)
         self.speed = np.zeros(2 * n)
         self.active = np.ones(2 * n, dtype=bool)
         self.removed = np.zeros(2 * n, dtype=bool)
-        self._velocities = np.zeros((2 * n, 2))
         self.ball_pos = np.zeros(2)
         self.ball_vel = np.zeros(2)
         self.score = np.zeros(2, dtype=np.int64)
         self.cycle = 0
         self.last_toucher: int | None = None
-        self.space: pymunk.Space | None = None
+        self.kickable = np.zeros(2 * n, dtype=bool)
+        self.stall_sum = 0.0
+        self.clock_steps = 0
+        self.rng = np.random.default_rng(0)
+        self._shot_clock_steps = round(config.shot_clock / config.dt)
+        west = np.array(TEAM_ORDER)
+        self._orders = (np.concatenate([west, west + n]), np.concatenate([west + n, west]))
 
     # ------------------------------------------------------------------ building
     def reset(self, rng: np.random.Generator, kickoff_side: int = WEST) -> None:
-        """A fresh space with both teams on their kick-off spots; ``kickoff_side`` kicks off."""
-        c = self.config
+        """A new game: both teams on their spots, ``kickoff_side`` kicking off (SoccerBots: west),
+        the ball at rest at the centre, the stall average 0 and the shot clock full."""
         self.rng = rng
-        self.space = space = pymunk.Space()
-        space.collision_slop = 0.0005  # pymunk's default 0.1 is in *our* units: 10 cm, far too loose
-        space.iterations = 10
-        self._add_walls(space)
-        self.robots = []
-        for _ in range(2 * self.n):
-            body = pymunk.Body(c.robot_mass, math.inf)  # infinite moment: we set the heading
-            shape = pymunk.Circle(body, c.robot_radius)
-            shape.elasticity = c.ball_robot_elasticity
-            shape.friction = 0.0
-            space.add(body, shape)
-            self.robots.append(body)
-        self.ball = pymunk.Body(c.ball_mass, math.inf)
-        ball_shape = pymunk.Circle(self.ball, c.ball_radius)
-        ball_shape.elasticity = 1.0  # pymunk multiplies elasticities: walls 1, robots as configured
-        ball_shape.friction = 0.0
-        space.add(self.ball, ball_shape)
         self.score[:] = 0
         self.cycle = 0
         self.active[:] = True
         self.removed[:] = False
         self.last_toucher = None
+        self.stall_sum = 0.0
+        self._build()
         self.kickoff(kickoff_side)
 
-    def _add_walls(self, space: pymunk.Space) -> None:
-        """Thick static boxes outside the playing area, so nothing can tunnel through a wall."""
-        c = self.config
-        L, W, g, d, t = c.half_length, c.half_width, c.goal_half_width, c.goal_depth, 0.2
-        boxes = [
-            [(-L - d - t, W), (L + d + t, W), (L + d + t, W + t), (-L - d - t, W + t)],  # north
-            [(-L - d - t, -W - t), (L + d + t, -W - t), (L + d + t, -W), (-L - d - t, -W)],
-        ]
-        for s in (1.0, -1.0):  # east end, then west end (mirrored)
-            x0, x1 = s * L, s * (L + t)
-            boxes += [
-                [(x0, g), (x1, g), (x1, W), (x0, W)],  # end wall beside the mouth
-                [(x0, -W), (x1, -W), (x1, -g), (x0, -g)],
-                [(x0, g), (s * (L + d), g), (s * (L + d), g + t), (x0, g + t)],  # net sides
-                [(x0, -g - t), (s * (L + d), -g - t), (s * (L + d), -g), (x0, -g)],
-                [(s * (L + d), -g - t), (s * (L + d + t), -g - t),
-                 (s * (L + d + t), g + t), (s * (L + d), g + t)],  # net back
-            ]
-        boxes += self._corner_triangles()
-        for verts in boxes:
-            shape = pymunk.Poly(space.static_body, verts)
-            shape.elasticity = c.ball_wall_elasticity
-            shape.friction = 0.0
-            space.add(shape)
-
-    def _corner_triangles(self) -> list[list[tuple[float, float]]]:
-        """Each corner cut by its circle, as triangles between the arc's chords and the corner."""
-        c = self.config
-        L, W = c.half_length, c.half_width
-        cx, cy = c.corner_centre
-        r = c.corner_radius
-        # the arc meets the end wall (x = L) and the side wall (y = W)
-        a0 = math.atan2(-math.sqrt(r * r - (L - cx) ** 2), L - cx)
-        a1 = math.atan2(W - cy, -math.sqrt(r * r - (W - cy) ** 2))
-        angles = np.linspace(a0, a1, c.corner_segments + 1)
-        arc = [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in angles]
-        tris = []
-        for sx in (1.0, -1.0):
-            for sy in (1.0, -1.0):
-                for (x0, y0), (x1, y1) in zip(arc, arc[1:]):
-                    tris.append([(sx * x0, sy * y0), (sx * x1, sy * y1), (sx * L, sy * W)])
-        return tris
+    def _build(self) -> None:
+        """Engine hook: make the world of a new game (the rigid physics builds its space)."""
 
     # ------------------------------------------------------------------ placing
-    def kickoff(self, kicking_side: int) -> None:
-        """All robots to their kick-off spots facing the opponents' goal; the ball to the centre."""
+    def spots(self, kicking_side: int) -> tuple[np.ndarray, np.ndarray]:
+        """(10, 2) absolute spots and (10,) headings of a kick-off by ``kicking_side``: the
+        kicking team on its kick-off spots, the other on its receiving spots, every robot facing
+        the centre of the goal it attacks."""
         c = self.config
-        spots = {True: np.array(c.kickoff_spots), False: np.array(c.receive_spots)}
+        pos = np.empty((2 * self.n, 2))
         for side in (WEST, EAST):
-            own = spots[side == kicking_side][: self.n].copy()
+            own = np.array(c.kickoff_spots if side == kicking_side else c.receive_spots, float)
             own[:, 0] *= SIDE_SIGN[side]
-            facing = 0.0 if side == WEST else math.pi
-            for k in range(self.n):
-                i = side * self.n + k
-                if self.removed[i]:
-                    continue
-                body = self.robots[i]
-                body.position = tuple(own[k])
-                body.velocity = (0.0, 0.0)
-                self.heading[i] = facing
-        self.speed[:] = 0.0
+            pos[side * self.n:(side + 1) * self.n] = own
+        goal_x = np.repeat([c.half_length, -c.half_length], self.n)
+        return pos, np.arctan2(-pos[:, 1], goal_x - pos[:, 0])
+
+    def kickoff(self, kicking_side: int) -> None:
+        """Every robot still in the game to its spot (``spots``), the ball to the centre."""
+        self.place_teams(kicking_side)
         self.centre_ball()
 
+    def place_teams(self, kicking_side: int) -> None:
+        """Every robot still in the game to its spot of a kick-off by ``kicking_side``, at rest.
+        After a goal this is all that happens to the robots: the ball is already at the centre."""
+        pos, heading = self.spots(kicking_side)
+        keep = ~self.removed
+        self.robot_pos[keep] = pos[keep]
+        self.heading[keep] = heading[keep]
+        self.speed[:] = 0.0
+        self._sync()
+
     def centre_ball(self) -> None:
-        """Ball at the centre at rest; restarts the shot clock and the stall filter."""
-        self.ball.position = (0.0, 0.0)
-        self.ball.velocity = (0.0, 0.0)
-        self.shot_clock_start = self.cycle
-        self.stall_sum = self.config.stall_initial
-        self._read_state()
+        """The ball to the centre at rest and the shot clock restarted; the stall average stays."""
+        self.ball_pos[:] = 0.0
+        self.ball_vel[:] = 0.0
+        self.clock_steps = 0
+        self._sync()
 
     def place_robot(self, robot: int, position, heading: float) -> None:
         """Put a robot somewhere at rest (for set pieces, tests and pictures)."""
         if self.removed[robot]:
             raise ValueError(f"robot {robot} was removed from the game; it cannot be placed")
-        body = self.robots[robot]
-        body.position = (float(position[0]), float(position[1]))
-        body.velocity = (0.0, 0.0)
-        self.heading[robot] = heading
+        self.robot_pos[robot] = (float(position[0]), float(position[1]))
+        self.heading[robot] = float(wrap_angle(heading))
         self.speed[robot] = 0.0
-        self._read_state()
+        self._sync()
 
-    def place_ball(self, position, velocity=(0.0, 0.0)) -> None:
-        """Put the ball somewhere with some velocity; the stall filter starts afresh."""
-        self.ball.position = (float(position[0]), float(position[1]))
-        self.ball.velocity = (float(velocity[0]), float(velocity[1]))
-        self.stall_sum = self.config.stall_initial
-        self._read_state()
+    def place_ball(self, position, velocity=(0.0, 0.0), stall_sum: float | None = None) -> None:
+        """Put the ball somewhere with some velocity; ``stall_sum`` sets the stall average (by
+        default it is left as it is, as SoccerBots never resets it)."""
+        self.ball_pos[:] = (float(position[0]), float(position[1]))
+        self.ball_vel[:] = (float(velocity[0]), float(velocity[1]))
+        if stall_sum is not None:
+            self.stall_sum = float(stall_sum)
+        self._sync()
 
     def disable(self, robot: int, remove: bool = False) -> None:
-        """Stop a robot for the rest of the game. It stays on the field as an obstacle or, with
-        ``remove``, leaves it: its body goes out of the space and waits on its team's bench,
-        ``bench_gap`` outside the south wall, too far for any robot's avoidance or the ball's
-        touch to reach it, while every distance to it stays finite."""
+        """Stop a robot for the rest of the game. It stays on the field as a standing obstacle or,
+        with ``remove``, leaves it and waits on its team's bench, ``bench_gap`` outside the south
+        wall, out of every robot's and the ball's reach, while every distance to it stays finite."""
         self.active[robot] = False
+        self.speed[robot] = 0.0
         if remove and not self.removed[robot]:
             self.removed[robot] = True
-            body = self.robots[robot]
-            self.space.remove(body, *body.shapes)
             c, (side, k) = self.config, divmod(robot, self.n)
             spacing = 2.5 * c.robot_radius  # benched robots side by side in their own half
-            body.position = (-SIDE_SIGN[side] * spacing * (k + 1), -(c.half_width + c.bench_gap))
-            body.velocity = (0.0, 0.0)
-            self._read_state()
+            self.robot_pos[robot] = (-SIDE_SIGN[side] * spacing * (k + 1), -(c.half_width + c.bench_gap))
+            self._sync()
+
+    def _sync(self) -> None:
+        """Engine hook: the state arrays were changed from outside ``step``."""
+        self.kickable = self.can_kick()
 
     # ------------------------------------------------------------------ sensing helpers
+    #: How far ahead of a robot's centre the centre of a kickable ball lies, beyond its radius:
+    #: 0 where the ball is a point to robots (soccerbots), the ball's radius where it is a disc.
+    kick_reach = 0.0
+
     def can_kick(self) -> np.ndarray:
-        """(2n,) bool: the ball's centre is within the kick zone of the point ahead on each rim."""
+        """(10,) bool: the ball's centre is within the kick zone of each robot's kick spot."""
         c = self.config
         out = np.empty(2 * self.n, dtype=bool)
-        kernels.kickable(self.robot_pos, self.heading, self.ball_pos, self.active, c.robot_radius,
-                         c.kick_zone, out)
+        kernels.kickable(self.robot_pos, self.heading, self.ball_pos, self.active,
+                         c.robot_radius + self.kick_reach, c.kick_zone, out)
         return out
 
-    def _read_state(self) -> None:
-        self.robot_pos[:] = [body.position for body in self.robots]
-        self.ball_pos[:] = self.ball.position
-        self.ball_vel[:] = self.ball.velocity
-        self.kickable = self.can_kick()
+    def toucher(self) -> int | None:
+        """The robot touching the ball now (its rim within 2 mm of the ball; the nearest), or None."""
+        c = self.config
+        reach = c.robot_radius + self.kick_reach + 0.002
+        i = kernels.nearest_within(self.robot_pos, self.ball_pos, reach, self.removed)
+        return int(i) if i >= 0 else None
 
     # ------------------------------------------------------------------ stepping
     def step(self, heading_cmd: np.ndarray, speed_cmd: np.ndarray, kick_cmd: np.ndarray) -> StepEvents:
-        """Advance one step. Commands are (2n,) arrays in the absolute frame: heading (rad),
-        speed fraction in [0, 1], kick (bool). Disabled robots ignore theirs."""
-        c = self.config
-        events = StepEvents()
-        # a robot kicks with what it sensed: the kick zone and the heading of the step's start
-        kickers = np.flatnonzero(kick_cmd & self.kickable)
-        kick_heading = self.heading[kickers]
-        velocities = self._velocities
-        kernels.drive(self.robot_pos, self.heading, self.speed, self.active,
-                      np.asarray(heading_cmd, dtype=np.float64), np.asarray(speed_cmd, dtype=np.float64),
-                      c.max_turn_rate * c.dt, c.max_speed, c.dt, 2 * c.robot_radius, velocities)
-
-        if kickers.size:
-            # of several robots able to kick at once, the one nearest the ball
-            j = 0 if kickers.size == 1 else int(np.argmin(np.sum(
-                (self.robot_pos[kickers] - self.ball_pos) ** 2, axis=1)))
-            k = int(kickers[j])
-            a = kick_heading[j] + self.rng.uniform(-c.kick_noise, c.kick_noise)
-            self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
-            events.kicker = k
-            self.last_toucher = k
-
-        # circles are rotation-invariant, so the heading lives here and the bodies never turn
-        for body, v in zip(self.robots, velocities.tolist()):
-            body.velocity = v
-
-        h = c.dt / c.substeps
-        slow = c.ball_friction * h
-        L, g = c.half_length, c.goal_half_width
-        ball, step = self.ball, self.space.step
-        x0, y0 = self.ball_pos
-        speed = math.hypot(*ball.velocity)
-        for _ in range(c.substeps):
-            step(h)
-            vx, vy = ball.velocity
-            s = math.hypot(vx, vy)
-            if s > 0.0:
-                # contacts may slow the ball or bring it up to a pusher's speed, never more: a ball
-                # squeezed between a robot and a wall would otherwise shoot out faster than a kick
-                speed = min(s, max(speed, c.max_speed)) - slow
-                f = max(speed, 0.0) / s
-                ball.velocity = (vx * f, vy * f)
-                speed = max(speed, 0.0)
-            x, y = ball.position
-            if abs(x) > L and abs(y) < g:
-                events.goal = WEST if x > 0 else EAST
-                break
-        self.cycle += 1
-        self._read_state()
-        self._note_toucher()
-
-        if events.goal is not None:
-            self.score[events.goal] += 1
-            self.kickoff(kicking_side=1 - events.goal)  # the conceding team kicks off
-            return events
-        self.stall_sum = c.stall_decay * self.stall_sum + math.hypot(x - x0, y - y0)
-        if (self.cycle - self.shot_clock_start) * c.dt >= c.shot_clock:
-            events.ball_reset = "shot_clock"
-        elif self.stall_sum < c.stall_threshold and x * x + y * y > c.stall_threshold**2:
-            events.ball_reset = "stalled"
-        if events.ball_reset:
-            self.centre_ball()
-        return events
+        """Advance one step. Commands are (10,) arrays in the absolute frame: heading (rad),
+        speed fraction in [0, 1], kick (bool: the robot kicks if it can). Disabled robots
+        ignore theirs."""
+        raise NotImplementedError
 
     def step_teams(self, west: np.ndarray, east: np.ndarray) -> StepEvents:
-        """Advance one step from each side's (n, 3) motor commands in its own frame (teams/base.py)."""
+        """Advance one step from each side's (5, 3) motor commands in its own frame (teams/base.py)."""
         cmd = np.concatenate([west, east]).astype(np.float64)
         heading = np.pi * cmd[:, 0]
         heading[self.n:] = np.pi - heading[self.n:]  # the east team's frame is the mirror image
         return self.step(heading, cmd[:, 1], cmd[:, 2] >= 0.5)
 
-    def toucher(self) -> int | None:
-        """The robot touching the ball now (its rim within 2 mm of the ball; the nearest), or None."""
-        c = self.config
-        i = kernels.nearest_within(self.robot_pos, self.ball_pos, c.robot_radius + c.ball_radius + 0.002)
-        return int(i) if i >= 0 else None
+    def order(self) -> np.ndarray:
+        """The robots in this step's update order, which is also the order of kicks: SoccerBots'
+        players 1, 2, 3, 4, 0 of the west team, then of the east team; with
+        ``update_order="alternate"`` the east team first on odd steps."""
+        return self._orders[self.config.update_order == "alternate" and self.cycle % 2 == 1]
 
-    def _note_toucher(self) -> None:
-        i = self.toucher()
-        if i is not None:
-            self.last_toucher = i
+    def _restart(self, events: StepEvents, before: np.ndarray) -> None:
+        """The rules at the end of the ball's own update, in SoccerBots' order: a goal (already
+        in ``events``) or the shot clock put the ball at the centre; then the stall average takes
+        the ball's movement in this update (``before`` is where it started, so a teleport counts
+        and pushes, made outside the ball's update, never do), and under the threshold the ball
+        goes to the centre, which also restarts the shot clock."""
+        c = self.config
+        if events.goal is not None:
+            self.score[events.goal] += 1
+            self.centre_ball()
+        elif self.clock_steps > self._shot_clock_steps:
+            events.ball_reset = "shot_clock"
+            self.centre_ball()
+        self.stall_sum = c.stall_decay * self.stall_sum + math.hypot(*(self.ball_pos - before))
+        if self.stall_sum < c.stall_threshold:
+            if events.goal is None and events.ball_reset is None and self.ball_pos.any():
+                events.ball_reset = "stalled"
+            self.centre_ball()
+
+    # ------------------------------------------------------------------ branching a game
+    def snapshot(self) -> dict:
+        """Everything the next steps depend on (state, engine objects, the generator's state),
+        as a picklable dict that ``restore`` takes. One deep copy, so objects that refer to each
+        other (the rigid physics' bodies and space) still do in the copy."""
+        state = copy.deepcopy({k: v for k, v in self.__dict__.items() if k not in ("config", "rng")})
+        state["rng_state"] = copy.deepcopy(self.rng.bit_generator.state)
+        return state
+
+    def restore(self, snapshot: dict) -> None:
+        """Go back to a ``snapshot`` of a field with the same config; the snapshot stays usable."""
+        state = copy.deepcopy(snapshot)
+        self.rng.bit_generator.state = state.pop("rng_state")
+        self.__dict__.update(state)

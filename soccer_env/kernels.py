@@ -21,47 +21,6 @@ def wrap(a: float) -> float:
 
 
 @njit(cache=True)
-def drive(pos, heading, speed, active, cmd_heading, cmd_speed, slew, max_speed, dt, diameter, vel):
-    """Slew headings towards their commands (at most ``slew`` rad), set speeds and velocities,
-    then keep robots from pushing into each other: the part of a robot's velocity that would take
-    it into another robot beyond touching is removed (sharing the gap with a robot that closes in
-    too), so it slides along the other robot as a frictionless heavy body would, but never shoves
-    it. Writes ``heading``, ``speed`` (m/s, along the resulting velocity) and ``vel`` in place."""
-    n = pos.shape[0]
-    for i in range(n):
-        if active[i]:
-            turn = min(max(wrap(cmd_heading[i] - heading[i]), -slew), slew)
-            heading[i] = wrap(heading[i] + turn)
-            speed[i] = min(max(cmd_speed[i], 0.0), 1.0) * max_speed
-        else:
-            speed[i] = 0.0
-        vel[i, 0] = speed[i] * math.cos(heading[i])
-        vel[i, 1] = speed[i] * math.sin(heading[i])
-    wanted = vel.copy()
-    for i in range(n):
-        if speed[i] == 0.0:
-            continue
-        for k in range(2 * n):  # twice round: a slide off one robot may lead into another
-            j = k % n
-            if j == i:
-                continue
-            dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
-            dist = math.hypot(dx, dy)
-            gap = dist - diameter
-            if gap > 2.0 * max_speed * dt:  # too far apart to touch this step
-                continue
-            ux, uy = dx / dist, dy / dist
-            closing = (vel[i, 0] * ux + vel[i, 1] * uy) * dt
-            share = 0.5 if wanted[j, 0] * ux + wanted[j, 1] * uy < 0.0 else 1.0
-            allowed = share * max(gap, 0.0)
-            if closing > allowed:
-                excess = (closing - allowed) / dt
-                vel[i, 0] -= excess * ux
-                vel[i, 1] -= excess * uy
-        speed[i] = math.hypot(vel[i, 0], vel[i, 1])
-
-
-@njit(cache=True)
 def kickable(pos, heading, ball, active, radius, zone, out):
     """``out[i]``: robot i can kick, the ball's centre being within ``zone`` of the point on its
     rim straight ahead."""
@@ -73,10 +32,13 @@ def kickable(pos, heading, ball, active, radius, zone, out):
 
 
 @njit(cache=True)
-def nearest_within(pos, point, reach):
-    """Index of the robot nearest ``point`` if its centre is within ``reach``, else -1."""
+def nearest_within(pos, point, reach, skip):
+    """Index of the robot nearest ``point`` if its centre is within ``reach``, else -1; robots
+    with ``skip`` set do not count."""
     best, best_d2 = -1, reach * reach
     for i in range(pos.shape[0]):
+        if skip[i]:
+            continue
         d2 = (pos[i, 0] - point[0]) ** 2 + (pos[i, 1] - point[1]) ** 2
         if d2 <= best_d2:
             best, best_d2 = i, d2

@@ -46,9 +46,11 @@ class MatchResult:
         return asdict(self)
 
 
-def kickoff_side(rng: np.random.Generator) -> int:
-    """The side that kicks off the game, drawn from the game's generator so neither end is favoured."""
-    return int(rng.integers(2))
+def game_streams(rng: np.random.Generator) -> tuple[np.random.Generator, ...]:
+    """The three independent generators of a game, in this order: the field's (kick and push
+    noise), the home team's, the away team's. The env and ``play_match`` both take them from
+    here, so the same seed gives the same game through either."""
+    return tuple(rng.spawn(3))
 
 
 def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: int | None = None,
@@ -58,7 +60,7 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
     """Play one game between two scripted teams and return the result.
 
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
-    the config's (12,000 steps: ten minutes). The same seed gives the same game. ``on_step``, if
+    the config's (12,001 steps: ten minutes); ``config`` is the field, any physics. The same seed gives the same game. ``on_step``, if
     given, is called after every step with the field and the step's events (for measurements that
     the result does not carry); it sees the field after the rules ran: after a goal the robots are
     back on their kick-off spots, after a reset the ball is at the centre.
@@ -71,15 +73,14 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
         raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
     home_team = make_team(home, **(home_kwargs or {}))
     away_team = make_team(away, **(away_kwargs or {}))
-    rng = np.random.default_rng(seed)  # the env's seeding: the same game through either
-    field_rng, home_rng, away_rng = rng.spawn(3)
+    field_rng, home_rng, away_rng = game_streams(np.random.default_rng(seed))
     home_team.reset(config, home_rng)
     away_team.reset(config, away_rng)
     h = SIDES.index(home_side)
     teams = {h: home_team, 1 - h: away_team}
 
     pitch = Field(config)
-    pitch.reset(field_rng, kickoff_side(field_rng))
+    pitch.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
     kicks = [0, 0]
     result = MatchResult(home=getattr(home_team, "name", str(home)),
                          away=getattr(away_team, "name", str(away)),

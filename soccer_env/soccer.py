@@ -73,8 +73,8 @@ from gymnasium.utils import EzPickle, seeding
 from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
-from soccer_env.field import SIDES, Field
-from soccer_env.match import kickoff_side
+from soccer_env.field import SIDES, WEST, Field
+from soccer_env.match import game_streams
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
 from soccer_env.teams import Team, make_team
 
@@ -152,8 +152,8 @@ class SoccerEnv(ParallelEnv, EzPickle):
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         # the same streams as play_match: field, home team (for a user's scripted team), away team
-        field_rng, self.home_rng, away_rng = self.np_random.spawn(3)
-        self.field.reset(field_rng, kickoff_side(field_rng))
+        field_rng, self.home_rng, away_rng = game_streams(self.np_random)
+        self.field.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
         if self.opponent is not None:
             self.opponent.reset(self.config, away_rng)
         self.agents = self.possible_agents[:]

@@ -155,7 +155,7 @@ def test_supersuit_vector_env_steps():
 def test_a_goal_rewards_the_scorers_and_fines_the_conceders():
     env = soccer_env.parallel_env(opponent="idle", max_cycles=100)
     env.reset(seed=0)
-    env.field.place_ball((1.2, 0.0), (0.5, 0.0))  # blue (west) shoots into the east goal
+    env.field.place_ball((1.2, 0.15), (0.5, 0.0))  # blue (west) shoots past the east goalie into the goal
     for _ in range(10):
         _, rewards, _, _, infos = env.step({})
         if infos["blue_0"]["goal"]:
