@@ -103,6 +103,19 @@ def test_steer_clear_turns_to_the_tangent_of_the_robot_in_the_way():
     assert aside == 0.0  # clear of the path already
 
 
+def test_slide_takes_out_the_part_of_a_heading_into_a_touching_robot():
+    pos = np.array([0j, 1 + 0j])
+    touching = complex(0.0, 2 * R + 0.005)  # just above the first player, within a step's travel
+    robots = np.concatenate([pos, [touching]])
+    out = S.slide(pos, np.array([math.pi / 4, math.pi / 4]), robots, C)
+    assert out[0] == pytest.approx(0.0)  # up-and-right becomes right, along the robot
+    assert out[1] == pytest.approx(math.pi / 4)  # nothing near the second player
+    away = S.slide(pos[:1], np.array([-math.pi / 2]), robots, C)  # away from it: unchanged
+    assert away[0] == pytest.approx(-math.pi / 2)
+    far = S.slide(pos[:1], np.array([math.pi / 2]), np.array([0j, complex(0, 2 * R + 0.05)]), C)
+    assert far[0] == pytest.approx(math.pi / 2)  # beyond a step's travel it does not count
+
+
 def test_back_away_from_the_nearest_robot_too_close():
     crowded, away = S.back_away(np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), C,
                                 np.full(3, 1.4 * R))

@@ -8,7 +8,7 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
 from soccer_env.teams.registry import register_team
 from soccer_env.field import wrap_angle
-from soccer_env.teams.skills import approach, bearing
+from soccer_env.teams.skills import approach, bearing, points, slide
 
 
 class IdleTeam(Team):
@@ -23,14 +23,18 @@ class IdleTeam(Team):
 
 class ChaserTeam(Team):
     """Everyone, goalie included, drives at full speed to get behind the ball and kicks towards
-    the opponents' goal whenever it can and faces it within 45 degrees."""
+    the opponents' goal whenever it can and faces it within 45 degrees. A player touching
+    another robot slides along it (``skills.slide``): under SoccerBots' rules a move into a
+    robot is cancelled, so without it the chasers jam against each other round the ball."""
 
     name = "chaser"
 
     def act(self, view: TeamView) -> np.ndarray:
         goal = view.config.opponents_goal
         target = approach(view.own_pos, view.ball, goal, view.config.robot_radius)
-        heading = bearing(view.own_pos, target)
+        pos = points(view.own_pos)
+        heading = slide(pos, bearing(view.own_pos, target), np.concatenate([pos, points(view.opp_pos)]),
+                        view.config)
         facing_goal = np.abs(wrap_angle(view.own_heading - bearing(view.own_pos, goal)))
         kick = view.can_kick & (facing_goal < np.pi / 4)
         return motor(heading, np.ones(len(heading)), kick)

@@ -319,6 +319,32 @@ def steer_clear(pos, headings, robots, config: FieldConfig, reach: float, limit)
 
 
 @njit(cache=True)
+def _slide(pos, headings, robots, R, gap):
+    out = headings.copy()
+    for i in range(pos.shape[0]):
+        u = complex(math.cos(headings[i]), math.sin(headings[i]))
+        for j in range(robots.shape[0]):
+            v = robots[j] - pos[i]
+            d = abs(v)
+            if R < d < 2 * R + gap:
+                normal = v / d
+                into = (u * normal.conjugate()).real
+                if into > 0:
+                    u -= into * normal
+        if abs(u) > 1e-9:
+            out[i] = math.atan2(u.imag, u.real)
+    return out
+
+
+def slide(pos, headings, robots, config: FieldConfig) -> np.ndarray:
+    """(n,) headings with the part that points into a touching robot taken out, so a player
+    slides along it. SoccerBots cancels a whole move that would end within two radii of another
+    robot; a robot counts as touching within one step's travel of that. Headings pointing
+    straight into robots are kept."""
+    return _slide(pos, headings, robots, config.robot_radius, config.max_speed * config.dt)
+
+
+@njit(cache=True)
 def _back_away(pos, robots, R, gaps):
     n = pos.shape[0]
     crowded = np.zeros(n, dtype=np.bool_)
