@@ -3,7 +3,7 @@
 - ``MarketTeam`` (registered in soccer_env's team registry as ``"market"``);
 - ``MarketCoordinator``: the home team's field players blue_1..blue_4 choose roles, the market
   runs the goalie and the primary attacker; ``parallel_env``, ``env`` (AEC) and ``raw_env``, and
-  ``marketsoccer/MarketSoccer-v0`` in PettingZoo's registry.
+  ``marketsoccer/MarketSoccer-v1`` in PettingZoo's registry.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def env(**kwargs):
 
 register_team("market", MarketTeam, "the paper's market-driven team: cost-based roles and a pass auction")
 
-ENV_ID = "marketsoccer/MarketSoccer-v0"
+ENV_ID = "marketsoccer/MarketSoccer-v1"
 if ENV_ID not in pettingzoo.parallel_registry:
     pettingzoo.register("parallel", ENV_ID, entry_point="market:parallel_env")
     pettingzoo.register("aec", ENV_ID, entry_point="market:env")

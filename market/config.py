@@ -8,7 +8,23 @@ field here and ``MarketConfig().replace(mu_7=0.0)`` gives a new plan without tou
 from __future__ import annotations
 
 import dataclasses
+import math
+import numbers
 from dataclasses import dataclass, field
+
+
+def _real(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _whole(v) -> bool:
+    return isinstance(v, numbers.Integral) and not isinstance(v, bool)
+
+
+def _raise(what: str, problems: list[str]) -> None:
+    """One ValueError naming every bad field, as FieldConfig does."""
+    if problems:
+        raise ValueError(f"{what}: invalid " + "; ".join(problems))
 
 
 @dataclass(frozen=True)
@@ -21,10 +37,12 @@ class CommConfig:
     """Steps between a broadcast and its delivery (0: heard in the step it is sent)."""
 
     def __post_init__(self) -> None:
-        if not 0.0 <= self.loss < 1.0:
-            raise ValueError(f"CommConfig.loss must be in [0, 1), got {self.loss!r}")
-        if self.latency < 0 or int(self.latency) != self.latency:
-            raise ValueError(f"CommConfig.latency must be a whole number of steps >= 0, got {self.latency!r}")
+        problems = []
+        if not (_real(self.loss) and 0.0 <= self.loss < 1.0):
+            problems.append(f"loss={self.loss!r} (expected a finite number in [0, 1))")
+        if not (_whole(self.latency) and self.latency >= 0):
+            problems.append(f"latency={self.latency!r} (expected a whole number of steps >= 0)")
+        _raise("CommConfig", problems)
 
 
 @dataclass(frozen=True)
@@ -67,11 +85,19 @@ class MarketConfig:
     comm: CommConfig = field(default_factory=CommConfig)
 
     def __post_init__(self) -> None:
-        weights = [getattr(self, f"mu_{k}") for k in range(1, 8)]
-        if any(w < 0 for w in weights):
-            raise ValueError(f"MarketConfig: the weights mu_1..mu_7 must be >= 0, got {weights}")
-        if self.aim_points < 1 or not 0.0 <= self.aim_span <= 1.0:
-            raise ValueError("MarketConfig: aim_points must be >= 1 and aim_span in [0, 1]")
+        problems = []
+
+        def need(name: str, ok: bool, expected: str) -> None:
+            if not ok:
+                problems.append(f"{name}={getattr(self, name)!r} (expected {expected})")
+
+        for name in [f"mu_{k}" for k in range(1, 8)] + ["role_inertia", "lane_margin", "pass_lead"]:
+            need(name, _real(getattr(self, name)) and getattr(self, name) >= 0, "a finite number >= 0")
+        need("aim_points", _whole(self.aim_points) and 1 <= self.aim_points <= 1000, "a whole number in [1, 1000]")
+        need("aim_span", _real(self.aim_span) and 0.0 <= self.aim_span <= 1.0, "a finite number in [0, 1]")
+        need("pass_range", _real(self.pass_range) and self.pass_range > 0, "a finite number > 0")
+        need("comm", isinstance(self.comm, CommConfig), "a CommConfig")
+        _raise("MarketConfig", problems)
 
     def replace(self, **changes) -> "MarketConfig":
         return dataclasses.replace(self, **changes)

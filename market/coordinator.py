@@ -12,8 +12,10 @@ behaviours. Several players may take the same role. The opponent is a scripted t
 
 ## Action space
 ``Discrete(4)`` per agent: 0 ATTACKER, 1 SECOND (secondary attacker), 2 THIRD (third attacker),
-3 DEFENDER (``market.Role``). The agent that is the primary attacker has its action overridden
-(``infos[agent]["overridden"]``) and its ``action_mask`` allows ATTACKER only. A missing action
+3 DEFENDER (``market.Role``): an int, a numpy integer or a whole float such as 2.0, of shape ().
+Anything else (a role outside 0..3, inf, NaN, an array, a string) raises ValueError naming the
+agent, and nothing is applied. The agent that is the primary attacker has its action overridden
+(``infos[agent]["overridden"]``) and its action mask allows ATTACKER only. A missing action
 keeps the market's own role for that player; a disabled player's action is ignored.
 
 ## Observation space
@@ -27,6 +29,11 @@ keeps the market's own role for that player; a disabled player's action is ignor
 | 32 | number (1..4) of the playing field player nearest the ball (ties: the lower number) |
 
 A cost not heard yet, or of a disabled player, reads as the space's upper bound for it.
+
+With ``mask_in_observation=True`` each observation is PettingZoo's classic-env form instead,
+``Dict({"observation": Box(33), "action_mask": Box(0, 1, (4,), int8)})``, so learners that read
+masks from the observation (Tianshou's ``PettingZooEnv``, RLlib's action-masking models) see the
+override; the mask is the one in ``infos``.
 ``market_state(view, market, cost_high)`` computes these rows for the whole team, so a team playing
 MarketQL outside the env (``cli.marketql``) sees exactly what the learner saw in training.
 
@@ -42,9 +49,13 @@ the env is semi-Markov (``infos[agent]["steps"]`` says how many field steps it l
 ``max_cycles`` defaults to a ten-minute game's 12,000 steps // k.
 
 ## Infos
-The field's infos (score, time, goal, last_toucher, can_kick) plus ``role`` (the ``Role`` the
-market gives this player for the next decision), ``overridden``, ``action_mask`` (int8, 4) and
-``steps``.
+The field's infos (score, time, goal, last_toucher, can_kick; ``""`` for no goal and no toucher,
+never None) plus ``role`` (the ``Role``, an int, the market gives this player for the next
+decision), ``overridden`` (bool), ``action_mask`` (int8, 4) and ``steps`` (int).
+
+## Branching a game
+``snapshot()`` / ``restore(snapshot)`` as in ``SoccerEnv`` (the field, the opponent, the market's
+radio, memories and generator, the pending decision); copies and pickles carry the state too.
 
 ## Arguments
 | argument | default | meaning |
@@ -58,20 +69,26 @@ market gives this player for the next decision), ``overridden``, ``action_mask``
 | ``market_config`` | ``MarketConfig()`` | cost weights, auction, radio |
 | ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
 | ``opponent_kwargs`` | None | keyword arguments for the opponent's constructor |
+| ``mask_in_observation`` | False | Dict observations with the action mask (above) |
+
+## Version History
+- v1: the field's v1 (SoccerBots' rules by default, 12,001-step games, infos without None);
+  role actions checked as whole numbers; ``mask_in_observation``; ``snapshot``/``restore``.
+- v0: on the pymunk field; the action mask only in ``infos``.
 """
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
 from gymnasium import spaces
-from gymnasium.utils import EzPickle
 from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
-from soccer_env.soccer import SoccerEnv
+from soccer_env.soccer import CopiesCarryState, SoccerEnv, check_action_dict, real_array, whole_number
 from soccer_env.teams import Team
 
 from market.config import MarketConfig
@@ -111,10 +128,10 @@ def market_state(view: TeamView, market: Market, cost_high: np.ndarray) -> np.nd
     return obs
 
 
-class MarketCoordinator(ParallelEnv, EzPickle):
+class MarketCoordinator(ParallelEnv, CopiesCarryState):
     metadata = {
         "render_modes": ["human", "rgb_array"],
-        "name": "market_soccer_v0",
+        "name": "market_soccer_v1",
         "render_fps": 20,
         "is_parallelizable": True,
     }
@@ -123,18 +140,20 @@ class MarketCoordinator(ParallelEnv, EzPickle):
                  max_cycles: int | None = None, decision_interval: int = 1,
                  render_mode: str | None = None, config: FieldConfig | None = None,
                  market_config: MarketConfig | None = None, ball_progress_reward: float = 0.0,
-                 opponent_kwargs: dict | None = None):
-        EzPickle.__init__(self, opponent, home_side, max_cycles, decision_interval, render_mode,
-                          config, market_config, ball_progress_reward, opponent_kwargs)
+                 opponent_kwargs: dict | None = None, mask_in_observation: bool = False):
+        CopiesCarryState.__init__(self, opponent, home_side, max_cycles, decision_interval, render_mode,
+                                  config, market_config, ball_progress_reward, opponent_kwargs,
+                                  mask_in_observation)
         if opponent is None:
             raise ValueError("MarketCoordinator needs a scripted opponent (a team name or a Team)")
-        if int(decision_interval) != decision_interval or decision_interval < 1:
-            raise ValueError(f"decision_interval must be a whole number of steps >= 1, got {decision_interval!r}")
+        if market_config is not None and not isinstance(market_config, MarketConfig):
+            raise ValueError(f"market_config must be a MarketConfig, got {type(market_config).__name__}")
+        if config is not None and not isinstance(config, FieldConfig):
+            raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
         config = config or FieldConfig()
-        self.interval = int(decision_interval)
-        self.max_cycles = config.max_cycles // self.interval if max_cycles is None else int(max_cycles)
-        if self.max_cycles < 1:
-            raise ValueError(f"max_cycles must be a positive number of decisions, got {max_cycles!r}")
+        self.interval = whole_number("decision_interval", decision_interval)
+        self.max_cycles = config.max_cycles // self.interval if max_cycles is None else \
+            whole_number("max_cycles", max_cycles)
         self.env = SoccerEnv(opponent=opponent, home_side=home_side,
                              max_cycles=self.max_cycles * self.interval, render_mode=render_mode,
                              config=config, ball_progress_reward=ball_progress_reward,
@@ -151,6 +170,10 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
         high = np.concatenate([perceptual.high[:N_PERCEPTUAL], self._cost_high, [n - 1]])
         obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        self.mask_in_observation = bool(mask_in_observation)
+        if self.mask_in_observation:
+            obs_space = spaces.Dict({"observation": obs_space,
+                                     "action_mask": spaces.Box(0, 1, (N_ACTIONS,), np.int8)})
         act_space = spaces.Discrete(N_ACTIONS)
         self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
         self.action_spaces = dict.fromkeys(self.possible_agents, act_space)
@@ -168,7 +191,8 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         self.market.reset(self.env.np_random.spawn(1)[0])
         self.agents = self.possible_agents[:]
         self.decision = self.market.decide(self.env.view())
-        return self._observations(), self._infos(field_infos, steps=0)
+        infos = self._infos(field_infos, steps=0)
+        return self._observations(infos), infos
 
     def step(self, actions: dict):
         if not self.agents:
@@ -190,33 +214,31 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         rewards = dict.fromkeys(self.agents, reward)
         terminations = dict.fromkeys(self.agents, False)
         truncations = dict.fromkeys(self.agents, done)
-        observations = self._observations()
         infos = self._infos(field_infos, steps)
+        observations = self._observations(infos)
         if done:
             self.agents = []
         return observations, rewards, terminations, truncations, infos
 
     def _roles(self, actions: dict) -> dict[int, Role]:
-        """Validated actions as roles by player number."""
-        if not isinstance(actions, dict):
-            raise ValueError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
+        """Checked actions as roles by player number."""
+        check_action_dict(actions, self.possible_agents)
+        expected = f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), a whole number of shape ()"
         chosen = {}
         for agent, action in actions.items():
-            if agent not in self.action_spaces:
-                raise ValueError(f"unknown agent {agent!r}: expected one of {self.possible_agents}")
-            try:
-                a = int(action)
-            except (TypeError, ValueError):
-                a = -1
-            if a != action or not 0 <= a < N_ACTIONS:
-                raise ValueError(f"bad action for agent {agent!r}: expected a role 0..{N_ACTIONS - 1} "
-                                 f"(ATTACKER, SECOND, THIRD, DEFENDER), got {action!r}")
-            chosen[int(agent.split("_")[1])] = Role(a)
+            a = real_array(agent, action, (), expected)
+            if not (np.isfinite(a) and a == np.round(a) and 0 <= a < N_ACTIONS):
+                raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
+            chosen[int(agent.split("_")[1])] = Role(int(a))
         return chosen
 
     # ------------------------------------------------------------------ observations
-    def _observations(self) -> dict:
-        return dict(zip(self.possible_agents, market_state(self.env.view(), self.market, self._cost_high)))
+    def _observations(self, infos: dict) -> dict:
+        rows = market_state(self.env.view(), self.market, self._cost_high)
+        if self.mask_in_observation:
+            return {a: {"observation": row, "action_mask": infos[a]["action_mask"]}
+                    for a, row in zip(self.possible_agents, rows)}
+        return dict(zip(self.possible_agents, rows))
 
     def _infos(self, field_infos: dict, steps: int) -> dict:
         out = {}
@@ -233,6 +255,28 @@ class MarketCoordinator(ParallelEnv, EzPickle):
 
     def state(self) -> np.ndarray:
         return self.env.state()
+
+    # ------------------------------------------------------------------ branching a game
+    def _started(self) -> bool:
+        return self.env._started()
+
+    def snapshot(self) -> dict:
+        """The whole state of the game and the market (module docstring), picklable."""
+        return {"env": self.env.snapshot(), "market": copy.deepcopy(self.market),
+                "decision": copy.deepcopy(self.decision), "agents": list(self.agents),
+                "interval": self.interval}
+
+    def restore(self, snapshot: dict) -> None:
+        """Go back to ``snapshot`` (from this env or one built with the same arguments)."""
+        if not isinstance(snapshot, dict) or "market" not in snapshot:
+            raise ValueError(f"restore() takes a dict from MarketCoordinator.snapshot(), got {type(snapshot).__name__}")
+        if snapshot["interval"] != self.interval or snapshot["market"].config != self.market.config:
+            raise ValueError("restore(): the snapshot is of a coordinator with another decision_interval "
+                             "or market_config")
+        self.env.restore(snapshot["env"])
+        self.market = copy.deepcopy(snapshot["market"])
+        self.decision = copy.deepcopy(snapshot["decision"])
+        self.agents = list(snapshot["agents"])
 
     # ------------------------------------------------------------------ rendering
     def render(self):

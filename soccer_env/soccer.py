@@ -2,7 +2,8 @@
 
 ## Description
 Two teams of five unicycle robots play on SoccerBots' ping-pong-table field (2.74 m x 1.525 m,
-goals 0.5 m wide, corners cut by arcs) in real pymunk physics. The home team's players are the
+goals 0.5 m wide, corners cut by arcs), under SoccerBots' own rules (``FieldConfig(physics=
+"soccerbots")``, the default) or pymunk rigid-body physics (``physics="rigid"``). The home team's players are the
 agents ``blue_0``..``blue_4`` (0 keeps goal). The other team is a scripted team played inside the
 env (``opponent="chaser"``, any registered name, or a Team) or, with ``opponent=None``, five more
 agents ``red_0``..``red_4`` for self-play. Every agent sees and acts in its own team's frame: its
@@ -17,8 +18,11 @@ own goal at -x, the goal it attacks at +x, whichever end it plays.
 | 1 | speed fraction | 0..0.3 m/s along the heading |
 | 2 | kick | at least 0.5 kicks if the ball is in the kick zone: 0.5 m/s along the heading |
 
-An agent missing from the action dict stands still. A wrong shape, NaN or a value outside the
-space raises ValueError naming the agent; nothing is applied.
+Each action is one agent's real numbers, shape (3,) (a list, tuple or array). A value outside the
+space is clipped into it, as MPE and pistonball do (RLlib without action normalisation and
+Tianshou's DDPG send such values); with ``strict_actions=True`` it raises instead. A wrong shape,
+NaN, infinity, a string or a complex number always raises ValueError naming the agent, and then
+nothing is applied. An agent missing from the action dict keeps its heading and stands still.
 
 ## Observation space
 ``Box(shape=(31,), float32)`` per agent. Indices 0..23 are the paper's perceptual variables
@@ -33,7 +37,7 @@ teammates and the 5 opponents. Then the agent's own kinematics:
 | 29 | can kick (1.0 or 0.0) | [0, 1] |
 | 30 | player number / 4 (0 is the goalie) | [0, 1] |
 
-``state()`` (``state_space``, 55 floats) is the global state in the home team's frame: ball x, y,
+``state()`` (``state_space``, 55 floats; before the first ``reset`` it raises RuntimeError) is the global state in the home team's frame: ball x, y,
 vx, vy; then x, y, cos, sin, speed for blue_0..4 and for red_0..4; then the elapsed fraction of the
 game.
 
@@ -49,9 +53,18 @@ kick-off spots, the conceding team kicking off; the shot clock (60 s) and the st
 put the ball back at the centre.
 
 ## Infos
-Per agent: ``score`` (``{"blue": int, "red": int}``), ``time`` (s), ``goal`` (``"blue"``,
-``"red"`` or None this step), ``last_toucher`` (agent-style name of the robot that last touched the
-ball, such as ``"red_3"``, or None) and ``can_kick`` (bool).
+Per agent, only numbers, booleans and strings (no None, which Tianshou's buffer reads as NaN):
+``score`` (``{"blue": int, "red": int}``), ``time`` (s), ``goal`` (``"blue"`` or ``"red"`` when a
+goal fell this step, else ``""``), ``last_toucher`` (agent-style name of the robot that last
+touched the ball, such as ``"red_3"``, or ``""`` before anyone has) and ``can_kick`` (bool). The
+empty-string sentinels are falsy, so ``if info["goal"]:`` reads as it did with None.
+
+## Branching a game
+``snapshot()`` returns a picklable dict of everything the next steps depend on (the field's
+physics and rules, the scripted opponent's memory, every generator); ``restore(snapshot)`` goes
+back to it on this env or on another built with the same arguments, so the same actions replay
+the same trajectory. ``copy.copy``, ``copy.deepcopy`` and pickling carry a live env's state the
+same way (an env never reset copies as a fresh one).
 
 ## Arguments
 | argument | default | meaning |
@@ -63,9 +76,22 @@ ball, such as ``"red_3"``, or None) and ``can_kick`` (bool).
 | ``config`` | ``FieldConfig()`` | every SoccerBots number (docs/env.md) |
 | ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
 | ``opponent_kwargs`` | None | keyword arguments for the opponent's constructor |
+| ``strict_actions`` | False | raise on an action outside the space instead of clipping it |
+
+Where to start: a ten-minute game (12,001 steps) with +-1 rewards at goals only is a very sparse
+problem; ``SHORT_GAME`` (``max_cycles=1200``, one minute, and ``ball_progress_reward=1.0``) is the
+setting to begin learning with (docs/env.md, "Where to start").
+
+## Version History
+- v1: SoccerBots' own rules are the default physics (pymunk is ``physics="rigid"``); a game is
+  SoccerBots' 12,001 steps and the west team kicks off first; out-of-range actions are clipped
+  (``strict_actions`` raises); infos hold no None; ``snapshot``/``restore``; copies carry state.
+- v0: the pymunk field; out-of-range actions raised; ``goal`` and ``last_toucher`` could be None.
 """
 
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 from gymnasium import spaces
@@ -80,12 +106,67 @@ from soccer_env.teams import Team, make_team
 
 N_KINEMATIC = 7
 TEAM_NAMES = ("blue", "red")
+#: The setting to start learning with: a one-minute game and the ball's progress as a
+#: potential-based shaping (docs/env.md, "Where to start").
+SHORT_GAME = {"max_cycles": 1200, "ball_progress_reward": 1.0}
+NO_GOAL = NO_TOUCHER = ""  # the infos' sentinels: strings, never None
 
 
-class SoccerEnv(ParallelEnv, EzPickle):
+def whole_number(name: str, value, low: int = 1) -> int:
+    """``value`` as an int, if it is a whole number >= ``low`` (an int, or a float such as 600.0);
+    otherwise a ValueError naming ``name``."""
+    ok = isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
+    if isinstance(value, (float, np.floating)) and np.isfinite(value) and float(value).is_integer():
+        ok = True
+    if not ok or value < low:
+        raise ValueError(f"{name} must be a whole number >= {low}, got {value!r}")
+    return int(value)
+
+
+def check_action_dict(actions, agents: list[str]) -> None:
+    """The checks every env's ``step`` shares: a dict whose keys are agents of the env."""
+    if not isinstance(actions, dict):
+        raise ValueError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
+    for agent in actions:
+        if agent not in agents:
+            raise ValueError(f"unknown agent {agent!r}: expected one of {agents}")
+
+
+def real_array(agent: str, action, shape: tuple, expected: str) -> np.ndarray:
+    """One agent's action as a float64 array of real numbers of ``shape`` (a list, tuple or
+    array; no string, complex or None), else a ValueError naming the agent and ``expected``."""
+    try:
+        a = np.asarray(action)
+    except (TypeError, ValueError):  # a ragged list
+        a = np.asarray(None)
+    if a.dtype.kind not in "biuf" or a.shape != shape:
+        raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
+    return a.astype(np.float64)
+
+
+class CopiesCarryState(EzPickle):
+    """Pickling, ``copy.copy`` and ``copy.deepcopy`` rebuild an env from its arguments (EzPickle)
+    and then ``restore`` its ``snapshot``, so a live env's copy plays on from the same moment."""
+
+    def _started(self) -> bool:
+        raise NotImplementedError
+
+    def __getstate__(self):
+        state = EzPickle.__getstate__(self)
+        state["snapshot"] = self.snapshot() if self._started() else None
+        return state
+
+    def __setstate__(self, state):
+        snapshot = state.pop("snapshot", None)
+        EzPickle.__setstate__(self, state)
+        if snapshot is not None:
+            self.restore(snapshot)
+
+
+class SoccerEnv(ParallelEnv, CopiesCarryState):
     metadata = {
         "render_modes": ["human", "rgb_array"],
-        "name": "soccer_v0",
+        "name": "soccer_v1",
         "render_fps": 20,
         "is_parallelizable": True,
     }
@@ -93,20 +174,24 @@ class SoccerEnv(ParallelEnv, EzPickle):
     def __init__(self, opponent: str | Team | None = "chaser", home_side: str = "west",
                  max_cycles: int | None = None, render_mode: str | None = None,
                  config: FieldConfig | None = None, ball_progress_reward: float = 0.0,
-                 opponent_kwargs: dict | None = None):
-        EzPickle.__init__(self, opponent, home_side, max_cycles, render_mode, config,
-                          ball_progress_reward, opponent_kwargs)
+                 opponent_kwargs: dict | None = None, strict_actions: bool = False):
+        CopiesCarryState.__init__(self, opponent, home_side, max_cycles, render_mode, config,
+                                  ball_progress_reward, opponent_kwargs, strict_actions)
         if home_side not in SIDES:
             raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
                              f"got {render_mode!r}")
+        if config is not None and not isinstance(config, FieldConfig):
+            raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
         self.config = config or FieldConfig()
-        self.max_cycles = self.config.max_cycles if max_cycles is None else int(max_cycles)
-        if self.max_cycles < 1:
-            raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
+        self.max_cycles = self.config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
         self.render_mode = render_mode
+        if isinstance(ball_progress_reward, bool) or not isinstance(ball_progress_reward, (int, float)) \
+                or not np.isfinite(ball_progress_reward):
+            raise ValueError(f"ball_progress_reward must be a finite number, got {ball_progress_reward!r}")
         self.ball_progress_reward = float(ball_progress_reward)
+        self.strict_actions = bool(strict_actions)
         self.opponent = None if opponent is None else make_team(opponent, **(opponent_kwargs or {}))
         self.home = SIDES.index(home_side)
         n = self.config.n_players
@@ -129,6 +214,9 @@ class SoccerEnv(ParallelEnv, EzPickle):
                                dtype=np.float32)
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
+        self._action_form = (f"a float array of shape (3,) inside {act_space} (heading/pi in [-1, 1], "
+                             f"speed in [0, 1], kick in [0, 1])"
+                             f"{'' if self.strict_actions else '; out-of-range values are clipped'}")
         robot = [-x_max, -y_min, -1, -1, 0]
         robot_hi = [x_max, c.half_width, 1, 1, c.max_speed]
         v = c.kick_speed * 2
@@ -138,6 +226,7 @@ class SoccerEnv(ParallelEnv, EzPickle):
             dtype=np.float32)
         self.field = Field(c)
         self.agents: list[str] = []
+        self._views: list[TeamView] | None = None  # None until the first reset
         self._renderer = None
         self.np_random, _ = seeding.np_random(None)
 
@@ -160,7 +249,7 @@ class SoccerEnv(ParallelEnv, EzPickle):
         self._just_scored = False
         self._views = self._team_views()
         observations = self._observations()
-        infos = self._infos(goal=None)
+        infos = self._infos(goal=NO_GOAL)
         if self.render_mode == "human":
             self.render()
         return observations, infos
@@ -191,7 +280,7 @@ class SoccerEnv(ParallelEnv, EzPickle):
         truncations = dict.fromkeys(self.agents, done)
         self._views = self._team_views()
         observations = self._observations()
-        goal = None if events.goal is None else TEAM_NAMES[0 if events.goal == self.home else 1]
+        goal = NO_GOAL if events.goal is None else TEAM_NAMES[0 if events.goal == self.home else 1]
         infos = self._infos(goal)
         if done:
             self.agents = []
@@ -201,46 +290,29 @@ class SoccerEnv(ParallelEnv, EzPickle):
 
     # ------------------------------------------------------------------ actions
     def _motors(self, actions: dict) -> list[np.ndarray]:
-        """Validated motor commands, indexed by side. Nothing is applied if any action is bad."""
-        if not isinstance(actions, dict):
-            raise ValueError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
-        motors = [np.zeros((self.n, 3), np.float32) for _ in range(2)]
-        for t, side in enumerate(self.sides):
-            motors[side][:, 0] = self._views[t].own_heading / np.pi  # a silent agent keeps its heading
-        unknown = [a for a in actions if a not in self._agent_slot]
-        if unknown:
-            raise ValueError(f"unknown agent {unknown[0]!r}: expected one of {self.possible_agents}")
+        """Checked motor commands, indexed by side. Nothing is applied if any action is bad."""
+        check_action_dict(actions, self.possible_agents)
         done = [a for a in actions if a not in self.agents]
         if done:
             raise ValueError(f"agent {done[0]!r} is done: it takes no more actions")
-        names = list(actions)
-        if not names:
+        space, expected = self.action_spaces[self.possible_agents[0]], self._action_form
+        motors = [np.zeros((self.n, 3), np.float32) for _ in range(2)]
+        for t, side in enumerate(self.sides):
+            motors[side][:, 0] = self._views[t].own_heading / np.pi  # a silent agent keeps its heading
+        if not actions:
             return motors
-        try:
-            batch = np.array([actions[a] for a in names], dtype=np.float32).reshape(len(names), -1)
-        except (TypeError, ValueError):
-            batch = None
-        space = self.action_spaces[self.possible_agents[0]]
-        if batch is None or batch.shape[1:] != (3,) or not (
-                np.isfinite(batch).all() and (batch >= space.low).all() and (batch <= space.high).all()):
-            self._raise_bad_action(actions, space)
-        for agent, a in zip(names, batch):
+        batch = np.array([real_array(a, action, (3,), expected) for a, action in actions.items()])
+        bad = ~np.isfinite(batch).all(axis=1)
+        if self.strict_actions:
+            bad |= ((batch < space.low) | (batch > space.high)).any(axis=1)
+        if bad.any():
+            agent = list(actions)[int(np.argmax(bad))]
+            raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {actions[agent]!r}")
+        np.clip(batch, space.low, space.high, out=batch)
+        for agent, a in zip(actions, batch):
             t, k = self._agent_slot[agent]
             motors[self.sides[t]][k] = a
         return motors
-
-    @staticmethod
-    def _raise_bad_action(actions: dict, space: spaces.Box):
-        """Find the first bad action and name its agent."""
-        for agent, action in actions.items():
-            try:
-                a = np.asarray(action, dtype=np.float32)
-            except (TypeError, ValueError):
-                a = None
-            if a is None or a.shape != (3,) or not np.all(np.isfinite(a)) or not space.contains(a):
-                raise ValueError(
-                    f"bad action for agent {agent!r}: expected a float array of shape (3,) inside "
-                    f"{space} (heading/pi in [-1, 1], speed in [0, 1], kick in [0, 1]), got {action!r}")
 
     # ------------------------------------------------------------------ observations
     def _team_views(self) -> list[TeamView]:
@@ -271,13 +343,13 @@ class SoccerEnv(ParallelEnv, EzPickle):
                 out[f"{TEAM_NAMES[t]}_{k}"] = obs[k]
         return out
 
-    def _robot_name(self, i: int | None) -> str | None:
+    def _robot_name(self, i: int | None) -> str:
         if i is None:
-            return None
+            return NO_TOUCHER
         side, k = divmod(i, self.n)
         return f"{TEAM_NAMES[0 if side == self.home else 1]}_{k}"
 
-    def _infos(self, goal: str | None) -> dict:
+    def _infos(self, goal: str) -> dict:
         f = self.field
         score = {"blue": int(f.score[self.home]), "red": int(f.score[1 - self.home])}
         toucher = self._robot_name(f.last_toucher)
@@ -288,7 +360,12 @@ class SoccerEnv(ParallelEnv, EzPickle):
             for agent in self.possible_agents
         }
 
+    def _require_reset(self, what: str) -> None:
+        if not self._started():
+            raise RuntimeError(f"{what} called before reset(): call reset() first")
+
     def state(self) -> np.ndarray:
+        self._require_reset("state()")
         f = self.field
         home, away = self._views
         ball_vel = f.ball_vel * np.array([1.0 if self.home == 0 else -1.0, 1.0])
@@ -298,6 +375,45 @@ class SoccerEnv(ParallelEnv, EzPickle):
                                         (home.opp_pos, away_heading, away.own_speed))]
         elapsed = min(f.cycle / self.max_cycles, 1.0)
         return np.concatenate([home.ball, ball_vel, *robots, [elapsed]]).astype(np.float32)
+
+    # ------------------------------------------------------------------ branching a game
+    def _signature(self) -> tuple:
+        """What two envs must share for one's snapshot to fit the other."""
+        opponent = None if self.opponent is None else type(self.opponent).__name__
+        return (type(self).__name__, self.config, self.home, opponent, self.max_cycles)
+
+    def snapshot(self) -> dict:
+        """The whole state of the game (module docstring, "Branching a game"), picklable."""
+        self._require_reset("snapshot()")
+        return {
+            "signature": self._signature(),
+            "field": self.field.snapshot(),
+            "np_random": copy.deepcopy(self.np_random),
+            "home_rng": copy.deepcopy(self.home_rng),
+            "opponent": copy.deepcopy(self.opponent),
+            "agents": list(self.agents),
+            "just_scored": self._just_scored,
+        }
+
+    def restore(self, snapshot: dict) -> None:
+        """Go back to ``snapshot`` (from this env or one built with the same arguments); the
+        snapshot stays usable. ``env.home_rng`` and the opponent are new objects afterwards."""
+        if not isinstance(snapshot, dict) or "signature" not in snapshot:
+            raise ValueError(f"restore() takes a dict from {type(self).__name__}.snapshot(), "
+                             f"got {type(snapshot).__name__}")
+        if snapshot["signature"] != self._signature():
+            raise ValueError("restore(): the snapshot is of a different env (config, home side, opponent "
+                             f"or max_cycles): {snapshot['signature']} != {self._signature()}")
+        self.field.restore(snapshot["field"])
+        self.np_random = copy.deepcopy(snapshot["np_random"])
+        self.home_rng = copy.deepcopy(snapshot["home_rng"])
+        self.opponent = copy.deepcopy(snapshot["opponent"])
+        self.agents = list(snapshot["agents"])
+        self._just_scored = snapshot["just_scored"]
+        self._views = self._team_views()
+
+    def _started(self) -> bool:
+        return self._views is not None
 
     # ------------------------------------------------------------------ rendering
     def render(self):
