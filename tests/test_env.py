@@ -1,6 +1,8 @@
 """The PettingZoo face of the field: official suites, determinism, wrappers, bad input."""
 
+import copy
 import hashlib
+import numbers
 import pickle
 import subprocess
 import sys
@@ -42,7 +44,10 @@ def test_max_cycles_is_exact():
         env.step({})
 
 
-def test_registered_with_pettingzoo():
+def test_registered_with_pettingzoo_as_v1():
+    assert soccer_env.ENV_ID == "marketsoccer/Soccer-v1"
+    with pytest.raises(Exception, match="v1"):  # the pymunk game of v0 is gone: the error says so
+        pettingzoo.make("parallel", "marketsoccer/Soccer-v0")
     par = pettingzoo.make("parallel", soccer_env.ENV_ID, max_cycles=5)
     aec = pettingzoo.make("aec", soccer_env.ENV_ID, max_cycles=5)
     assert isinstance(par, soccer_env.SoccerEnv)
@@ -61,6 +66,33 @@ def test_spaces_are_identical_objects_and_observations_fit():
         assert obs[a].dtype == np.float32 and env.observation_space(a).contains(obs[a])
     assert env.state_space.contains(env.state())
     assert set(infos["blue_2"]) == {"score", "time", "goal", "last_toucher", "can_kick"}
+
+
+def assert_plain_infos(infos: dict) -> None:
+    """Every info value is a number, a boolean or a string (or a dict or int array of them):
+    nothing that Tianshou's buffer would read as NaN."""
+    def plain(v):
+        if isinstance(v, dict):
+            return all(plain(x) for x in v.values())
+        if isinstance(v, np.ndarray):
+            return v.dtype.kind in "biu"
+        return isinstance(v, (numbers.Number, str, np.bool_)) and not (isinstance(v, float) and np.isnan(v))
+    for agent, info in infos.items():
+        assert all(plain(v) for v in info.values()), (agent, info)
+
+
+def test_infos_hold_only_numbers_booleans_and_strings():
+    env = soccer_env.parallel_env(opponent="idle", max_cycles=100)
+    _, infos = env.reset(seed=0)
+    assert_plain_infos(infos)
+    assert infos["blue_0"]["goal"] == "" and infos["blue_0"]["last_toucher"] == ""  # the sentinels
+    env.field.place_ball((1.2, 0.15), (0.5, 0.0))
+    seen = set()
+    while env.agents:
+        _, _, _, _, infos = env.step({})
+        assert_plain_infos(infos)
+        seen.add(infos["blue_0"]["goal"])
+    assert seen == {"", "blue"}
 
 
 def test_robots_removed_from_the_game_keep_every_observation_in_its_space():
@@ -177,8 +209,12 @@ def test_ball_progress_shaping_is_off_by_default_and_signed_when_on():
 @pytest.mark.parametrize("action, what", [
     (np.zeros(2, np.float32), "shape"),
     (np.array([0, np.nan, 0], np.float32), "nan"),
-    (np.array([0, 1.5, 0], np.float32), "outside"),
+    (np.array([0, np.inf, 0], np.float32), "inf"),
     ("fast", "not numbers"),
+    (np.array([0, 1j, 0]), "complex"),
+    ([0, [1, 2], 0], "ragged"),
+    (None, "none"),
+    (np.zeros((1, 3), np.float32), "a row"),
 ])
 def test_bad_actions_name_the_agent_and_apply_nothing(action, what):
     env = soccer_env.parallel_env(max_cycles=50)
@@ -203,3 +239,99 @@ def test_unknown_agent_and_unknown_team():
         soccer_env.parallel_env(home_side="north")
     with pytest.raises(ValueError, match="FieldConfig.*half_length"):
         FieldConfig(half_length=-1)
+
+
+def test_out_of_range_actions_are_clipped_by_default_and_refused_when_strict():
+    def play(strict, action):
+        env = soccer_env.parallel_env(opponent="idle", max_cycles=50, strict_actions=strict)
+        env.reset(seed=0)
+        for _ in range(10):
+            env.step({"blue_1": action})
+        return env.state()
+
+    over = np.array([1 + 1e-7, 1.5, -3.0], np.float32)  # what RLlib or DDPG may send
+    np.testing.assert_array_equal(play(False, over), play(False, np.array([1.0, 1.0, 0.0], np.float32)))
+    assert not np.array_equal(play(False, over), play(False, np.zeros(3, np.float32)))
+    with pytest.raises(ValueError, match="blue_1.*inside"):
+        play(True, over)
+    play(True, np.array([1.0, 1.0, 0.0], np.float32))  # in range: strict accepts it
+
+
+def test_all_agents_with_a_row_each_are_refused_like_one():
+    env = soccer_env.parallel_env(max_cycles=50)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"blue_0.*shape \(3,\)"):
+        env.step({a: np.zeros((1, 3), np.float32) for a in env.agents})
+
+
+@pytest.mark.parametrize("bad", [0, -1, 1.7, float("inf"), float("nan"), "10", True])
+def test_max_cycles_must_be_a_whole_number(bad):
+    with pytest.raises(ValueError, match="max_cycles"):
+        soccer_env.parallel_env(max_cycles=bad)
+    assert soccer_env.parallel_env(max_cycles=600.0).max_cycles == 600
+
+
+def test_state_before_reset_says_to_reset():
+    env = soccer_env.parallel_env()
+    with pytest.raises(RuntimeError, match="reset"):
+        env.state()
+    with pytest.raises(RuntimeError, match="reset"):
+        env.snapshot()
+
+
+def play_on(env, actions):
+    """Observations, rewards and states of a run of action dicts, as one list to compare."""
+    out = []
+    for step in actions:
+        obs, rewards, _, truncs, infos = env.step(step)
+        out.append(([obs[a].copy() for a in sorted(obs)], rewards, truncs, infos, env.state()))
+    return out
+
+
+def same_trajectory(a, b):
+    assert len(a) == len(b)
+    for (oa, ra, ta, ia, sa), (ob, rb, tb, ib, sb) in zip(a, b):
+        assert all(np.array_equal(x, y) for x, y in zip(oa, ob))
+        assert ra == rb and ta == tb and ia == ib
+        np.testing.assert_array_equal(sa, sb)
+
+
+@pytest.mark.parametrize("physics, opponent", [("soccerbots", "aikhomog"), ("rigid", "riy")])
+def test_restoring_a_snapshot_replays_the_same_trajectory(physics, opponent):
+    env = soccer_env.parallel_env(opponent=opponent, max_cycles=400, config=FieldConfig(physics=physics))
+    env.reset(seed=3)
+    rng = np.random.default_rng(0)
+    moves = [{a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents}
+             for _ in range(300)]
+    play_on(env, moves[:100])
+    snap = env.snapshot()
+    first = play_on(env, moves[100:])
+    env.restore(snap)
+    same_trajectory(play_on(env, moves[100:]), first)
+    # the snapshot pickles, and restores into a fresh env built with the same arguments
+    fresh = soccer_env.parallel_env(opponent=opponent, max_cycles=400, config=FieldConfig(physics=physics))
+    fresh.restore(pickle.loads(pickle.dumps(snap)))
+    same_trajectory(play_on(fresh, moves[100:]), first)
+    # and a reset without a seed after restoring continues the same generator
+    env.restore(snap)
+    fresh.restore(snap)
+    np.testing.assert_array_equal(env.reset()[0]["blue_1"], fresh.reset()[0]["blue_1"])
+    with pytest.raises(ValueError, match="different env"):
+        soccer_env.parallel_env(opponent="idle", max_cycles=400).restore(snap)
+
+
+@pytest.mark.parametrize("how", [copy.copy, copy.deepcopy, lambda e: pickle.loads(pickle.dumps(e))])
+def test_copies_of_a_live_env_play_on_from_the_same_moment(how):
+    env = soccer_env.parallel_env(opponent="aikhomog", max_cycles=300)
+    env.reset(seed=8)
+    rng = np.random.default_rng(1)
+    moves = [{a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents}
+             for _ in range(200)]
+    play_on(env, moves[:50])
+    clone = how(env)
+    assert clone is not env and clone.field is not env.field
+    np.testing.assert_array_equal(clone.state(), env.state())
+    same_trajectory(play_on(clone, moves[50:]), play_on(env, moves[50:]))
+    fresh = how(soccer_env.parallel_env(max_cycles=30))  # never reset: a fresh env
+    with pytest.raises(RuntimeError, match="reset"):
+        fresh.state()

@@ -3,6 +3,8 @@ equivalence with MarketTeam."""
 
 from __future__ import annotations
 
+import copy
+import math
 import pickle
 
 import numpy as np
@@ -12,8 +14,9 @@ from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, render
 from pettingzoo.utils.conversions import parallel_to_aec
 
 import market
-from market import MarketCoordinator, MarketTeam, Role
-from soccer_env import SoccerEnv, play_match
+from market import CommConfig, MarketConfig, MarketCoordinator, MarketTeam, Role
+from soccer_env import FieldConfig, SoccerEnv, play_match
+from tests.test_env import assert_plain_infos
 
 
 def test_parallel_api():
@@ -33,6 +36,7 @@ def test_max_cycles():
 
 
 def test_registered_and_picklable():
+    assert market.ENV_ID == "marketsoccer/MarketSoccer-v1"
     env = pettingzoo.make("parallel", market.ENV_ID, opponent="chaser", max_cycles=5)
     assert isinstance(env.unwrapped, MarketCoordinator)
     clone = pickle.loads(pickle.dumps(env.unwrapped))
@@ -96,12 +100,105 @@ def test_semi_mdp_decides_every_k_steps():
         market.parallel_env(opponent="chaser", decision_interval=0)
 
 
-def test_bad_actions_are_refused():
+@pytest.mark.parametrize("bad", [4, -1, 1.5, math.inf, math.nan, "x", 1j, None, np.array([1, 2]),
+                                 np.array([1]), [1]])
+def test_bad_roles_are_refused_naming_the_agent(bad):
     env = market.parallel_env(opponent="chaser", max_cycles=5)
     env.reset(seed=0)
-    for bad in ({"blue_1": 4}, {"blue_1": 1.5}, {"blue_0": 1}, {"blue_1": "x"}):
-        with pytest.raises(ValueError):
-            env.step(bad)
+    before = env.state()
+    with pytest.raises(ValueError, match=r"blue_2.*role 0\.\.3"):
+        env.step({"blue_1": 1, "blue_2": bad})
+    np.testing.assert_array_equal(env.state(), before)  # nothing applied
+    with pytest.raises(ValueError, match="unknown agent 'blue_0'"):
+        env.step({"blue_0": 1})
+    env.step({"blue_1": np.int64(2), "blue_2": 3.0, "blue_3": np.array(1)})  # whole numbers of any type
+
+
+@pytest.mark.parametrize("name, bad", [("max_cycles", 0), ("max_cycles", math.inf), ("max_cycles", 1.7),
+                                       ("decision_interval", 0), ("decision_interval", math.nan)])
+def test_max_cycles_and_interval_must_be_whole_numbers(name, bad):
+    with pytest.raises(ValueError, match=name):
+        market.parallel_env(opponent="chaser", **{name: bad})
+
+
+@pytest.mark.parametrize("field, bad", [("mu_1", math.nan), ("mu_7", -1.0), ("mu_3", math.inf),
+                                        ("role_inertia", math.nan), ("aim_points", 0), ("aim_points", 2.5),
+                                        ("aim_span", 1.5), ("pass_range", 0.0), ("lane_margin", -0.1),
+                                        ("pass_lead", math.inf), ("comm", "perfect"), ("mu_2", True)])
+def test_market_config_validates_every_field(field, bad):
+    with pytest.raises(ValueError, match=f"MarketConfig: invalid {field}="):
+        MarketConfig(**{field: bad})
+
+
+@pytest.mark.parametrize("field, bad", [("loss", math.nan), ("loss", 1.0), ("latency", -1), ("latency", 1.5)])
+def test_comm_config_validates_every_field(field, bad):
+    with pytest.raises(ValueError, match=f"CommConfig: invalid {field}="):
+        CommConfig(**{field: bad})
+
+
+def test_state_before_reset_says_to_reset():
+    with pytest.raises(RuntimeError, match="reset"):
+        market.parallel_env(opponent="chaser").state()
+
+
+def test_infos_hold_only_numbers_booleans_and_strings():
+    env = market.parallel_env(opponent="chaser", max_cycles=200)
+    _, infos = env.reset(seed=1)
+    while env.agents:
+        assert_plain_infos(infos)
+        *_, infos = env.step({a: 1 for a in env.agents})
+    assert infos["blue_1"]["goal"] in ("", "blue", "red")
+
+
+def test_mask_in_observation_is_pettingzoos_dict_form():
+    env = market.parallel_env(opponent="chaser", max_cycles=100, mask_in_observation=True)
+    parallel_api_test(env, num_cycles=100)
+    space = env.observation_space("blue_1")
+    assert set(space.spaces) == {"observation", "action_mask"}
+    assert space["action_mask"].dtype == np.int8
+    plain = market.parallel_env(opponent="chaser", max_cycles=100)
+    obs, infos = env.reset(seed=2)
+    flat, _ = plain.reset(seed=2)
+    for _ in range(100):
+        for a in env.agents:
+            assert space.contains(obs[a])
+            np.testing.assert_array_equal(obs[a]["action_mask"], infos[a]["action_mask"])
+            np.testing.assert_array_equal(obs[a]["observation"], flat[a])
+        assert sum(obs[a]["action_mask"].sum() == 1 for a in env.agents) == 1  # the attacker's
+        actions = {a: 3 for a in env.agents}
+        obs, _, _, _, infos = env.step(actions)
+        flat, *_ = plain.step(actions)
+
+
+def roles_run(env, moves):
+    out = []
+    for roles in moves:
+        obs, rewards, _, truncs, infos = env.step(roles)
+        out.append(([obs[a].copy() for a in sorted(obs)], rewards, truncs,
+                     {a: {k: v for k, v in i.items() if k != "action_mask"} for a, i in infos.items()},
+                     env.state()))
+    return out
+
+
+def test_snapshot_restore_and_copies_replay_the_same_game():
+    env = market.parallel_env(opponent="aikhomog", max_cycles=400, market_config=MarketConfig(
+        comm=CommConfig(loss=0.3, latency=2)))  # a lossy radio: the market's generator and mailboxes matter
+    env.reset(seed=6)
+    rng = np.random.default_rng(2)
+    moves = [{a: int(rng.integers(4)) for a in env.agents} for _ in range(300)]
+    roles_run(env, moves[:80])
+    snap = env.snapshot()
+    clone = copy.deepcopy(env)
+    first = roles_run(env, moves[80:])
+    env.restore(pickle.loads(pickle.dumps(snap)))
+    for other in (env, clone):
+        again = roles_run(other, moves[80:])
+        for (oa, ra, ta, ia, sa), (ob, rb, tb, ib, sb) in zip(first, again):
+            assert all(np.array_equal(x, y) for x, y in zip(oa, ob)) and ra == rb and ta == tb and ia == ib
+            np.testing.assert_array_equal(sa, sb)
+    with pytest.raises(ValueError, match="decision_interval or market_config"):
+        market.parallel_env(opponent="aikhomog", max_cycles=400).restore(snap)
+
 
 
 @pytest.mark.parametrize("remove", [False, True])
