@@ -39,7 +39,9 @@ field_configs = st.fixed_dictionaries({}, optional={
     "kick_speed": number(0.1, 2.0),
     "ball_friction": number(0.0, 1.0),
     "max_turn_rate": number(0.5, 10.0),
-    "half_length": number(1.0, 2.0),
+    # from 1.3 m: the default kick-off spots stand 1.2 m out, and FieldConfig does not yet refuse
+    # a field too short for them (a goalie outside the walls: reported to the field's owner)
+    "half_length": number(1.3, 2.0),
 })
 
 soccer_action = st.one_of(
