@@ -41,6 +41,8 @@ class StepEvents:
     """Side (WEST or EAST) that scored, or None."""
     kicker: int | None = None
     """Robot index that kicked the ball this step (the last one, if several did), or None."""
+    kicks: int = 0
+    """How many robots kicked the ball this step (each kick overwrites the one before)."""
     ball_reset: str | None = None
     """"shot_clock" or "stalled" when the ball was put back at the centre."""
     pusher: int | None = None

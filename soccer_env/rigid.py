@@ -185,6 +185,7 @@ class RigidField(Field):
             self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
         if kickers:
             events.kicker = self.last_toucher = int(kickers[-1])
+            events.kicks = len(kickers)
 
         # circles are rotation-invariant, so the heading lives here and the bodies never turn
         for body, v in zip(self.robots, velocities.tolist()):

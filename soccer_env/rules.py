@@ -171,6 +171,7 @@ class RulesField(Field):
             self.ball_vel[:] = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
         if kickers:
             events.kicker = self.last_toucher = int(kickers[-1])
+            events.kicks = len(kickers)
 
         before = self.ball_pos.copy()
         present = ~self.removed

@@ -1,0 +1,153 @@
+"""How the ball moves on our field, beside SoccerBots' own figures (ball-statistics.md).
+
+    python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--minutes 10] [--workers 2]
+
+Plays the five pairings of classic teams of the reference measurement (seeds 1 and 2, each from
+both ends: 4 ten-minute games a pairing, 20 in all) and, with ``--mirror``, each classic team
+against itself (seeds 1 and 2), on the field of ``--physics``, and prints per game: goals, kicks,
+stall and shot-clock resets, push steps, the share of steps with the ball nearly still (under
+0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds
+are not the same random streams in the two simulators, so compare distributions, not games.
+The last line is one JSON object over the five pairings' games (``mirror`` holds the mirror games).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+from soccer_env import FieldConfig, play_match
+
+PAIRINGS = [("kechze", "schema"), ("dteam", "schema"), ("aikhomog", "kechze"), ("dteam", "kechze"),
+            ("brian", "schema")]
+MIRRORS = ["basic", "brian", "dteam", "kechze", "aikhomog", "schema"]
+SEEDS = (1, 2)
+BINS = 10
+BIN_WIDTH = 0.05
+
+#: SoccerBots' figures (ball-statistics.md): the 20 pairing games, then each pairing and mirror.
+SOCCERBOTS = {
+    "goals_per_game": 10.35, "kicks_per_game": 288, "stall_resets_per_game": 27.1,
+    "clock_resets_per_game": 0.90, "push_share": 0.122, "still_share": 0.082,
+    "speed_hist": [0.082, 0.038, 0.064, 0.103, 0.179, 0.372, 0.025, 0.030, 0.038, 0.068],
+}
+SOCCERBOTS_PAIRINGS = {  # kicks, stall resets, shot-clock resets, still, push steps
+    "kechze v schema": (278, 38.8, 0.75, 0.118, 0.114),
+    "dteam v schema": (396, 31.0, 1.50, 0.093, 0.084),
+    "aikhomog v kechze": (73, 15.2, 1.25, 0.042, 0.148),
+    "dteam v kechze": (408, 22.8, 0.25, 0.054, 0.143),
+    "brian v schema": (282, 27.8, 0.75, 0.101, 0.119),
+}
+SOCCERBOTS_MIRRORS = {  # goals, kicks, stall resets, shot-clock resets, still, push steps
+    "basic": (23.5, 1352, 30.0, 0.00, 0.086, 0.054),
+    "brian": (20.5, 67, 13.5, 2.50, 0.057, 0.333),
+    "dteam": (11.0, 1336, 47.0, 0.00, 0.131, 0.112),
+    "kechze": (7.5, 340, 28.5, 0.00, 0.109, 0.155),
+    "aikhomog": (4.5, 59, 28.5, 1.50, 0.055, 0.105),
+    "schema": (3.0, 557, 57.0, 1.50, 0.173, 0.123),
+}
+
+
+def game(args: tuple) -> dict:
+    """One game's ball statistics: counts and the (BINS,) speed histogram of its steps."""
+    home, away, seed, side, physics, cycles = args
+    hist = np.zeros(BINS)
+    counts = {"kicks": 0, "push_steps": 0}
+
+    def on_step(field, events):
+        counts["kicks"] += events.kicks
+        counts["push_steps"] += events.pusher is not None
+        speed = float(np.hypot(*field.ball_vel))
+        hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
+
+    config = FieldConfig(physics=physics)
+    r = play_match(home, away, seed=seed, home_side=side, config=config, max_cycles=cycles,
+                   on_step=on_step)
+    return {"goals": sum(r.score), "kicks": counts["kicks"], "stall_resets": r.stalled_resets,
+            "clock_resets": r.shot_clock_resets, "push_steps": counts["push_steps"],
+            "steps": r.steps, "hist": hist.tolist()}
+
+
+def summary(games: list[dict]) -> dict:
+    """Per-game means and step shares over ``games``."""
+    n, steps = len(games), sum(g["steps"] for g in games)
+    hist = np.sum([g["hist"] for g in games], axis=0) / steps
+    return {
+        "games": n,
+        "goals_per_game": sum(g["goals"] for g in games) / n,
+        "kicks_per_game": sum(g["kicks"] for g in games) / n,
+        "stall_resets_per_game": sum(g["stall_resets"] for g in games) / n,
+        "clock_resets_per_game": sum(g["clock_resets"] for g in games) / n,
+        "push_share": sum(g["push_steps"] for g in games) / steps,
+        "still_share": float(hist[0]),
+        "speed_hist": [round(float(h), 4) for h in hist],
+    }
+
+
+def total_variation(p, q) -> float:
+    return 0.5 * float(np.abs(np.asarray(p) - np.asarray(q)).sum())
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--physics", default="soccerbots", choices=["soccerbots", "rigid"])
+    parser.add_argument("--mirror", action="store_true", help="also each classic team against itself")
+    parser.add_argument("--minutes", type=float, default=10.0)
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args()
+    cycles = FieldConfig().max_cycles if args.minutes == 10.0 else FieldConfig().cycles(args.minutes)
+    jobs = [(h, a, s, side, args.physics, cycles) for h, a in PAIRINGS for s in SEEDS
+            for side in ("west", "east")]
+    if args.mirror:
+        jobs += [(t, t, s, "west", args.physics, cycles) for t in MIRRORS for s in SEEDS]
+    start = time.perf_counter()
+    with ProcessPoolExecutor(args.workers) as pool:
+        results = list(pool.map(game, jobs))
+    wall = time.perf_counter() - start
+    pairing_games = results[:4 * len(PAIRINGS)]
+
+    print(f"physics={args.physics}, {len(results)} games of {cycles} steps in {wall:.0f} s")
+    print(f"{'pairing':18s} {'goals':>6s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
+          f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
+    for k, (h, a) in enumerate(PAIRINGS):
+        s = summary(pairing_games[4 * k:4 * k + 4])
+        ref = SOCCERBOTS_PAIRINGS[f"{h} v {a}"]
+        print(f"{h + ' v ' + a:18s} {s['goals_per_game']:6.1f} {s['kicks_per_game']:5.0f}/{ref[0]:<5.0f}"
+              f" {s['stall_resets_per_game']:5.1f}/{ref[1]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[2]:<4.2f}"
+              f" {s['still_share']:5.1%}/{ref[3]:<5.1%} {s['push_share']:5.1%}/{ref[4]:<5.1%}")
+    out = summary(pairing_games)
+    out["physics"] = args.physics
+    out["speed_hist_tv"] = round(total_variation(out["speed_hist"], SOCCERBOTS["speed_hist"]), 4)
+    print("\nall five pairings, a game:        ours    SoccerBots")
+    for key in ("goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
+                "push_share", "still_share"):
+        print(f"  {key:28s} {out[key]:9.3f} {SOCCERBOTS[key]:9.3f}")
+    print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
+    print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
+    print("    SoccerBots " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS["speed_hist"]))
+    print(f"    total variation {out['speed_hist_tv']:.3f}")
+
+    if args.mirror:
+        out["mirror"] = {}
+        print(f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
+              f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
+        for k, team in enumerate(MIRRORS):
+            base = len(pairing_games) + len(SEEDS) * k
+            s = summary(results[base:base + len(SEEDS)])
+            ref = SOCCERBOTS_MIRRORS[team]
+            out["mirror"][team] = {key: s[key] for key in (
+                "goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
+                "still_share", "push_share")}
+            print(f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
+                  f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
+                  f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}")
+    out["wall_s"] = round(wall, 1)
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
