@@ -1,6 +1,6 @@
-"""Field throughput: raw pymunk floor, a scripted game with every observation, a random-agent loop.
+"""Field throughput: the raw field (floor), a scripted game with every observation, random agents.
 
-    python benchmarks/env_throughput.py [--steps 12000] [--home chaser] [--away chaser]
+    python benchmarks/env_throughput.py [--steps 12000] [--home chaser] [--away chaser] [--physics soccerbots]
 
 Prints steps per second for each, then one JSON line. The bar (issue 2): env_steps_per_s >= 3,000
 on one core; the aim is 10,000.
@@ -19,28 +19,26 @@ from soccer_env import FieldConfig, make_team
 from soccer_env.field import Field
 
 
-def raw_pymunk(steps: int) -> float:
-    """The floor: the same bodies and walls, velocities set and sub-steps taken, no rules."""
-    c = FieldConfig()
-    f = Field(c)
+def raw_field(steps: int, config: FieldConfig) -> float:
+    """The floor: the field's physics and rules alone, from precomputed random commands; no
+    teams, observations, rewards or infos."""
+    f = Field(config)
     f.reset(np.random.default_rng(0))
     rng = np.random.default_rng(1)
-    velocities = (rng.uniform(-1, 1, (steps, 2 * c.n_players, 2)) * c.max_speed * 0.7).tolist()
-    h = c.dt / c.substeps
+    n = 2 * config.n_players
+    headings = rng.uniform(-np.pi, np.pi, (steps, n))
+    speeds = rng.random((steps, n))
+    kicks = rng.random((steps, n)) < 0.5
     t = time.perf_counter()
-    for v in velocities:
-        for body, vel in zip(f.robots, v):
-            body.velocity = vel
-        for _ in range(c.substeps):
-            f.space.step(h)
-        [body.position for body in f.robots]
+    for k in range(steps):
+        f.step(headings[k], speeds[k], kicks[k])
     return steps / (time.perf_counter() - t)
 
 
-def scripted_game(steps: int, home: str, away: str) -> tuple[float, tuple]:
+def scripted_game(steps: int, home: str, away: str, config: FieldConfig) -> tuple[float, tuple]:
     """A game through the env: ``away`` inside it, ``home`` driving the five agents from
     ``env.view()``, observations, rewards and infos computed for every step."""
-    env = soccer_env.parallel_env(opponent=away, max_cycles=steps)
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, config=config)
     team = make_team(home)
     env.reset(seed=0)
     team.reset(env.config, np.random.default_rng(0))
@@ -53,8 +51,8 @@ def scripted_game(steps: int, home: str, away: str) -> tuple[float, tuple]:
     return rate, infos["blue_0"]["score"]
 
 
-def random_agents(steps: int, away: str) -> float:
-    env = soccer_env.parallel_env(opponent=away, max_cycles=steps)
+def random_agents(steps: int, away: str, config: FieldConfig) -> float:
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, config=config)
     env.reset(seed=0)
     for a in env.possible_agents:
         env.action_space(a).seed(0)
@@ -69,15 +67,18 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=12_000)
     p.add_argument("--home", default="chaser")
     p.add_argument("--away", default="chaser")
+    p.add_argument("--physics", default="soccerbots", choices=["soccerbots", "rigid"])
     args = p.parse_args()
-    raw = raw_pymunk(args.steps)
-    game, score = scripted_game(args.steps, args.home, args.away)
-    loop = random_agents(args.steps, args.away)
-    print(f"raw pymunk (floor)            {raw:9.0f} steps/s")
+    config = FieldConfig(physics=args.physics)
+    raw = raw_field(args.steps, config)
+    game, score = scripted_game(args.steps, args.home, args.away, config)
+    loop = random_agents(args.steps, args.away, config)
+    print(f"physics={args.physics}")
+    print(f"raw field (floor)             {raw:9.0f} steps/s")
     print(f"env, {args.home} v {args.away} game     {game:9.0f} steps/s  (score {score})")
     print(f"env, random agents v {args.away} {loop:9.0f} steps/s")
     print(f"env / raw                     {game / raw:9.2f}")
-    print(json.dumps({"steps": args.steps, "home": args.home, "away": args.away,
+    print(json.dumps({"physics": args.physics, "steps": args.steps, "home": args.home, "away": args.away,
                       "raw_steps_per_s": round(raw), "env_steps_per_s": round(game),
                       "agent_loop_steps_per_s": round(loop), "ratio_env_to_raw": round(game / raw, 3)}))
 
