@@ -53,10 +53,11 @@ def _reflect(vel, qx, qy, cx, cy):
 
 
 @njit(cache=True)
-def ball_update(ball, vel, robots, present, corners, corner_radius, robot_radius, half_length,
+def ball_update(ball, vel, robots, present, ids, corners, corner_radius, robot_radius, half_length,
                 half_width, goal_half_width, ball_radius, dt, friction, west_end_slip):
     """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball`` and changes
-    ``vel`` in place; returns the side that scored (0 west, 1 east) or -1."""
+    ``vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side that
+    scored (0 west, 1 east) or -1."""
     mx, my = vel[0] * dt, vel[1] * dt
     qx, qy = ball[0] + mx, ball[1] + my
     # end walls beside the mouths, reflected from the old position
@@ -78,7 +79,7 @@ def ball_update(ball, vel, robots, present, corners, corner_radius, robot_radius
             hit = True
             break
     if not hit:
-        for i in range(robots.shape[0]):
+        for i in ids:
             if present[i] and math.hypot(qx - robots[i, 0], qy - robots[i, 1]) <= robot_radius:
                 _reflect(vel, qx, qy, robots[i, 0], robots[i, 1])
                 hit = True
@@ -175,8 +176,8 @@ class RulesField(Field):
 
         before = self.ball_pos.copy()
         present = ~self.removed
-        goal = ball_update(self.ball_pos, self.ball_vel, self.robot_pos, present, self.corners,
-                           c.corner_radius, c.robot_radius, c.half_length, c.half_width,
+        goal = ball_update(self.ball_pos, self.ball_vel, self.robot_pos, present, self._orders[0],
+                           self.corners, c.corner_radius, c.robot_radius, c.half_length, c.half_width,
                            c.goal_half_width, c.ball_radius, c.dt, c.ball_friction, c.west_end_slip)
         self.clock_steps += 1
         if goal >= 0:

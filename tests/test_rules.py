@@ -425,7 +425,7 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
         args = (c.corner_radius, c.robot_radius, c.half_length, c.half_width, c.goal_half_width,
                 c.ball_radius, c.dt, c.ball_friction, bool(rng.random() < 0.5))
         out = [(ball.copy(), vel.copy()) for _ in range(2)]
-        goals = [fn(b, v, pos, present, f.corners, *args)
+        goals = [fn(b, v, pos, present, f.order(), f.corners, *args)
                  for fn, (b, v) in zip((ball_update, ball_update.py_func), out)]
         assert goals[0] == goals[1]
         np.testing.assert_allclose(out[0][0], out[1][0], atol=1e-14)
