@@ -113,7 +113,12 @@ def robots_update(order, pos, heading, speed, active, present, cmd_heading, cmd_
             continue
         vx = vy = 0.0
         if active[i]:
-            turn = (cmd_heading[i] - heading[i] + math.pi) % TWO_PI - math.pi
+            # SoccerBots' shortest turn: both angles into [0, 2pi), so a half turn keeps its sign
+            turn = cmd_heading[i] % TWO_PI - heading[i] % TWO_PI
+            if turn > math.pi:
+                turn -= TWO_PI
+            elif turn < -math.pi:
+                turn += TWO_PI
             turn = min(max(turn, -slew), slew)
             heading[i] = (heading[i] + turn + math.pi) % TWO_PI - math.pi
             s = min(max(cmd_speed[i], 0.0), 1.0) * max_speed

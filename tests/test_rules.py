@@ -301,6 +301,18 @@ def test_a_robot_turns_at_most_0314_rad_a_step_and_a_half_turn_takes_10_steps():
     assert abs(f.heading[0]) == pytest.approx(math.pi, abs=1e-6)
 
 
+@pytest.mark.parametrize("start, command, direction", [(0.0, math.pi, 1), (math.pi, 0.0, -1),
+                                                       (0.5, 0.5 + math.pi, 1), (0.5 + math.pi, 0.5, -1)])
+def test_a_half_turn_goes_the_way_soccerbots_turns_it(start, command, direction):
+    """SoccerBots takes both angles into [0, 2pi) and turns by their difference unless it is more
+    than pi either way: a turn of exactly +pi is counter-clockwise, -pi clockwise (3.1)."""
+    f = open_field()
+    f.place_robot(0, (0.0, 0.3), start)
+    run(f, 1, heading=one(0, command))
+    turned = (f.heading[0] - start + math.pi) % (2 * math.pi) - math.pi
+    assert turned == pytest.approx(direction * 2 * math.pi * CFG.dt)
+
+
 def test_a_robot_moves_15_mm_a_step_along_its_new_heading():
     f = open_field()
     f.place_robot(0, (0.0, 0.3), 0.0)
