@@ -92,6 +92,7 @@ setting to begin learning with (docs/env.md, "Where to start").
 from __future__ import annotations
 
 import copy
+import numbers
 
 import numpy as np
 from gymnasium import spaces
@@ -187,7 +188,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self.config = config or FieldConfig()
         self.max_cycles = self.config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
         self.render_mode = render_mode
-        if isinstance(ball_progress_reward, bool) or not isinstance(ball_progress_reward, (int, float)) \
+        if isinstance(ball_progress_reward, bool) or not isinstance(ball_progress_reward, numbers.Real) \
                 or not np.isfinite(ball_progress_reward):
             raise ValueError(f"ball_progress_reward must be a finite number, got {ball_progress_reward!r}")
         self.ball_progress_reward = float(ball_progress_reward)
@@ -324,6 +325,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         a scripted Team's ``act`` takes, so any Team can drive the agents of the env."""
         if team not in TEAM_NAMES:
             raise ValueError(f"team must be 'blue' or 'red', got {team!r}")
+        self._require_reset("view()")
         return self._views[TEAM_NAMES.index(team)]
 
     def _observations(self) -> dict:

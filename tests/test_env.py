@@ -277,6 +277,8 @@ def test_state_before_reset_says_to_reset():
         env.state()
     with pytest.raises(RuntimeError, match="reset"):
         env.snapshot()
+    with pytest.raises(RuntimeError, match="reset"):
+        env.view()
 
 
 def play_on(env, actions):
