@@ -93,7 +93,8 @@ class MarketConfig:
 
         for name in [f"mu_{k}" for k in range(1, 8)] + ["role_inertia", "lane_margin", "pass_lead"]:
             need(name, _real(getattr(self, name)) and getattr(self, name) >= 0, "a finite number >= 0")
-        need("aim_points", _whole(self.aim_points) and 1 <= self.aim_points <= 1000, "a whole number in [1, 1000]")
+        need("aim_points", _whole(self.aim_points) and 1 <= self.aim_points <= 1000,
+             "a whole number in [1, 1000]")
         need("aim_span", _real(self.aim_span) and 0.0 <= self.aim_span <= 1.0, "a finite number in [0, 1]")
         need("pass_range", _real(self.pass_range) and self.pass_range > 0, "a finite number > 0")
         need("comm", isinstance(self.comm, CommConfig), "a CommConfig")

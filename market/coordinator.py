@@ -46,7 +46,7 @@ field's shaping, off by default). Every agent gets the same team reward.
 All agents are truncated together after exactly ``max_cycles`` decisions. Each decision lasts
 ``decision_interval`` field steps (default 1, as in the paper: a decision every 50 ms); with k > 1
 the env is semi-Markov (``infos[agent]["steps"]`` says how many field steps it lasted) and
-``max_cycles`` defaults to a ten-minute game's 12,000 steps // k.
+``max_cycles`` defaults to a ten-minute game's 12,001 steps // k.
 
 ## Infos
 The field's infos (score, time, goal, last_toucher, can_kick; ``""`` for no goal and no toucher,
@@ -62,7 +62,7 @@ radio, memories and generator, the pending decision); copies and pickles carry t
 | --- | --- | --- |
 | ``opponent`` | ``"riy"`` | scripted away team (registered name or Team) |
 | ``home_side`` | ``"west"`` | the end the home team defends |
-| ``max_cycles`` | 12000 // decision_interval | decisions per episode |
+| ``max_cycles`` | ``config.max_cycles // decision_interval`` | decisions per episode |
 | ``decision_interval`` | 1 | field steps per decision (semi-MDP when > 1) |
 | ``render_mode`` | None | ``"human"`` or ``"rgb_array"`` |
 | ``config`` | ``FieldConfig()`` | the field |
@@ -86,14 +86,19 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from soccer_env.config import FieldConfig
-from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
-from soccer_env.soccer import CopiesCarryState, SoccerEnv, check_action_dict, real_array, whole_number
-from soccer_env.teams import Team
-
 from market.config import MarketConfig
 from market.engine import Market
 from market.roles import N_ACTIONS, Role
+from soccer_env.config import FieldConfig
+from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
+from soccer_env.soccer import (
+    CopiesCarryState,
+    SoccerEnv,
+    check_action_dict,
+    real_array,
+    whole_number,
+)
+from soccer_env.teams import Team
 
 N_LOGICAL = 9
 N_STATE = N_PERCEPTUAL + N_LOGICAL
@@ -223,7 +228,8 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
     def _roles(self, actions: dict) -> dict[int, Role]:
         """Checked actions as roles by player number."""
         check_action_dict(actions, self.possible_agents)
-        expected = f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), a whole number of shape ()"
+        expected = (f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), "
+                    "a whole number of shape ()")
         chosen = {}
         for agent, action in actions.items():
             a = real_array(agent, action, (), expected)
@@ -269,7 +275,8 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
     def restore(self, snapshot: dict) -> None:
         """Go back to ``snapshot`` (from this env or one built with the same arguments)."""
         if not isinstance(snapshot, dict) or "market" not in snapshot:
-            raise ValueError(f"restore() takes a dict from MarketCoordinator.snapshot(), got {type(snapshot).__name__}")
+            raise ValueError("restore() takes a dict from MarketCoordinator.snapshot(), "
+                             f"got {type(snapshot).__name__}")
         if snapshot["interval"] != self.interval or snapshot["market"].config != self.market.config:
             raise ValueError("restore(): the snapshot is of a coordinator with another decision_interval "
                              "or market_config")

@@ -19,7 +19,14 @@ import market
 import soccer_env
 from market import MarketConfig, MarketCoordinator, MarketTeam
 from soccer_env import (
-    SHORT_GAME, FieldConfig, SoccerEnv, SoccerTeamEnv, Team, list_teams, make_team, play_match,
+    SHORT_GAME,
+    FieldConfig,
+    SoccerEnv,
+    SoccerTeamEnv,
+    Team,
+    list_teams,
+    make_team,
+    play_match,
     register_team,
 )
 
@@ -55,7 +62,22 @@ def make(env_id: str, api: str | None = None, **kwargs):
 
 
 __all__ = [
-    "ENV_IDS", "FieldConfig", "MarketConfig", "MarketCoordinator", "MarketTeam", "SHORT_GAME",
-    "SoccerEnv", "SoccerTeamEnv", "Team", "__version__", "list_teams", "make", "make_team",
-    "market_soccer", "play_match", "register_team", "soccer", "soccer_team",
+    "ENV_IDS",
+    "SHORT_GAME",
+    "FieldConfig",
+    "MarketConfig",
+    "MarketCoordinator",
+    "MarketTeam",
+    "SoccerEnv",
+    "SoccerTeamEnv",
+    "Team",
+    "__version__",
+    "list_teams",
+    "make",
+    "make_team",
+    "market_soccer",
+    "play_match",
+    "register_team",
+    "soccer",
+    "soccer_team",
 ]

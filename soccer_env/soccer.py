@@ -3,8 +3,8 @@
 ## Description
 Two teams of five unicycle robots play on SoccerBots' ping-pong-table field (2.74 m x 1.525 m,
 goals 0.5 m wide, corners cut by arcs), under SoccerBots' own rules (``FieldConfig(physics=
-"soccerbots")``, the default) or pymunk rigid-body physics (``physics="rigid"``). The home team's players are the
-agents ``blue_0``..``blue_4`` (0 keeps goal). The other team is a scripted team played inside the
+"soccerbots")``, the default) or pymunk rigid-body physics (``physics="rigid"``). The home
+team's players are the agents ``blue_0``..``blue_4`` (0 keeps goal). The other team is a scripted team played inside the
 env (``opponent="chaser"``, any registered name, or a Team) or, with ``opponent=None``, five more
 agents ``red_0``..``red_4`` for self-play. Every agent sees and acts in its own team's frame: its
 own goal at -x, the goal it attacks at +x, whichever end it plays.
@@ -48,9 +48,9 @@ moved towards the opponents' goal this step (to every player of the team).
 
 ## Episode end
 No termination: a game is played to the clock. Every agent is truncated together after exactly
-``max_cycles`` steps (default 12,000 steps of 50 ms: ten minutes). Goals restart play from the
-kick-off spots, the conceding team kicking off; the shot clock (60 s) and the stalled-ball rule
-put the ball back at the centre.
+``max_cycles`` steps (default ``config.max_cycles``, 12,001 steps of 50 ms: a ten-minute game in
+SoccerBots). Goals restart play from the kick-off spots, the conceding team kicking off; the shot
+clock (60 s) and the stalled-ball rule put the ball back at the centre.
 
 ## Infos
 Per agent, only numbers, booleans and strings (no None, which Tianshou's buffer reads as NaN):
@@ -71,7 +71,7 @@ same way (an env never reset copies as a fresh one).
 | --- | --- | --- |
 | ``opponent`` | ``"chaser"`` | scripted away team (name or Team), or None for self-play |
 | ``home_side`` | ``"west"`` | the end the home team defends: ``"west"`` or ``"east"`` |
-| ``max_cycles`` | 12000 | steps per episode |
+| ``max_cycles`` | ``config.max_cycles`` (12,001) | steps per episode |
 | ``render_mode`` | None | ``"human"`` or ``"rgb_array"`` |
 | ``config`` | ``FieldConfig()`` | every SoccerBots number (docs/env.md) |
 | ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
@@ -186,7 +186,8 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         if config is not None and not isinstance(config, FieldConfig):
             raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
         self.config = config or FieldConfig()
-        self.max_cycles = self.config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
+        self.max_cycles = (self.config.max_cycles if max_cycles is None
+                           else whole_number("max_cycles", max_cycles))
         self.render_mode = render_mode
         if isinstance(ball_progress_reward, bool) or not isinstance(ball_progress_reward, numbers.Real) \
                 or not np.isfinite(ball_progress_reward):

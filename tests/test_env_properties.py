@@ -114,6 +114,7 @@ def test_the_properties_can_fail():
     """The check above is not vacuous: an observation outside its space is caught."""
     env = soccer_env.parallel_env(max_cycles=5)
     env.reset(seed=0)
-    env.observation_spaces = {a: type(s)(s.low, s.low, dtype=s.dtype) for a, s in env.observation_spaces.items()}
+    env.observation_spaces = {a: type(s)(s.low, s.low, dtype=s.dtype)
+                              for a, s in env.observation_spaces.items()}
     with pytest.raises(AssertionError):
         check_step(env, {}, env.observation_space)

@@ -15,7 +15,7 @@ from pettingzoo.utils.conversions import parallel_to_aec
 
 import market
 from market import CommConfig, MarketConfig, MarketCoordinator, MarketTeam, Role
-from soccer_env import FieldConfig, SoccerEnv, play_match
+from soccer_env import SoccerEnv, play_match
 from tests.test_env import assert_plain_infos
 
 

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import tomllib
 from pathlib import Path
 
 import pettingzoo
 import pytest
+import tomllib
 
 import marketsoccer
 
@@ -48,7 +48,8 @@ def run(code: str) -> subprocess.CompletedProcess:
 
 
 def test_fresh_process_gymnasium_imports_the_module_before_the_colon():
-    out = run("import gymnasium; e = gymnasium.make('marketsoccer:marketsoccer/SoccerTeam-v0', opponent='riy');"
+    out = run("import gymnasium;"
+              "e = gymnasium.make('marketsoccer:marketsoccer/SoccerTeam-v0', opponent='riy');"
               "print(e.reset(seed=0)[0].shape)")
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "(155,)"
@@ -57,8 +58,8 @@ def test_fresh_process_gymnasium_imports_the_module_before_the_colon():
 def test_fresh_process_pettingzoo_needs_the_import_that_registers():
     bare = run("import pettingzoo; pettingzoo.make('parallel', 'marketsoccer/Soccer-v1')")
     assert bare.returncode != 0 and "marketsoccer" in bare.stderr  # PettingZoo has no plugin hook
-    after = run("import pettingzoo, marketsoccer; e = pettingzoo.make('parallel', 'marketsoccer/MarketSoccer-v1');"
-                "print(e.possible_agents)")
+    after = run("import pettingzoo, marketsoccer;"
+                "e = pettingzoo.make('parallel', 'marketsoccer/MarketSoccer-v1'); print(e.possible_agents)")
     assert after.returncode == 0, after.stderr
     assert "blue_4" in after.stdout
 

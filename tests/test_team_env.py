@@ -29,7 +29,6 @@ def test_observations_and_actions_are_the_players_in_a_row():
     multi = soccer_env.parallel_env(opponent="aikhomog", max_cycles=60, ball_progress_reward=1.0)
     obs, info = single.reset(seed=4)
     mobs, minfos = multi.reset(seed=4)
-    rng = np.random.default_rng(0)
     for _ in range(60):
         np.testing.assert_array_equal(obs, np.concatenate([mobs[f"blue_{k}"] for k in range(5)]))
         assert info == minfos["blue_0"]

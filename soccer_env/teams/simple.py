@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from soccer_env.field import wrap_angle
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
 from soccer_env.teams.registry import register_team
-from soccer_env.field import wrap_angle
 from soccer_env.teams.skills import approach, bearing, points, slide
 
 
