@@ -153,6 +153,7 @@ def test_infos_hold_only_numbers_booleans_and_strings():
 def test_mask_in_observation_is_pettingzoos_dict_form():
     env = market.parallel_env(opponent="chaser", max_cycles=100, mask_in_observation=True)
     parallel_api_test(env, num_cycles=100)
+    api_test(market.env(opponent="chaser", max_cycles=60, mask_in_observation=True), num_cycles=60)
     space = env.observation_space("blue_1")
     assert set(space.spaces) == {"observation", "action_mask"}
     assert space["action_mask"].dtype == np.int8
