@@ -29,7 +29,7 @@ RECEIVE_SPOTS = (
 N_PLAYERS = 5
 
 PHYSICS = ("soccerbots", "rigid")
-UPDATE_ORDERS = ("alternate", "west_first")
+UPDATE_ORDERS = ("west_first", "alternate")
 
 
 @dataclass(frozen=True)
@@ -45,10 +45,11 @@ class FieldConfig:
     physics: str = "soccerbots"
     """"soccerbots": SoccerBots' own kinematic rules (soccer_env/rules.py); "rigid": a pymunk
     rigid-body field with momentum and restitution (soccer_env/rigid.py)."""
-    update_order: str = "alternate"
+    update_order: str = "west_first"
     """Who acts and moves first in a step. "west_first" is SoccerBots' order, in which the east
-    team, updated last, wins contested pushes and kicks; "alternate" (ours) swaps the teams every
-    step, so neither end is favoured."""
+    team, updated last, wins contested pushes and kicks (games alternate ends to even it out);
+    "alternate" swaps the teams every step, which favours neither end but lets two robots nose
+    to nose over the centre spot hold the ball there for minutes (docs/env.md)."""
     west_end_slip: bool = False
     """SoccerBots' west end wall reflects the ball 4 cm deeper than the east one (a sign slip,
     soccerbots.md 6.2); True reproduces it (ours: off, so the two ends are the same)."""
