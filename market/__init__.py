@@ -13,7 +13,7 @@ from pettingzoo.utils.conversions import parallel_to_aec
 from soccer_env import register_team
 
 from market.comm import Award, Message, Radio
-from market.config import CommConfig, MarketConfig
+from market.config import CommConfig, MarketConfig, PlaysConfig
 from market.coordinator import MarketCoordinator
 from market.costs import CostEngine, TeamCosts, lane_obstruction, t_align, t_dist
 from market.engine import Decision, Market
@@ -42,7 +42,7 @@ if ENV_ID not in pettingzoo.parallel_registry:
 
 __all__ = [
     "Award", "CommConfig", "CostEngine", "Decision", "ENV_ID", "Market", "MarketConfig",
-    "MarketCoordinator", "MarketTeam", "Message", "N_ACTIONS", "Radio", "Role", "TeamCosts",
+    "MarketCoordinator", "MarketTeam", "Message", "N_ACTIONS", "PlaysConfig", "Radio", "Role", "TeamCosts",
     "assign_roles", "auction", "env", "lane_obstruction", "parallel_env", "raw_env", "t_align",
     "t_dist",
 ]

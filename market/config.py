@@ -1,5 +1,6 @@
-"""The market's two configuration objects: the cost weights and auction (``MarketConfig``), and the
-radio (``CommConfig``). docs/market.md explains every default.
+"""The market's configuration objects: the cost weights and auction (``MarketConfig``), the radio
+(``CommConfig``) and the plays (``PlaysConfig``), both carried by ``MarketConfig``. docs/market.md
+explains every default.
 
 The paper's point is that the game plan changes with the cost functions, so every weight is a
 field here and ``MarketConfig().replace(mu_7=0.0)`` gives a new plan without touching code.
@@ -8,7 +9,10 @@ field here and ``MarketConfig().replace(mu_7=0.0)`` gives a new plan without tou
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
+
+from soccer_env.teams.riy import RIYWeights
 
 
 @dataclass(frozen=True)
@@ -25,6 +29,50 @@ class CommConfig:
             raise ValueError(f"CommConfig.loss must be in [0, 1), got {self.loss!r}")
         if self.latency < 0 or int(self.latency) != self.latency:
             raise ValueError(f"CommConfig.latency must be a whole number of steps >= 0, got {self.latency!r}")
+
+
+@dataclass(frozen=True)
+class PlaysConfig:
+    """The plays' potential field and the attacker's geometry (plays.py). The field's gains are
+    RIYTeam's (``RIYWeights``), the attacker's cones AIKHomoG's."""
+
+    mates: float = RIYWeights.mates
+    """Repulsion gain / d^2 from each teammate (d to its rim)."""
+    opponents: float = RIYWeights.opponents
+    """Repulsion gain / d^2 from each opponent."""
+    walls: float = RIYWeights.walls
+    """Repulsion gain / r^2 from each wall."""
+    arrive: float = RIYWeights.arrive
+    """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
+    restart_gap: float = 0.002
+    """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a ball
+    put back there, so a restarted ball lands in its kick zone, m."""
+    stand_within: float = 0.01
+    """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
+    hold_x: float = -0.274
+    """THIRD holds midfield at this x (0.274 m behind the halfway line) ..."""
+    hold_y: float = 0.31
+    """... and this far off the long axis on the far side of the ball, m."""
+    near: float = 0.3
+    """Robots within this count for the attacker's free direction and steering, m."""
+    free_cone: float = math.radians(30)
+    """A free direction further than this off the goal gives way to the goal centre."""
+    kick_cone: float = math.radians(15)
+    """The attacker kicks when the ball's bearing is this close to its aim."""
+    goalie_depth: float = 0.03
+    """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
+    line, so a ball pushed along the line meets it instead of slipping behind it."""
+    goalie_reach: float = 0.5
+    """Within this of its goal's centre the goalie plays the ball as the attacker does, m."""
+    help_reach: float = 0.5
+    """Within this of the ball THIRD plays it as the attacker does, m."""
+
+    def __post_init__(self) -> None:
+        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        bad = [f"{k}={v!r}" for k, v in values.items()  # only hold_x (behind halfway) is negative
+               if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")]
+        if bad:
+            raise ValueError(f"PlaysConfig: expected finite numbers >= 0 (hold_x any sign), got {', '.join(bad)}")
 
 
 @dataclass(frozen=True)
@@ -65,6 +113,7 @@ class MarketConfig:
     pass_lead: float = 0.12
     """A pass is aimed this far ahead of the receiver, towards the opponents' goal, m."""
     comm: CommConfig = field(default_factory=CommConfig)
+    plays: PlaysConfig = field(default_factory=PlaysConfig)
 
     def __post_init__(self) -> None:
         weights = [getattr(self, f"mu_{k}") for k in range(1, 8)]
@@ -72,9 +121,12 @@ class MarketConfig:
             raise ValueError(f"MarketConfig: the weights mu_1..mu_7 must be >= 0, got {weights}")
         if self.aim_points < 1 or not 0.0 <= self.aim_span <= 1.0:
             raise ValueError("MarketConfig: aim_points must be >= 1 and aim_span in [0, 1]")
+        if not isinstance(self.comm, CommConfig) or not isinstance(self.plays, PlaysConfig):
+            raise ValueError(f"MarketConfig: comm must be a CommConfig and plays a PlaysConfig, got "
+                             f"{type(self.comm).__name__} and {type(self.plays).__name__}")
 
     def replace(self, **changes) -> "MarketConfig":
         return dataclasses.replace(self, **changes)
 
 
-__all__ = ["CommConfig", "MarketConfig"]
+__all__ = ["CommConfig", "MarketConfig", "PlaysConfig"]

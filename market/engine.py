@@ -25,7 +25,7 @@ from soccer_env.sensing import TeamView
 
 from market.comm import Award, Radio
 from market.config import MarketConfig
-from market.costs import CostEngine, TeamCosts
+from market.costs import CostEngine, TeamCosts, touching
 from market.plays import Plays
 from market.roles import Role, assign_roles, auction
 
@@ -39,7 +39,7 @@ def roll_time(distance: float, speed: float, friction: float) -> float:
 PASS_SLACK = 1.0
 """A pass award outlives the ball's rolling time to the receiver by this, s."""
 REACH = 0.03
-"""A receiver within robot radius + ball radius + this of the ball has it: the pass is over, m."""
+"""A receiver within this of touching the ball has it: the pass is over, m."""
 
 
 @dataclass
@@ -71,7 +71,7 @@ class Market:
         self.costs = CostEngine(field, self.config)
         self.plays = Plays(field, self.config)
         self.radio = Radio(field.n_players, self.config.comm)
-        self.at_ball = field.robot_radius + field.ball_radius + REACH
+        self.at_ball = touching(field) + REACH
         """A receiver this close to the ball (centre to centre) has it, m."""
         self.reset(np.random.default_rng(0))
 

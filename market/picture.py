@@ -20,8 +20,9 @@ from soccer_env.render import Renderer
 from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
 
-# the scene of tests/test_market.py's auction test, west team in the absolute frame
-OWN = [(-1.3, 0.0), (0.42, -0.25), (0.8, 0.4), (-0.6, 0.7), (-0.3, -0.7)]
+# the scene of tests/test_market.py's auction test, west team in the absolute frame: player 1
+# touching the ball (0.06 m behind it: the ball is a point to robots)
+OWN = [(-1.3, 0.0), (0.44, -0.25), (0.8, 0.4), (-0.6, 0.7), (-0.3, -0.7)]
 OPP = [(1.3, 0.7), (0.75, -0.25), (0.85, -0.1), (0.95, -0.35), (0.2, -0.7)]
 BALL = (0.5, -0.25)
 
@@ -34,9 +35,9 @@ def main(path: str) -> None:
         field.place_robot(k, (x, y), math.atan2(0.65, 0.3) if k == 1 else 0.0)
     for k, (x, y) in enumerate(OPP):
         field.place_robot(5 + k, (x, y), math.pi)
-    field.place_ball(BALL)
-    # the weights the test's scene is worked out for: turning at full weight, 4 s a blocking robot
-    team, idle = MarketTeam(mu_2=1.0, mu_3=4.0), make_team("idle")
+    field.place_ball(BALL, stall_sum=0.1)  # a ball placed at rest would stall at once
+    # the weights the test's scene is worked out for: turning at full weight, 3.5 s a blocking robot
+    team, idle = MarketTeam(mu_2=1.0, mu_3=3.5), make_team("idle")
     team.reset(config, np.random.default_rng(0))
     idle.reset(config, np.random.default_rng(0))
     renderer = Renderer(config, human=False, fps=20)

@@ -2,7 +2,7 @@
 
 The paper's MarketTeam moves by "a potential field based method" (its section 5), as RIYTeam
 does; so do we: every robot but the attacker follows attraction to its role's spot plus 1/d^2
-repulsion from teammates, opponents and walls (``PlaysConfig``). The attacker shoots as the
+repulsion from teammates, opponents and walls (``MarketConfig.plays``, a ``PlaysConfig``). The attacker shoots as the
 strongest classic team does: through the free direction towards the goal.
 
 | role | where it goes | when it kicks |
@@ -20,7 +20,6 @@ docs/market.md tells how these were chosen, version by version, against RIYTeam 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -29,58 +28,22 @@ from soccer_env.sensing import TeamView
 
 from market import kernels
 from market.config import MarketConfig
+from market.costs import touching
 from market.roles import Role
-
-
-@dataclass(frozen=True)
-class PlaysConfig:
-    """The potential field and the attacker's geometry (RIYTeam's and AIKHomoG's values)."""
-
-    mates: float = 0.002
-    """Repulsion gain / d^2 from each teammate (d to its rim)."""
-    opponents: float = 0.001
-    """Repulsion gain / d^2 from each opponent."""
-    walls: float = 0.0005
-    """Repulsion gain / r^2 from each wall."""
-    arrive: float = 0.1
-    """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
-    restart_gap: float = 0.002
-    """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a ball
-    put back there, so a restarted ball lands in its kick zone (0.082 m behind the spot on the
-    default field), m."""
-    stand_within: float = 0.01
-    """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
-    hold_x: float = -0.274
-    """THIRD holds midfield at this x (0.274 m behind the halfway line) ..."""
-    hold_y: float = 0.31
-    """... and this far off the long axis on the far side of the ball, m."""
-    near: float = 0.3
-    """Robots within this count for the attacker's free direction and steering, m."""
-    free_cone: float = math.radians(30)
-    """A free direction further than this off the goal gives way to the goal centre."""
-    kick_cone: float = math.radians(15)
-    """The attacker kicks when the ball's bearing is this close to its aim."""
-    goalie_depth: float = 0.03
-    """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
-    line, so a ball pushed along the line meets it instead of slipping behind it."""
-    goalie_reach: float = 0.5
-    """Within this of its goal's centre the goalie plays the ball as the attacker does, m."""
-    help_reach: float = 0.5
-    """Within this of the ball THIRD plays it as the attacker does, m."""
 
 
 class Plays:
     """Motor commands from roles and the auction's aims."""
 
-    def __init__(self, field: FieldConfig, market: MarketConfig, config: PlaysConfig | None = None):
+    def __init__(self, field: FieldConfig, market: MarketConfig):
         self.field, self.market = field, market
-        self.config = config or PlaysConfig()
+        self.config = market.plays
         n, r = field.n_players, field.robot_radius
         self.mate_gains = self.config.mates * ~np.eye(n, dtype=bool)
         self.opp_gains = np.full((n, n), self.config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
-        self.restart_back = r + field.ball_radius + self.config.restart_gap  # SECOND, behind the centre
+        self.restart_back = touching(field) + self.config.restart_gap  # SECOND, behind the centre
 
     def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
@@ -95,4 +58,4 @@ class Plays:
         return out
 
 
-__all__ = ["Plays", "PlaysConfig"]
+__all__ = ["Plays"]

@@ -10,10 +10,11 @@ import pytest
 import market
 from market import CommConfig, Market, MarketConfig, Role, assign_roles, auction
 from market.comm import Message, Radio
-from market.costs import CostEngine, lane_obstruction, t_align, t_dist
+from market.costs import CostEngine, lane_obstruction, t_align, t_dist, touching
 from soccer_env import Field, FieldConfig, TeamView
 
 FIELD = FieldConfig()
+TOUCHING = touching(FIELD)  # a ball on a robot's rim: 0.06 m from its centre (a point to robots)
 FIELD_ROLES = {Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD}
 
 
@@ -62,15 +63,16 @@ def test_score_and_defence_costs_hand_worked():
     v = view(own, PARKED_OPP, (0.5, 0.0))
     cfg = MarketConfig(mu_1=1.0, mu_2=2.0, mu_3=3.0, mu_5=1.5, mu_6=1.0, mu_7=1.0)
     costs = CostEngine(FIELD, cfg).team_costs(v)
-    # kick spot 0.08 behind the ball on the line to the goal centre: 0.42 m, no turning, clear lane
+    # kick spot touching the ball from behind on the line to the goal centre: 0.44 m, no turning
+    assert TOUCHING == FIELD.robot_radius
     assert costs.aim[1] == pytest.approx([FIELD.half_length, 0.0])
     assert costs.clear_goal[1] == 0.0
-    assert costs.c_es[1] == pytest.approx(1.0 * 0.42 / 0.3)
+    assert costs.c_es[1] == pytest.approx(1.0 * (0.5 - TOUCHING) / 0.3)
     # defence point halfway between the own goal's centre and the ball: (-0.435, 0)
     assert costs.c_defender[2] == pytest.approx(1.5 * 0.065 / 0.3)
     # facing away costs the turn to the ball, pi at 2 pi rad/s (the shot needs no further turn)
     turned = CostEngine(FIELD, cfg).team_costs(view(own, PARKED_OPP, (0.5, 0.0), heading=[0, math.pi, 0, 0, 0]))
-    assert turned.c_es[1] == pytest.approx(0.42 / 0.3 + 2.0 * 0.5)
+    assert turned.c_es[1] == pytest.approx((0.5 - TOUCHING) / 0.3 + 2.0 * 0.5)
 
 
 def test_a_blocked_goal_centre_moves_the_aim_and_the_cost_counts_the_blocker():
@@ -145,16 +147,19 @@ def test_auction_rule():
 
 
 def wall_scene(blocked: bool) -> TeamView:
-    """Player 1 at the ball 0.9 m from goal, facing player 2, who waits up the left with its back to
-    the ball; opponents either stand in player 1's shooting lanes or are parked."""
-    own = [(-1.3, 0.0), (0.42, -0.25), (0.8, 0.4), (-0.6, 0.7), (-0.3, -0.7)]
+    """Player 1 touching the ball from behind 0.87 m from goal, facing player 2, who waits up the
+    left with its back to the ball; opponents either stand in player 1's shooting lanes or are
+    parked."""
+    own = [(-1.3, 0.0), (0.5 - TOUCHING, -0.25), (0.8, 0.4), (-0.6, 0.7), (-0.3, -0.7)]
     opp = [(1.3, 0.7), (0.75, -0.25), (0.85, -0.1), (0.95, -0.35), (0.2, -0.7)] if blocked else PARKED_OPP
     to_receiver = math.atan2(0.4 + 0.25, 0.8 - 0.5)
     return view(own, opp, (0.5, -0.25), heading=[0, to_receiver, 0, 0, 0])
 
 
-# the scene is worked out for turning at full weight and 4 s for each robot in a lane
-BLOCKING = MarketConfig(mu_2=1.0, mu_3=4.0)
+# turning at full weight and 3.5 s for each robot in a lane: player 1's blocked shot (0.7 of a
+# robot in its clearest lane) then costs more than the pass to player 2 (2.7 s) and less than
+# player 2's own run to the ball (3.2 s), with 0.2 s or more to spare either way
+BLOCKING = MarketConfig(mu_2=1.0, mu_3=3.5)
 
 
 def test_the_auction_passes_when_a_teammate_has_the_clearer_shot_and_shoots_otherwise():
@@ -162,7 +167,8 @@ def test_the_auction_passes_when_a_teammate_has_the_clearer_shot_and_shoots_othe
     decision = blocked.decide(wall_scene(blocked=True))
     assert decision.auctioneer == 1
     assert decision.receiver == 2
-    assert decision.c_bidders[2] < decision.c_auctioneer
+    # the meaning of the scene, with its margins: 2's bid beats the shot, but 2 is not at the ball
+    assert decision.c_bidders[2] + 0.1 < decision.c_auctioneer < decision.costs.c_es[2] - 0.1
     assert decision.aims[1] == pytest.approx(blocked.costs.reception_point(wall_scene(True), 2))
     free = Market(FIELD, BLOCKING).decide(wall_scene(blocked=False))
     assert free.auctioneer == 1 and free.receiver is None
@@ -170,17 +176,31 @@ def test_the_auction_passes_when_a_teammate_has_the_clearer_shot_and_shoots_othe
 
 
 def test_a_pass_kick_makes_the_receiver_the_next_winner():
+    from soccer_env.sensing import team_view
+
     m = Market(FIELD, BLOCKING)
     scene = wall_scene(blocked=True)
     decision = m.decide(scene)
+    assert decision.receiver == 2
+    # player 1 turned towards the reception point, the ball on its kick spot: the field says it can kick
     to_receiver = math.atan2(*(decision.aims[1] - scene.ball)[::-1])
-    behind = FIELD.robot_radius + FIELD.ball_radius  # the ball on its rim, straight towards the receiver
-    scene.own_pos[1] = scene.ball - behind * np.array([math.cos(to_receiver), math.sin(to_receiver)])
-    scene.own_heading[1] = to_receiver
-    scene.can_kick[1] = True
-    motors = m.act(scene, decision, decision.roles)
+    field = Field(FIELD)
+    field.reset(np.random.default_rng(0))
+    for k in range(5):
+        field.place_robot(k, scene.own_pos[k], to_receiver if k == 1 else 0.0)
+        field.place_robot(5 + k, scene.opp_pos[k], math.pi)  # the west team's frame is the field's
+    field.place_robot(1, scene.ball - TOUCHING * np.array([math.cos(to_receiver), math.sin(to_receiver)]),
+                      to_receiver)
+    field.place_ball(scene.ball)
+    kicker = team_view(field, 0)
+    assert kicker.can_kick.tolist() == [False, True, False, False, False]
+    motors = m.act(kicker, decision, decision.roles)
     assert motors[1, 2] >= 0.5  # the pass kick goes off
-    assert m.decide(scene).roles[2] == Role.ATTACKER  # everyone heard the award: 2 is the winner
+    assert 1 in m.awards_out and m.awards_out[1].receiver == 2
+    # back in the auction's scene, where player 1 has the lowest C_ES, everyone heard the award:
+    # 2 is the winner and the attacker
+    assert Market(FIELD, BLOCKING).decide(scene).roles[2] != Role.ATTACKER
+    assert m.decide(scene).roles[2] == Role.ATTACKER
 
 
 def test_radio_latency_and_whole_broadcast_loss():
@@ -280,13 +300,38 @@ def test_third_helps_at_the_ball_and_otherwise_holds_midfield_on_the_balls_far_s
 def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lands_on_its_kicker():
     roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
     own = PARKED_OWN[:3] + [(0.6, -0.3), PARKED_OWN[4]]
+    back = Market(FIELD).plays.restart_back
+    assert back == pytest.approx(TOUCHING + 0.002)  # the ball put back 2 mm ahead of its rim
     second = play(roles, own, (0.5, 0.5))[3]
-    assert abs(second[0] * math.pi - math.atan2(0.3, -0.682)) < math.radians(10) and second[2] == 0.0
-    standing = play(roles, PARKED_OWN[:3] + [(-0.082, 0.0), PARKED_OWN[4]], (0.5, 0.5),
+    assert abs(second[0] * math.pi - math.atan2(0.3, -back - 0.6)) < math.radians(10) and second[2] == 0.0
+    standing = play(roles, PARKED_OWN[:3] + [(-back, 0.0), PARKED_OWN[4]], (0.5, 0.5),
                     heading=[0.0, 0.0, 0.0, 2.0, 0.0])[3]
     assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
     field = Field(FIELD)
     field.reset(np.random.default_rng(0))
-    field.place_robot(3, (-Market(FIELD).plays.restart_back, 0.0), 0.0)
+    field.place_robot(3, (-back, 0.0), 0.0)
     field.centre_ball()  # what the field does with a stalled ball
     assert field.can_kick()[3]
+    field.place_robot(3, (-back, 0.0), 2.0)
+    assert not field.can_kick()[3]  # facing away, it could not: the heading is part of the play
+
+
+def test_the_plays_are_configured_through_market_config_and_share_riy_teams_gains():
+    from soccer_env import make_team
+    from soccer_env.teams.riy import RIYWeights
+
+    from market import PlaysConfig
+
+    assert (PlaysConfig().mates, PlaysConfig().opponents, PlaysConfig().walls, PlaysConfig().arrive) == (
+        RIYWeights().mates, RIYWeights().opponents, RIYWeights().walls, RIYWeights().arrive)
+    wide = MarketConfig(plays=PlaysConfig(hold_y=0.6))
+    assert Market(FIELD, wide).plays.config.hold_y == 0.6
+    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
+    scene = view(PARKED_OWN[:4] + [(0.4, 0.0)], PARKED_OPP, (0.5, 0.6))
+    third = Market(FIELD, wide).plays.motors(scene, roles, np.zeros((5, 2)), None)[4]
+    assert abs(third[0] * math.pi - math.atan2(-0.6, -0.274 - 0.4)) < math.radians(10)
+    assert make_team("market", plays=PlaysConfig(near=0.2)).market_config.plays.near == 0.2  # the CLI's way
+    with pytest.raises(ValueError, match="PlaysConfig.*mates=-1"):
+        PlaysConfig(mates=-1)
+    with pytest.raises(ValueError, match="plays a PlaysConfig"):
+        MarketConfig(plays={"near": 0.2})
