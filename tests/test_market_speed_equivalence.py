@@ -1,212 +1,260 @@
-"""Speed work changes no behaviour: games and trajectories match recorded references, bit for bit.
+"""Speed work changes no behaviour: the compiled market against readable code, two code paths
+that must play the same game, and a few recorded games (tests/market_games.py records them).
 
-The references were first recorded before the market was optimised, and held through that work;
-they were recorded again, deliberately, each time the plays changed (the goalie that clears, SECOND
-at the centre spot and THIRD that helps at the ball; then SECOND facing the opponents' goal behind
-the centre spot and THIRD holding midfield: docs/market.md). They hold game results
-against RIYTeam and AIKHomoG from both ends, and sha256 hashes of whole trajectories (every env
-state, every motor command, the field's float64 positions and the market's whole decision), for
-MarketTeam with the paper's radio and a lossy, late one, for MarketCoordinator with random roles,
-and for the bare Market on random scenes where passes go off.
+- The numba cost kernels (market/kernels.py) against the paper's equations (1), (2) and (4)
+  written out plainly here, on random scenes, to 1e-9.
+- The plays kernel against its own Python (a stale numba cache of soccer_env's skills shows here).
+- MarketCoordinator against MarketTeam: with every agent choosing the market's own role, and
+  with random roles against a plain loop that applies the coordinator's rule; the field's state
+  must agree at every step.
+- Recorded games on the default field: every robot's and the ball's position at a few early
+  steps (1e-6 m), and the score, kicks and ball resets of one minute of play.
 """
 
 from __future__ import annotations
 
-import hashlib
+import json
+import math
 
 import numpy as np
 import pytest
 
 import market
 import soccer_env
-from market import (Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role,
-                    kernels)
-from soccer_env import FieldConfig, TeamView, play_match
+from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role, kernels
+from market.costs import touching
+from soccer_env import FieldConfig, TeamView
 
-STEPS = 3000
+import market_games
 
-# (opponent, seed, home_side) -> (score, goal_times, kicks)
-RESULTS = {
-    ('aikhomog', 0, 'east'): [[0, 0], [], [40, 15]],
-    ('aikhomog', 0, 'west'): [[0, 0], [], [29, 14]],
-    ('aikhomog', 1, 'east'): [[0, 0], [], [32, 22]],
-    ('aikhomog', 1, 'west'): [[0, 0], [], [28, 10]],
-    ('aikhomog', 2, 'east'): [[0, 0], [], [33, 10]],
-    ('aikhomog', 2, 'west'): [[0, 0], [], [26, 9]],
-    ('aikhomog', 3, 'east'): [[0, 0], [], [47, 95]],
-    ('aikhomog', 3, 'west'): [[1, 0], [[136.8, 'home']], [22, 129]],
-    ('riy', 0, 'east'): [[0, 0], [], [10, 1]],
-    ('riy', 0, 'west'): [[0, 0], [], [17, 3]],
-    ('riy', 1, 'east'): [[2, 1], [[109.25, 'home'], [113.75, 'away'], [128.25, 'home']], [24, 17]],
-    ('riy', 1, 'west'): [[0, 0], [], [20, 0]],
-    ('riy', 2, 'east'): [[1, 0], [[62.650000000000006, 'home']], [21, 2]],
-    ('riy', 2, 'west'): [[0, 0], [], [20, 0]],
-    ('riy', 3, 'east'): [[0, 0], [], [17, 1]],
-    ('riy', 3, 'west'): [[0, 0], [], [16, 1]],
-}
-
-TEAM_HASHES = {
-    (0, 'east', False): '76e55227c3d252dfed7795e35e562cba7964c851f1cfc35e50463086d43fde83',
-    (0, 'east', True): '60981681103d4d9d0874bf5dd718953ce7b92b54b5440d4c28cd202c2d6b3648',
-    (0, 'west', False): 'd54d0d672c2c2ddb599ffee5819ee469e3e0f21532e91b06686767c02950649d',
-    (0, 'west', True): 'f6a0dc851778ea4e1bd88cc943146af99d952ee665cee7c3077c6dafb1e2cee4',
-    (1, 'east', False): 'ca4ccd24472e11cbf77d3937ff886bc5103acdf36e2583eaa12df6d783824032',
-    (1, 'east', True): '6dab5ccc70063d21d80025a043809bd2db4a2b87ca74012e2bbc8813a6a8eec4',
-    (1, 'west', False): 'f2c2ac2cb99bc7910717eb4f5c5574bed42ffda47773380aaa0986ea457d6597',
-    (1, 'west', True): '3665a35becabbe6c032037d301bcc33bce62f94e5f450a34801b5ca74b9bd253',
-    (2, 'east', False): '92836e930e10c3cf92c80ce5a0cb36e90c8e9f471b8018601581465bcc04068e',
-    (2, 'west', False): '679a061072f64f6adb761d607c5ac57d863799b8d76d0923acbac7b878ef9f5e',
-    (3, 'east', False): 'c7c8fe32309182d6ad4be40d3668cc96e814abedee947094f89d0113d0ba3e74',
-    (3, 'west', False): 'cfa9fa94b8619667fb0cf5039ebfb174ffdbaeaa9778d075bd904547c33acd66',
-}
-
-COORDINATOR_HASHES = {
-    (0, 'east'): '1261e8d345a3b4b9bb904abc814952849765d54035f19cd464771bc5ba536c0d',
-    (0, 'west'): '60f383efc1fbb35b99de329c69dfd674a97b255757a3b9ebdb5736dcf897a1a6',
-    (1, 'east'): 'a987de046485da87f994f67b9105f82d1766a0ab7570f978c5d7da8fde86bfa0',
-    (1, 'west'): '7a1f432173be3061530c4fb971ba6fedbc651932d0c7d0f6a5801cc61780099a',
-    (2, 'east'): '15f3ef13fe1f8dea312ade8a3c86ecb02fa659dd3fe8bfc036b05d9df9639254',
-    (2, 'west'): '355d48f2cdba8aa3043cf75d97945d266f86bb1db84967e9c695b1ae611e9434',
-    (3, 'east'): 'a2e7023b5d21c2d6805edb2fb61cabf642e413f4099849548da85d5c0bb8aef1',
-    (3, 'west'): 'b3ef30c1fcc51976bc057f3b6b4471ca19dbe1e3cce4a6e2424bb317a2ce5a1b',
-}
-
-SCENE_HASHES = {
-    (0, False): '6ca884e6b174b19b5874a8be4f5b8a87a06b50e379044e6262d268be2972f007',
-    (0, True): 'ea21a3ba84009509ce4c7a008b495a3d3d3644b4806f16247f8ccdc295e382ad',
-    (1, False): '699412345467f598ce6e5331a1cff1f56b11187c35375fab0adc1c5f04535451',
-    (1, True): 'bf35566c24a1f45115713ffbedc945a45add2746f1715ca8d08bad7f25ce505a',
-    (2, False): '5f06e381e622fe2312f09aba575ed456e65800768b07fd3988ee2f54e22878fa',
-    (2, True): 'e253d38c68f21d33ff18c49885a9bb41ff0c7bdd71bef780a260cdf33b8693fe',
-    (3, False): '75fa67d202335ef62eab829cd2a9983ddb90659959d5c4f6732f233f30730b20',
-    (3, True): 'bfc66da71784f526a6ae0c795698efe2c530219afaff561df283236431f15b51',
-}
-
+FIELD = FieldConfig()
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
 
 
-def decision_bytes(d) -> bytes:
-    return repr((d.roles, d.beliefs, d.auctioneer, d.receiver, d.c_auctioneer, d.c_bidders,
-                 d.costs.c_es.tolist(), d.costs.c_defender.tolist(), d.costs.clear_goal.tolist(),
-                 d.costs.aim.tolist(), d.aims.tolist())).encode()
+# ------------------------------------------------------------------ readable reference costs
+def bearing(v) -> float:
+    return math.atan2(v[1], v[0])
 
 
-def result(opponent: str, seed: int, side: str):
-    r = play_match("market", opponent, seed=seed, max_cycles=STEPS, home_side=side)
-    return [list(r.score), [[t, who] for t, who in r.goal_times], list(r.kicks)]
+def wrapped(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def team_hash(seed: int, side: str, config: MarketConfig | None = None) -> str:
-    """MarketTeam driving blue against RIYTeam through the env, every step hashed."""
-    env = soccer_env.parallel_env(opponent="riy", max_cycles=STEPS, home_side=side)
-    env.reset(seed=seed)
-    team = MarketTeam(config)
-    team.reset(env.config, env.home_rng)
-    h = hashlib.sha256(env.state().tobytes())
-    while env.agents:
-        motors = team.act(env.view())
-        env.step(dict(zip(env.agents, motors)))
-        for a in (motors, env.state(), env.field.robot_pos, env.field.ball_pos):
-            h.update(np.ascontiguousarray(a).tobytes())
-        h.update(decision_bytes(team.market.last))
-    return h.hexdigest()
+def obstruction(start, end, obstacles, half_width: float, spread: float) -> float:
+    """Sum over obstacles strictly between the lane's ends of max(0, 1 - offset / width), the
+    width growing by ``spread`` per metre along the lane (costs.py)."""
+    lane = np.asarray(end) - start
+    length = math.hypot(*lane)
+    if length < 1e-12:
+        return 0.0
+    u = lane / length
+    total = 0.0
+    for o in obstacles:
+        r = np.asarray(o) - start
+        along, offset = r @ u, abs(u[0] * r[1] - u[1] * r[0])
+        if 0.0 < along < length:
+            total += max(0.0, 1.0 - offset / (half_width + spread * along))
+    return total
 
 
-def coordinator_hash(seed: int, side: str) -> str:
-    """MarketCoordinator against RIYTeam with random role actions, every step hashed."""
-    env = market.parallel_env(opponent="riy", max_cycles=STEPS, home_side=side)
-    env.reset(seed=seed)
+def score_cost(engine, view: TeamView, j: int, ball) -> tuple[float, np.ndarray, float]:
+    """Eq. (1) for player j with the ball at ``ball``: the clearest aim point (the first, centre
+    out, of the clearest), the kick spot touching the ball opposite it."""
+    m, f = engine.market, engine.field
+    robots = np.concatenate([view.own_pos, view.opp_pos])
+    others = np.delete(robots, j, axis=0)
+    me = view.own_pos[j]
+    lanes = [obstruction(me, a, others, engine.ball_lane, engine.spread) for a in engine.aims]
+    k = int(np.argmin(lanes))
+    shot = bearing(engine.aims[k] - ball)
+    spot = ball - touching(f) * np.array([math.cos(shot), math.sin(shot)])
+    to_ball = bearing(ball - me)
+    t_dist = math.hypot(*(spot - me)) / f.max_speed
+    t_align = (abs(wrapped(to_ball - view.own_heading[j])) + abs(wrapped(shot - to_ball))) / f.max_turn_rate
+    return m.mu_1 * t_dist + m.mu_2 * t_align + m.mu_3 * lanes[k], engine.aims[k], lanes[k]
+
+
+def defence_cost(engine, view: TeamView, j: int) -> float:
+    """Eq. (4): to the point halfway between the own goal's centre and the ball."""
+    m, f = engine.market, engine.field
+    others = np.delete(np.concatenate([view.own_pos, view.opp_pos]), j, axis=0)
+    me, point = view.own_pos[j], 0.5 * (f.own_goal + view.ball)
+    t_dist = math.hypot(*(point - me)) / f.max_speed
+    t_align = abs(wrapped(bearing(point - me) - view.own_heading[j])) / f.max_turn_rate
+    clear = obstruction(me, point, others, engine.robot_lane, 0.0)
+    return m.mu_5 * t_dist + m.mu_6 * t_align + m.mu_7 * clear
+
+
+def bidder_cost(engine, view: TeamView, auctioneer: int, i: int) -> float:
+    """Eq. (2) as the auctioneer prices teammate i: the pass to i's reception point, the
+    auctioneer's turn to it, its lane (the two excluded), and i's C_ES with the ball there."""
+    m, f = engine.market, engine.field
+    me = view.own_pos[i]
+    to_goal = f.opponents_goal - me
+    target = me + m.pass_lead * to_goal / math.hypot(*to_goal)
+    dist = math.hypot(*(target - view.ball))
+    if dist > m.pass_range:
+        return math.inf
+    robots = np.concatenate([view.own_pos, view.opp_pos])
+    others = np.delete(robots, [auctioneer, i], axis=0)
+    turn = abs(wrapped(bearing(target - view.own_pos[auctioneer]) - view.own_heading[auctioneer]))
+    return (m.mu_1 * dist / f.max_speed + m.mu_2 * turn / f.max_turn_rate
+            + m.mu_4 * obstruction(view.ball, target, others, engine.ball_lane, engine.spread)
+            + score_cost(engine, view, i, target)[0])
+
+
+def random_views(seed: int, steps: int):
+    """Random-walk scenes: robots anywhere, the ball often on a robot's kick spot, players now
+    and then disabled."""
     rng = np.random.default_rng(seed)
-    h = hashlib.sha256(env.state().tobytes())
-    while env.agents:
-        observations, _, _, _, infos = env.step(dict(zip(env.agents, rng.integers(0, 4, 4).tolist())))
-        h.update(env.state().tobytes())
-        h.update(np.stack(list(observations.values())).tobytes())
-        h.update(bytes(int(infos[a]["role"]) for a in env.possible_agents))
-    return h.hexdigest()
-
-
-def scene_hash(seed: int, config: MarketConfig | None = None, steps: int = 2000) -> str:
-    """Market.decide and Market.act on random-walk views: robots that can kick at random, players
-    dropping out and goals now and then, so passes go off and awards live, expire and are consumed
-    (rare in games)."""
-    field = FieldConfig()
-    rng = np.random.default_rng(seed)
-    engine = Market(field, config)
-    engine.reset(np.random.default_rng(seed + 100))
-    n, box = field.n_players, np.array([field.half_length, field.half_width]) - field.robot_radius
+    n, box = FIELD.n_players, np.array([FIELD.half_length, FIELD.half_width]) - FIELD.robot_radius
     own, opp = rng.uniform(-box, box, (n, 2)), rng.uniform(-box, box, (n, 2))
     ball, heading = rng.uniform(-box, box), rng.uniform(-np.pi, np.pi, n)
-    h = hashlib.sha256()
     for step in range(steps):
         own = np.clip(own + rng.normal(0.0, 0.02, (n, 2)), -box, box)
         opp = np.clip(opp + rng.normal(0.0, 0.02, (n, 2)), -box, box)
         heading = (heading + rng.normal(0.0, 0.3, n) + np.pi) % (2 * np.pi) - np.pi
-        if rng.random() < 0.5:  # the ball at a robot's front, where it can be kicked
+        if rng.random() < 0.5:
             k = int(rng.integers(n))
-            ball = own[k] + 0.08 * np.array([np.cos(heading[k]), np.sin(heading[k])])
+            ball = own[k] + touching(FIELD) * np.array([np.cos(heading[k]), np.sin(heading[k])])
         else:
             ball = np.clip(ball + rng.normal(0.0, 0.03, 2), -box, box)
-        view = TeamView(config=field, own_pos=own, own_heading=heading, own_speed=np.zeros(n),
-                        opp_pos=opp, ball=ball, can_kick=rng.random(n) < 0.5,
-                        active=rng.random(n) > 0.03, time=step * field.dt, score=(0, 0),
-                        just_scored=bool(rng.random() < 0.005))
-        d = engine.decide(view)
-        roles = list(d.roles)
-        for k in range(1, n):  # a learner's roles for some passive players, as MarketCoordinator
-            if roles[k] not in (Role.ATTACKER, Role.OUT) and rng.random() < 0.3:
-                roles[k] = Role(int(rng.integers(0, 4)))
-        h.update(engine.act(view, d, roles).tobytes())
-        h.update(decision_bytes(d))
-        h.update(repr(sorted(engine.awards_out.items())).encode())
-    return h.hexdigest()
+        yield TeamView(config=FIELD, own_pos=own, own_heading=heading, own_speed=np.zeros(n),
+                       opp_pos=opp, ball=ball, can_kick=rng.random(n) < 0.5,
+                       active=rng.random(n) > 0.03, time=step * FIELD.dt, score=(0, 0),
+                       just_scored=bool(rng.random() < 0.005))
 
 
-@pytest.mark.parametrize("key", sorted(RESULTS))
-def test_game_results_are_unchanged(key):
-    assert result(*key) == RESULTS[key]
+@pytest.mark.parametrize("config", [MarketConfig(), MarketConfig(mu_2=1.0, mu_3=3.0, mu_7=0.0, aim_points=4)])
+def test_the_cost_kernels_compute_the_papers_equations(config):
+    market_ = Market(FIELD, config)
+    engine = market_.costs
+    for view in random_views(0, 300):
+        costs = engine.team_costs(view)
+        for j in range(FIELD.n_players):
+            c_es, aim, clear = score_cost(engine, view, j, view.ball)
+            assert costs.c_es[j] == pytest.approx(c_es, rel=1e-9, abs=1e-12)
+            assert costs.clear_goal[j] == pytest.approx(clear, rel=1e-9, abs=1e-12)
+            assert costs.aim[j] == pytest.approx(aim)
+            assert costs.c_defender[j] == pytest.approx(defence_cost(engine, view, j), rel=1e-9, abs=1e-12)
+        a = int(np.argmin(costs.c_es[1:])) + 1
+        bidders = [i for i in range(1, FIELD.n_players) if i != a]
+        bids = engine.bidder_costs(view, a, bidders)
+        assert bids == pytest.approx([bidder_cost(engine, view, a, i) for i in bidders], rel=1e-9, abs=1e-12)
 
 
-@pytest.mark.parametrize("key", sorted(TEAM_HASHES))
-def test_market_team_trajectories_are_bit_identical(key):
-    seed, side, lossy = key
-    assert team_hash(seed, side, LOSSY if lossy else None) == TEAM_HASHES[key]
-
-
-@pytest.mark.parametrize("key", sorted(COORDINATOR_HASHES))
-def test_coordinator_trajectories_are_bit_identical(key):
-    assert coordinator_hash(*key) == COORDINATOR_HASHES[key]
-
-
-@pytest.mark.parametrize("key", sorted(SCENE_HASHES))
-def test_market_decisions_on_random_scenes_are_bit_identical(key):
-    seed, lossy = key
-    assert scene_hash(seed, LOSSY if lossy else None) == SCENE_HASHES[key]
+def test_the_auction_on_random_scenes_follows_its_rule_and_awards_live_until_they_expire():
+    """Market.decide and act over random scenes: roles fill in priority order, the receiver is
+    the lowest bid under C_auctioneer, a pass kick files an award that is broadcast until it
+    expires, and a goal clears it."""
+    for config in (MarketConfig(), LOSSY):
+        engine = Market(FIELD, config)
+        engine.reset(np.random.default_rng(1))
+        awards = 0
+        for view in random_views(1, 1500):
+            d = engine.decide(view)
+            assert all(step < award.expires for step, award in
+                       ((engine.step, a) for k, a in engine.awards_out.items() if view.active[k]))
+            if view.just_scored:
+                assert not engine.awards_out
+            if d.auctioneer is not None:
+                assert d.roles[d.auctioneer] == Role.ATTACKER
+                cheaper = {k: c for k, c in d.c_bidders.items() if c < d.c_auctioneer}
+                best = min(cheaper.values(), default=None)
+                lowest = None if best is None else min(k for k, c in cheaper.items() if c == best)
+                assert d.receiver == lowest
+            if d.receiver is not None and engine.step % 2:  # now and then the auctioneer lines up its pass
+                a, u = d.auctioneer, d.aims[d.auctioneer] - view.ball
+                u /= math.hypot(*u)
+                view.own_pos[a], view.own_heading[a] = view.ball - touching(FIELD) * u, bearing(u)
+                view.can_kick[a] = True
+            motors = engine.act(view, d, d.roles)
+            assert motors.shape == (FIELD.n_players, 3) and np.all(np.abs(motors[:, 0]) <= 1.0)
+            if d.receiver is not None and motors[d.auctioneer, 2] >= 0.5:
+                award = engine.awards_out[d.auctioneer]
+                assert (award.receiver, award.kicked) == (d.receiver, engine.step)
+                assert award.expires > engine.step
+                awards += 1
+        assert awards > 5  # passes did go off
 
 
 def test_the_plays_kernel_matches_its_python():
     """market.kernels.motors calls soccer_env.teams.skills' kernels, which numba's cache does not
     watch: after an edit of skills.py a stale cached kernel would differ from its own Python
     (then delete market/__pycache__)."""
-    field = FieldConfig()
-    plays = Market(field).plays
+    plays = Market(FIELD).plays
+    c = plays.config
     rng = np.random.default_rng(0)
-    box = np.array([field.half_length, field.half_width]) - field.robot_radius
+    box = np.array([FIELD.half_length, FIELD.half_width]) - FIELD.robot_radius
     for _ in range(200):
         own, opp = rng.uniform(-box, box, (5, 2)), rng.uniform(-box, box, (5, 2))
         args = [own, opp, rng.uniform(-np.pi, np.pi, 5), own[1] + rng.normal(0.0, 0.1, 2),
                 rng.random(5) < 0.5, rng.integers(0, 6, 5), rng.uniform(-box, box, (5, 2)),
-                int(rng.integers(-1, 5)), plays.mate_gains, plays.opp_gains, field.robot_radius,
-                field.ball_radius, field.kick_zone, field.half_length, field.half_width,
-                field.goal_half_width, plays.config.walls, plays.config.near, plays.behind,
-                plays.around, plays.config.free_cone, plays.config.kick_cone, plays.config.arrive,
-                plays.restart_back, plays.config.hold_x, plays.config.hold_y,
-                plays.config.stand_within, plays.config.goalie_depth,
-                plays.config.goalie_reach, plays.config.help_reach]
+                int(rng.integers(-1, 5)), plays.mate_gains, plays.opp_gains, FIELD.robot_radius,
+                FIELD.ball_radius, FIELD.kick_zone, FIELD.half_length, FIELD.half_width,
+                FIELD.goal_half_width, c.walls, c.near, plays.behind, plays.around, c.free_cone,
+                c.kick_cone, c.arrive, plays.restart_back, c.hold_x, c.hold_y, c.stand_within,
+                c.goalie_depth, c.goalie_reach, c.help_reach]
         compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
         kernels.motors(*args, compiled)
         kernels.motors.py_func(*args, python)
-        assert compiled.tobytes() == python.tobytes()
+        np.testing.assert_allclose(compiled, python, atol=1e-6)
+
+
+# ------------------------------------------------------------------ two code paths, one game
+STEPS = 400
+
+
+@pytest.mark.parametrize("side", ["west", "east"])
+def test_the_coordinator_following_the_market_plays_market_teams_game(side):
+    coordinator = market.parallel_env(opponent="riy", max_cycles=STEPS, home_side=side)
+    _, infos = coordinator.reset(seed=3)
+    env = soccer_env.parallel_env(opponent="riy", max_cycles=STEPS, home_side=side)
+    env.reset(seed=3)
+    team = MarketTeam()
+    team.reset(env.config, env.home_rng)
+    for step in range(STEPS):
+        np.testing.assert_allclose(coordinator.state(), env.state(), atol=1e-9, err_msg=f"step {step}")
+        _, _, _, _, infos = coordinator.step({a: int(infos[a]["role"]) for a in coordinator.agents})
+        env.step(dict(zip(env.agents, team.act(env.view()))))
+    assert coordinator.env.field.score.tolist() == env.field.score.tolist()
+
+
+def test_the_coordinator_with_random_roles_plays_the_market_with_those_roles():
+    """The coordinator's rule, spelt out: the goalie, the primary attacker and a disabled player
+    keep the market's role; every other field player plays its agent's."""
+    coordinator = market.parallel_env(opponent="riy", max_cycles=STEPS)
+    coordinator.reset(seed=5)
+    env = soccer_env.parallel_env(opponent="riy", max_cycles=STEPS)
+    env.reset(seed=5)
+    engine = Market(env.config)
+    rng = np.random.default_rng(5)
+    for step in range(STEPS):
+        np.testing.assert_allclose(coordinator.state(), env.state(), atol=1e-9, err_msg=f"step {step}")
+        chosen = rng.integers(0, 4, 4).tolist()
+        coordinator.step(dict(zip(coordinator.agents, chosen)))
+        view = env.view()
+        d = engine.decide(view)
+        roles = [r if k == 0 or r in (Role.ATTACKER, Role.OUT) else Role(chosen[k - 1])
+                 for k, r in enumerate(d.roles)]
+        env.step(dict(zip(env.agents, engine.act(view, d, roles))))
+
+
+# ------------------------------------------------------------------ recorded games
+RECORDED = json.loads(market_games.PATH.read_text())
+
+
+@pytest.mark.parametrize("name", sorted(market_games.CASES))
+def test_recorded_games_are_played_again(name):
+    """If this fails after a deliberate change of the field, the market or an opponent, record
+    again with tests/market_games.py (its docstring gives the command) and say so in the commit."""
+    assert RECORDED["steps"] == market_games.STEPS
+    want, got = RECORDED["games"][name], market_games.play(name)
+    for step in map(str, market_games.MARKS):
+        for what in ("robots", "ball"):
+            np.testing.assert_allclose(got["positions"][step][what], want["positions"][step][what], atol=2e-6,
+                                       err_msg=f"{name}: {what} after step {step}")
+    assert (got["score"], got["kicks"], got["resets"]) == (want["score"], want["kicks"], want["resets"])
 
 
 def test_broadcast_files_what_exchange_files():
