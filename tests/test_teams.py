@@ -5,9 +5,11 @@ import itertools
 
 import numpy as np
 import pytest
-from scipy import stats
 
+from soccer_env import Field, FieldConfig
+from soccer_env.field import EAST, WEST
 from soccer_env.match import play_match
+from soccer_env.sensing import team_view
 from soccer_env.teams import Team, list_teams, make_team
 from soccer_env.teams.riy import RIYTeam, RIYWeights
 from soccer_env.tournament import round_robin
@@ -101,15 +103,42 @@ def test_random_team_moves_and_draws_from_its_generator():
     assert longest_still(np.array(a.positions), 0.05).max() < STILL_FOR
 
 
-@pytest.mark.parametrize("home, away", [("aikhomog", "riy"), ("kechze", "dteam")])
-def test_same_score_from_either_end(home, away):
-    """Ends swapped over the same seeds: the goal differences come from one distribution."""
-    seeds = range(12)
-    west = [play_match(home, away, seed=s, max_cycles=2400).goal_difference for s in seeds]
-    east = [play_match(home, away, seed=s, max_cycles=2400, home_side="east").goal_difference
-            for s in seeds]
-    assert stats.mannwhitneyu(west, east).pvalue > 0.01, (west, east)
-    assert abs(np.mean(west) - np.mean(east)) < 1.5, (west, east)
+def mirror_rows(rows: np.ndarray) -> np.ndarray:
+    """(10, ...) per-robot rows of a scene seen from the other end: the two teams swapped."""
+    return np.concatenate([rows[5:], rows[:5]])
+
+
+@pytest.mark.parametrize("home, away", [("riy", "chaser"), ("aikhomog", "riy")])
+def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
+    """Neither end is favoured: with the kick and push noise off (SoccerBots turns both
+    counter-clockwise, which a mirror reverses), a scene and its mirror image (x negated, the
+    teams swapped, the update order swapped with them) play mirror-image games, step for step."""
+    config = FieldConfig(kick_noise=0.0, push_noise=0.0)
+    rng = np.random.default_rng(2)
+    a, b = Field(config), Field(config)
+    a.reset(np.random.default_rng(0))
+    b.reset(np.random.default_rng(0))
+    pos = a.robot_pos + rng.uniform(-0.05, 0.05, (10, 2))
+    heading = rng.uniform(-3.0, 3.0, 10)  # no robot turns through exactly pi: its sense would be a tie
+    for i in range(10):
+        a.place_robot(i, pos[i], heading[i])
+        b.place_robot(i, mirror_rows(pos * [-1, 1])[i], mirror_rows(np.pi - heading)[i])
+    a.place_ball((0.05, 0.03))
+    b.place_ball((-0.05, 0.03))
+    b.cycle = 1  # "alternate": the east team, here the home team, moves first
+    teams = [make_team(name) for name in (home, away, home, away)]
+    for team in teams:
+        team.reset(config, np.random.default_rng(1))
+    farthest = 0.0
+    for step in range(600):
+        farthest = max(farthest, abs(a.ball_pos[0]))
+        np.testing.assert_allclose(b.robot_pos, mirror_rows(a.robot_pos * [-1, 1]), atol=1e-9,
+                                   err_msg=f"step {step}")
+        np.testing.assert_allclose(b.ball_pos, a.ball_pos * [-1, 1], atol=1e-9, err_msg=f"step {step}")
+        a.step_teams(teams[0].act(team_view(a, WEST)), teams[1].act(team_view(a, EAST)))
+        b.step_teams(teams[3].act(team_view(b, WEST)), teams[2].act(team_view(b, EAST)))
+    assert a.score.tolist() == b.score[::-1].tolist()
+    assert farthest > 0.3  # the ball was played
 
 
 @pytest.mark.parametrize("home, away", list(itertools.combinations(
