@@ -4,7 +4,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: setup train test bench clean
+.PHONY: setup train test test-fast lint bench clean
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
@@ -18,8 +18,17 @@ setup: $(STAMP)
 train: $(STAMP)
 	$(VENV)/bin/marketsoccer train --out runs/train-$$(date +%Y%m%d-%H%M%S)
 
-test: $(STAMP)
+# the whole suite and the lint, as CI runs them
+test: lint
 	SDL_VIDEODRIVER=dummy $(PY) -m pytest -n 2 -q
+
+# the inner loop: every test but those marked slow, in under 2 minutes on 2 cores
+test-fast: $(STAMP)
+	SDL_VIDEODRIVER=dummy $(PY) -m pytest -n 2 -q -m "not slow"
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
 
 bench: $(STAMP)
 	for b in benchmarks/*.py; do SDL_VIDEODRIVER=dummy $(PY) $$b || exit 1; done
