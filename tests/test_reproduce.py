@@ -28,6 +28,7 @@ def reproduce(out: Path, *args: str) -> dict:
     return json.loads(result.stdout)
 
 
+@pytest.mark.slow
 def test_reproduce_writes_both_tables_beside_the_papers_numbers(tmp_path):
     report = reproduce(tmp_path, "--train-games", "1")
     page = (tmp_path / "docs" / "results.md").read_text()
@@ -69,6 +70,7 @@ def test_difference_ci_is_welchs_interval():
     assert difference_ci([1], [0, 2])[1] == (float("-inf"), float("inf"))
 
 
+@pytest.mark.slow
 def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     args = ["--train-games", "5"]
     exe = shutil.which("marketsoccer", path=str(Path(sys.executable).parent))

@@ -4,6 +4,8 @@ import json
 import os
 from pathlib import Path
 
+import pytest
+
 from soccer_env.runner import GameSpec, play_game, run_games
 
 SHORT = 600  # 30 s games: the runner is under test here, not the teams
@@ -69,6 +71,7 @@ def test_an_exception_is_retried_then_reported_serially_too():
     assert all(report.results[i] is not None for i in (0, 1, 3))
 
 
+@pytest.mark.slow
 def test_ray_runs_the_same_games():
     """Against a local Ray instance (the optional extra marketsoccer[ray], part of the test extras)."""
     import ray

@@ -70,6 +70,7 @@ def test_the_teams_are_registered():
     assert set(CLASSIC + ["idle", "chaser", "random"]) <= set(list_teams())
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("team", CLASSIC)
 def test_scores_against_idle_in_a_full_game(team):
     _, result = game_against_idle(team)
@@ -77,6 +78,7 @@ def test_scores_against_idle_in_a_full_game(team):
     assert result.score[0] > result.score[1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("team", [
     pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=CONCEDES_TO_IDLE[t]))
     if t in CONCEDES_TO_IDLE else t for t in CLASSIC])
@@ -85,6 +87,7 @@ def test_concedes_nothing_to_idle(team):
     assert result.score[1] == 0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("team", CLASSIC)
 def test_keeps_playing(team):
     rec, _ = game_against_idle(team)
