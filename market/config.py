@@ -72,7 +72,8 @@ class PlaysConfig:
         bad = [f"{k}={v!r}" for k, v in values.items()  # only hold_x (behind halfway) is negative
                if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")]
         if bad:
-            raise ValueError(f"PlaysConfig: expected finite numbers >= 0 (hold_x any sign), got {', '.join(bad)}")
+            raise ValueError(f"PlaysConfig: expected finite numbers >= 0 (hold_x of any sign), got "
+                             f"{', '.join(bad)}")
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from market import CommConfig
 from soccer_env import play_match
+
+from market import CommConfig
 
 PATH = Path(__file__).parent / "data" / "market_games.json"
 STEPS = 1200

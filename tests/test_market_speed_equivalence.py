@@ -16,16 +16,16 @@ from __future__ import annotations
 import json
 import math
 
+import market_games
 import numpy as np
 import pytest
 
-import market
 import soccer_env
-from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role, kernels
-from market.costs import touching
 from soccer_env import FieldConfig, TeamView
 
-import market_games
+import market
+from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role, kernels
+from market.costs import touching
 
 FIELD = FieldConfig()
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
