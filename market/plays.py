@@ -14,7 +14,7 @@ strongest classic team does: through the free direction towards the goal.
 | DEFENDER | the paper's defence point, halfway between the own goal's centre and the ball | never |
 | OUT | nowhere: a disabled robot stands | never |
 
-docs/market.md tells how these were chosen, version by version, against RIYTeam and AIKHomoG.
+docs/market.md gives the reasons; docs/log/market.md how they were chosen against RIYTeam and AIKHomoG.
 """
 
 from __future__ import annotations
