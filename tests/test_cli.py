@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import imageio.v3 as iio
+import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
@@ -30,6 +31,7 @@ def test_eval_json_is_the_papers_table():
     assert table["goals_for"] > table["goals_against"] and table["ci95"][0] <= table["mean_goal_difference"]
 
 
+@pytest.mark.slow
 def test_eval_parallel_equals_serial():
     assert eval_json("--games", "4", "--workers", "2") == eval_json("--games", "4")
 
@@ -40,6 +42,7 @@ def console_script() -> list[str]:
     return [exe]
 
 
+@pytest.mark.slow
 def test_an_interrupted_eval_resumes_without_replaying(tmp_path):
     results = tmp_path / "games.jsonl"
     cmd = console_script() + [*EVAL, "--games", "8", "--results", str(results), "--json"]

@@ -112,12 +112,14 @@ def rollout(seed, steps, opponent="chaser"):
     return digest.hexdigest(), infos["blue_0"]["score"]
 
 
+@pytest.mark.slow
 def test_same_seed_same_actions_same_game_bit_for_bit():
     first = rollout(seed=11, steps=12_000)
     assert rollout(seed=11, steps=12_000) == first
     assert rollout(seed=12, steps=12_000)[0] != first[0]
 
 
+@pytest.mark.slow
 def test_determinism_holds_in_a_fresh_process():
     code = "from tests.test_env import rollout; print(rollout(5, 3000)[0])"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -174,6 +174,7 @@ def test_marketql_replays_the_coordinators_game(runs, interval, side, seed, oppo
         assert len(goals) >= 3, "against a team that stands still the market scores"
 
 
+@pytest.mark.slow
 def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
     """HAQL's heuristic reaches the team: a weight far above any learnt difference hands every
     passive player the market's own role, so MarketQL plays MarketTeam's game step for step; the

@@ -55,6 +55,7 @@ def test_interrupted_run_resumes_without_replaying(tmp_path):
     assert len(keys) == len(set(keys)) == 6
 
 
+@pytest.mark.slow
 def test_a_dead_worker_costs_only_its_game(tmp_path, monkeypatch):
     monkeypatch.setenv("MARKETSOCCER_TEST_MARKER", str(tmp_path / "crashed"))
     report = run_games(specs(), workers=2, game=crashing_game, retries=1)

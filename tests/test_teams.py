@@ -165,6 +165,7 @@ def test_riy_weights_are_one_frozen_parameter_object():
     assert play_match("riy", "idle", seed=0, max_cycles=600).score[0] > 0
 
 
+@pytest.mark.slow
 def test_round_robin_in_processes_matches_serial():
     teams = ["aikhomog", "basic", "idle"]
     serial = round_robin(teams, [0], minutes=0.25, workers=1)
