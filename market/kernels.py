@@ -2,8 +2,8 @@
 
 On a team of five numpy pays about a microsecond per operation whatever the array size, and a cost
 evaluation takes a few hundred; these loops do the same arithmetic in a few microseconds. Each
-kernel is documented, as a rule, where it is used (costs.py, plays.py). They reproduce the Python
-they replaced bit for bit (tests/test_market_speed_equivalence.py).
+kernel is documented, as a rule, where it is used (costs.py, plays.py).
+tests/test_market_speed_equivalence.py checks them against the paper's equations written out plainly.
 """
 
 from __future__ import annotations
