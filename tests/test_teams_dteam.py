@@ -5,7 +5,17 @@ import math
 
 import numpy as np
 import pytest
-from classic_scenes import FAR_OPP, FAR_OWN, FIELD, angle_to, decode, pt, rim_point, same_angle, view
+from classic_scenes import (
+    FAR_OPP,
+    FAR_OWN,
+    FIELD,
+    angle_to,
+    decode,
+    pt,
+    rim_point,
+    same_angle,
+    view,
+)
 
 from soccer_env.teams.dteam import DTeam
 

@@ -5,7 +5,17 @@ import math
 
 import numpy as np
 import pytest
-from classic_scenes import FAR_OPP, FAR_OWN, FIELD, angle_to, decode, pt, rim_point, same_angle, view
+from classic_scenes import (
+    FAR_OPP,
+    FAR_OWN,
+    FIELD,
+    angle_to,
+    decode,
+    pt,
+    rim_point,
+    same_angle,
+    view,
+)
 
 from soccer_env.teams.kechze import Kechze
 
@@ -241,4 +251,4 @@ def test_reset_forgets_the_goalie_average_and_the_ball():
         act(own, (-0.5, 0.3), t, time=0.05 * step, opp=keeper)
     t.reset(FIELD, np.random.default_rng(0))
     assert t.ratio == 0.0 and t.steps == 0 and t.last_time == 0.0
-    assert t.last_ball == [0j] * FIELD.n_players
+    assert not t.last_ball.any()

@@ -9,27 +9,75 @@ close robot. Player 0 keeps goal where it predicts the ball 200 ms ahead; player
 opposing goalie has been seen most of the recent time, shoves along the opponents' goal line.
 
 The rules are mirror-symmetric apart from one raw angle test, so they run in the own frame; that
-test uses the absolute bearings (``TeamView.side``).
+test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel, as
+BrianTeam's is.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
+from numba import njit
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.brian import between_posts, closest_to, keep_clear, rim_points
+from soccer_env.teams.brian import (
+    angle,
+    between_posts,
+    closest_to,
+    motor_commands,
+    nearest,
+    rim_points,
+)
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import angle, commands
+from soccer_env.teams.skills import points
 
 GOALIE, BLOCKER = 0, 4
 TAU = 2 * math.pi
+STRAIGHT = math.pi / 6
+"""GoBehindBall aims at the kick spot when the ball's and the goal's bearings differ by less than
+this (raw, unwrapped); else at the point 1.5R behind the ball."""
+MEMORY = 100
+"""Player 4's goalie-seen average is a mean over the first 100 steps, then exponential with weight
+1/100 a step."""
 
 
-def quadrant(a: float) -> int:
+class Constants(NamedTuple):
+    """Kechze's numbers, own frame, from the original's constants (its goal width 0.4, its ball
+    radius 0.02)."""
+
+    goal: float  # their goal's x
+    post: float  # the posts' y
+    close: float  # close to the ball: R + 0.02 + 0.02
+    aim_lift: float  # GoBehindBall's line runs from (G.x, -2R) through the ball
+    kick_spot: float  # GoBehindBall's points: R, 1.5R behind the ball, 2R beside it
+    behind: float
+    beside: float
+    shot_range: float  # shots from within 0.35 of their goal centre
+    centre_radius: float  # the waiter waits while the ball is farther than this from the centre
+    wait: float  # ... at this x
+    at_spot: float  # easeTo stops within this
+    opp_gap: float  # fleeing an opponent's rim, a teammate's
+    mate_gap: float
+    goalie_zone: float  # an opponent this close to their goal line, in x, keeps goal
+    goal_area: float  # the goalie's ellipse: its radius in x, and the scale of y
+    y_scale: float
+    step_out: float  # the goalie's spot goal-side of a ball in its ellipse: R + 0.02
+    goalie_line: float  # its line, from its goal line: 0.9R
+    goalie_reach: float  # |y| limit on the line: the posts plus R
+    block_low: float  # player 4 runs to (G.x, -0.2 - 3R), then to the top post
+    block_high: float
+    block_turn: float  # ... once within R + 0.02 of their goal line in x
+    ahead: float  # the swarm runs at the ball predicted 0.6 s ahead
+    goalie_ahead: float  # the goalie, 0.2 s
+    blocking: float  # player 4 blocks while its goalie-seen average is above this
+
+
+@njit(cache=True)
+def quadrant(a):
     """The original's quadrant (1-4) of an angle taken into [0, 2pi]; 0 itself is in IV."""
     t = a % TAU if a < 0 or a > TAU else a
     if 0 < t < math.pi / 2:
@@ -41,165 +89,170 @@ def quadrant(a: float) -> int:
     return 4
 
 
+@njit(cache=True)
+def predict(ball, last, now, last_time, ahead):
+    """Where the ball will be ``ahead`` seconds on, from the last two sightings; a ball that has not
+    moved is taken to be about to be put back at the centre. "Not moved" is exact equality of the
+    robot's rebuilt positions, which rounding breaks now and then for a moving robot, as in the
+    original. NaN on the first step, where the original divides by a zero time step."""
+    if now == last_time:
+        return complex(math.nan, math.nan)
+    moved = ball - last
+    if moved == 0:
+        return 0j
+    return ball + moved * (ahead / (now - last_time))
+
+
+@njit(cache=True)
+def ease_to(spot, final, current, at_spot):
+    """Heading and speed towards ``spot`` (relative): slower the nearer it is and the more I face
+    away from it, at least 0.2; there, stop facing ``final``."""
+    r = abs(spot)
+    if r < at_spot:
+        return final, 0.0
+    off = abs((current - angle(spot) + math.pi) % TAU - math.pi)
+    return angle(spot), min(1.0, 10 * r * (math.pi - off) / math.pi + 0.2)
+
+
+@njit(cache=True)
+def has_ball(me, ball, c):
+    """Close to the ball, ahead of me in x, and the original's "behind" test, which measures the
+    ball's polar angle from the field centre, not its bearing from me (teams.md 5.3)."""
+    if abs(me - ball) > c.close or ball.real <= me.real:
+        return False
+    polar = angle(ball) if ball != 0 else angle(ball - me)  # a zero Vec2 keeps its old angle
+    return between_posts(polar, angle(complex(c.goal, c.post) - me), angle(complex(c.goal, -c.post) - me))
+
+
+@njit(cache=True)
+def clear_shot(me, ball, c):
+    """The ball's bearing between the bearings of the posts seen from 2M: the original subtracts my
+    position from the already relative post vectors a second time."""
+    a = angle(ball - me)
+    top, bottom = angle(complex(c.goal, c.post) - 2 * me), angle(complex(c.goal, -c.post) - 2 * me)
+    return min(top, bottom) <= a <= max(top, bottom)
+
+
+@njit(cache=True)
+def go_behind_ball(me, ball, east, c):
+    """The heading to the kick spot, the point behind, or a point beside the ball, on the line from
+    (G.x, -2R) through the ball, by the ball's bearing relative to the goal's."""
+    goal = complex(c.goal, 0.0)
+    w = ball - goal + complex(0.0, c.aim_lift)
+    u = w / abs(w)
+    to_ball, to_goal = ball - me, goal - me
+    if east:  # the raw tests take absolute bearings, which the mirror does not preserve
+        tb, tg = math.atan2(to_ball.imag, -to_ball.real), math.atan2(to_goal.imag, -to_goal.real)
+    else:
+        tb, tg = angle(to_ball), angle(to_goal)
+    quad = quadrant(tb - tg)
+    if quad == 1 or quad == 4:
+        target = ball + (c.kick_spot if abs(tb - tg) < STRAIGHT else c.behind) * u
+    else:  # III: a quarter turn clockwise (absolute), II: anticlockwise
+        turn = -1j if quad == 3 else 1j
+        target = ball + c.beside * u * (turn.conjugate() if east else turn)
+    return angle(target - me)
+
+
+@njit(cache=True)
+def goalie(me, ball, last, now, last_time, current, c):
+    """Player 0: out to just goal-side of the predicted ball inside the goal area's ellipse, else on
+    its line at half the predicted ball's y; eased there, then facing up the field."""
+    p = predict(ball, last, now, last_time, c.goalie_ahead)
+    if math.isnan(p.real):
+        target = complex(-c.goal, 0.0)
+    elif abs(complex(-c.goal - p.real, -p.imag / c.y_scale)) < c.goal_area:
+        target = p - c.step_out
+    else:
+        target = complex(-c.goal + c.goalie_line, min(max(p.imag / 2, -c.goalie_reach), c.goalie_reach))
+    return ease_to(target - me, 0.0, current, c.at_spot)
+
+
+@njit(cache=True)
+def decide(own, opp, ball, east, alone, now, last_time, last_ball, steps, ratio, headings, can_kick,
+           R, c, out):
+    """Every player's command, own-frame headings, speeds and kicks, into out (n, 3); writes this
+    step's ball sightings into ``last_ball`` and returns player 4's new goalie-seen average."""
+    n = own.shape[0]
+    goal = complex(c.goal, 0.0)
+    mates = np.empty(n, dtype=np.complex128)
+    opps = np.empty(opp.shape[0], dtype=np.complex128)
+    for i in range(n):
+        me = own[i]
+        seen = (ball - me) + me  # each robot rebuilds the ball from its own sensing
+        count = 0 if alone else rim_points(me, own, i, R, mates)
+        m = 0 if alone else rim_points(me, opp, -1, R, opps)
+        heading, speed, kick = angle(ball - me), 1.0, False
+        if has_ball(me, seen, c):
+            # a shot, or a clearing kick by the player closest to its own goal
+            if (clear_shot(me, ball, c) and abs(goal - me) < c.shot_range) or \
+                    closest_to(me, mates, count, -goal, 0.0):
+                kick = True
+            else:
+                heading = go_behind_ball(me, ball, east, c)
+        elif closest_to(me, mates, count, seen, 0.0):
+            heading = go_behind_ball(me, ball, east, c)
+        elif closest_to(me, mates, count, 0j, 0.0) and abs(seen) > c.centre_radius:
+            heading, speed = ease_to(complex(c.wait, 0.0) - me, 0.0, headings[i], c.at_spot)
+        else:
+            j = nearest(me, opps, m)
+            if j >= 0 and abs(opps[j] - me) < c.opp_gap:
+                heading = angle(me - opps[j])
+                # the original's flee rewrites the sensed opponent as a unit vector away from it,
+                # which the goalie test below then reads
+                opps[j] = me + (me - opps[j]) / abs(me - opps[j])
+            else:
+                j = nearest(me, mates, count)
+                if j >= 0 and abs(mates[j] - me) < c.mate_gap:
+                    heading = angle(me - mates[j])
+                else:
+                    heading = angle(predict(seen, last_ball[i], now, last_time, c.ahead) - me)
+        if i == GOALIE:
+            heading, speed = goalie(me, seen, last_ball[i], now, last_time, headings[i], c)
+        if i == BLOCKER:
+            keeper = False
+            for j in range(m):
+                keeper = keeper or abs(opps[j].real - c.goal) < c.goalie_zone
+            ratio = ratio * (1 - 1 / steps) + (1.0 if keeper else 0.0) / steps
+            if ratio > c.blocking:
+                low = abs(c.goal - me.real) >= c.block_turn
+                heading, speed = angle(complex(c.goal, c.block_low if low else c.block_high) - me), 1.0
+        out[i, 0] = heading
+        out[i, 1] = speed
+        out[i, 2] = 1.0 if kick and can_kick[i] else 0.0
+        last_ball[i] = seen
+    return ratio
+
+
 class Kechze(Team):
     name = "kechze"
 
-    PREDICT_AHEAD = 0.6
-    """Field players run at the ball predicted this many seconds ahead."""
-    GOALIE_AHEAD = 0.2
-    BLOCKING = 0.7
-    """Player 4 blocks while its running average of "they have a goalie" is above this."""
-    MEMORY = 100
-    """... an average over the first 100 steps, then exponential with weight 1/100 a step."""
-    STRAIGHT = math.pi / 6
-    """GoBehindBall aims at the kick spot when the ball's and the goal's bearings differ by less
-    than this (raw, unwrapped); else at the point 1.5R behind the ball."""
-
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
-        R, L, r_ball = config.robot_radius, config.half_length, 0.02  # the code's ball radius
-        self.goal = complex(L, 0.0)
-        self.posts = (complex(L, 0.2), complex(L, -0.2))  # the code's goal width, 0.4
-        self.close = R + r_ball + 0.02
-        self.aim_lift = 2 * R  # GoBehindBall's line runs from (G.x, -2R) through the ball
-        self.spots = (R, 1.5 * R, 2 * R)  # kick spot, behind, beside
-        self.shot_range = 0.35
-        self.strip = 0.1  # the shot test with 2M for M (teams.md 5.3) comes to |y| < 0.1
-        self.centre_radius = 1.3
-        self.wait = complex(-0.1, 0.0)
-        self.at_spot = 0.01
-        self.opp_gap, self.mate_gap = 2 * R, 4 * R
-        self.goalie_zone = 3 * R  # an opponent this close to their goal line, in x, keeps goal
-        self.goal_area = (0.4, 0.8)  # the goalie's ellipse: radius, and the y scale
-        self.step_out = R + r_ball
-        self.goalie_line = 0.9 * R
-        self.goalie_reach = 0.2 + R  # |y| limit on the line: the posts plus R
-        self.block_low = -0.2 - 3 * R
-        self.block_high = 0.2
-        self.block_turn = R + r_ball  # within this of their goal line in x, sweep to the top post
-        # memory between steps: the ball each robot last saw, the time, player 4's goalie-seen average
-        self.last_ball, self.last_time = [0j] * config.n_players, 0.0
+        R, r_ball = config.robot_radius, 0.02  # the code's ball radius
+        self.constants = Constants(
+            goal=config.half_length, post=0.2, close=R + r_ball + 0.02, aim_lift=2 * R,
+            kick_spot=R, behind=1.5 * R, beside=2 * R, shot_range=0.35, centre_radius=1.3,
+            wait=-0.1, at_spot=0.01, opp_gap=2 * R, mate_gap=4 * R, goalie_zone=3 * R,
+            goal_area=0.4, y_scale=0.8, step_out=R + r_ball, goalie_line=0.9 * R,
+            goalie_reach=0.2 + R, block_low=-0.2 - 3 * R, block_high=0.2, block_turn=R + r_ball,
+            ahead=0.6, goalie_ahead=0.2, blocking=0.7)
+        # memory between steps: the ball each robot last saw, the time, player 4's goalie average
+        self.last_ball = np.zeros(config.n_players, dtype=np.complex128)
+        self.last_time = 0.0
         self.steps, self.ratio = 0, 0.0
 
     def act(self, view: TeamView) -> np.ndarray:
-        R = self.config.robot_radius
-        east = view.side == 1
-        own = [complex(x, y) for x, y in view.own_pos.tolist()]
-        opp = [complex(x, y) for x, y in view.opp_pos.tolist()]
-        ball = complex(view.ball[0], view.ball[1])
-        alone = view.time == 0  # the first step's sensors see no robots (teams.md 0.2)
-        goal = self.goal
-        self.steps = min(self.steps + 1, self.MEMORY)
-        headings, speeds, kicks = [], [], []
-        seen = [(ball - me) + me for me in own]  # each robot rebuilds the ball from its own sensing
-        for i, me in enumerate(own):
-            mates = [] if alone else rim_points(me, own[:i] + own[i + 1:], R)
-            opps = [] if alone else rim_points(me, opp, R)
-            heading, speed, kick = angle(ball - me), 1.0, False
-            if self.has_ball(me, ball):
-                if self.clear_shot(me, ball) and abs(goal - me) < self.shot_range:
-                    kick = True
-                elif closest_to(me, mates, -goal, 0.0):  # clearing
-                    kick = True
-                else:
-                    heading = self.go_behind_ball(me, ball, east)
-            elif closest_to(me, mates, ball, 0.0):
-                heading = self.go_behind_ball(me, ball, east)
-            elif closest_to(me, mates, 0j, 0.0) and abs(ball) > self.centre_radius:
-                heading, speed = self.ease_to(self.wait - me, 0.0, view.own_heading[i])
-            else:
-                away = keep_clear(me, mates, opps, self.opp_gap, self.mate_gap)
-                if away is None:
-                    heading = angle(self.predict(i, seen[i], view.time, self.PREDICT_AHEAD) - me)
-                else:
-                    q, k = away
-                    heading = angle(me - q)
-                    if k is not None:  # the original's flee rewrites the sensed opponent as a unit
-                        opps[k] = me + (me - q) / abs(me - q)  # vector away, seen by the goalie test
-            if i == GOALIE:
-                heading, speed = self.goalie(me, seen[i], view.time, view.own_heading[i])
-            if i == BLOCKER:
-                keeper = any(abs(q.real - goal.real) < self.goalie_zone for q in opps)
-                self.ratio = self.ratio * (1 - 1 / self.steps) + float(keeper) / self.steps
-                if self.ratio > self.BLOCKING:
-                    low = abs(goal.real - me.real) >= self.block_turn
-                    heading = angle(complex(goal.real, self.block_low if low else self.block_high) - me)
-                    speed = 1.0
-            headings.append(heading)
-            speeds.append(speed)
-            kicks.append(kick and view.can_kick[i])
-        self.last_ball, self.last_time = seen, view.time
-        return commands(headings, speeds, kicks)
-
-    def has_ball(self, me: complex, ball: complex) -> bool:
-        """Close to the ball, ahead of me in x, and the original's "behind" test, which measures
-        the ball's polar angle from the field centre, not its bearing from me (teams.md 5.3)."""
-        if abs(me - ball) > self.close or ball.real <= me.real:
-            return False
-        polar = angle(ball) if ball != 0 else angle(ball - me)  # a zero Vec2 keeps its old angle
-        top, bottom = (angle(p - me) for p in self.posts)
-        return between_posts(polar, top, bottom)
-
-    def clear_shot(self, me: complex, ball: complex) -> bool:
-        """The ball's bearing between the bearings of the posts seen from 2M: the original
-        subtracts my position from the already relative post vectors a second time."""
-        a, top, bottom = angle(ball - me), *(angle(p - 2 * me) for p in self.posts)
-        return min(top, bottom) <= a <= max(top, bottom)
-
-    def go_behind_ball(self, me: complex, ball: complex, east: bool) -> float:
-        """The heading to the kick spot, the point behind, or a point beside the ball, on the line
-        from (G.x, -2R) through the ball, by the ball's bearing relative to the goal's."""
-        w = ball - self.goal + complex(0.0, self.aim_lift)
-        u = w / abs(w)
-        to_ball, to_goal = ball - me, self.goal - me
-        if east:  # the raw tests take absolute bearings, which the mirror does not preserve
-            tb, tg = angle(complex(-to_ball.real, to_ball.imag)), angle(complex(-to_goal.real, to_goal.imag))
-        else:
-            tb, tg = angle(to_ball), angle(to_goal)
-        quad = quadrant(tb - tg)
-        kick, behind, beside = self.spots
-        if quad in (1, 4):
-            target = ball + (kick if abs(tb - tg) < self.STRAIGHT else behind) * u
-        else:  # III: a quarter turn clockwise (absolute), II: anticlockwise
-            turn = -1j if quad == 3 else 1j
-            target = ball + beside * u * (turn.conjugate() if east else turn)
-        return angle(target - me)
-
-    def ease_to(self, spot: complex, final: float, current: float) -> tuple[float, float]:
-        """Heading and speed towards ``spot`` (relative): slower the nearer it is and the more I
-        face away from it, at least 0.2; there (within 1 cm), stop facing ``final``."""
-        r = abs(spot)
-        if r < self.at_spot:
-            return final, 0.0
-        off = abs((current - angle(spot) + math.pi) % TAU - math.pi)
-        return angle(spot), min(1.0, 10 * r * (math.pi - off) / math.pi + 0.2)
-
-    def predict(self, i: int, ball: complex, now: float, ahead: float) -> complex:
-        """Where robot ``i`` expects the ball ``ahead`` seconds on, from its last two sightings; a
-        ball that has not moved is taken to be about to be put back at the centre. "Not moved" is
-        exact equality of the rebuilt positions, which rounding breaks now and then for a moving
-        robot, as in the original. NaN on the first step."""
-        moved = ball - self.last_ball[i]
-        if now == self.last_time:  # the original divides by a zero time step
-            return complex(math.nan, math.nan)
-        if moved == 0:
-            return 0j
-        return ball + moved * (ahead / (now - self.last_time))
-
-    def goalie(self, me: complex, ball: complex, now: float, current: float) -> tuple[float, float]:
-        """Player 0: out to just goal-side of the predicted ball inside the goal area's ellipse,
-        else on its line at half the predicted ball's y; eased there, then facing up the field."""
-        p = self.predict(GOALIE, ball, now, self.GOALIE_AHEAD)
-        home = -self.goal
-        radius, y_scale = self.goal_area
-        if math.isnan(p.real):
-            target = home
-        elif abs(complex((home - p).real, (home - p).imag / y_scale)) < radius:
-            target = p - self.step_out
-        else:
-            y = min(max(p.imag / 2, -self.goalie_reach), self.goalie_reach)
-            target = complex(home.real + self.goalie_line, y)
-        return self.ease_to(target - me, 0.0, current)
+        self.steps = min(self.steps + 1, MEMORY)
+        out = np.empty((len(view.own_pos), 3))
+        # the first step's sensors see no robots (teams.md 0.2)
+        self.ratio = decide(points(view.own_pos), points(view.opp_pos),
+                            complex(view.ball[0], view.ball[1]), view.side == 1, view.time == 0,
+                            view.time, self.last_time, self.last_ball, self.steps, self.ratio,
+                            view.own_heading, view.can_kick, self.config.robot_radius, self.constants,
+                            out)
+        self.last_time = view.time
+        return motor_commands(out)
 
 
 register_team("kechze", Kechze, "Kechze: a swarm on the predicted ball, a predicting goalie and a "
