@@ -6,9 +6,8 @@ opponents' posts span) drives straight at the ball, kicking only inside the orig
 disc or in its own goal box. The others: whoever thinks itself closest runs to 0.08 behind the ball
 in x, swerving 60 degrees when near but not behind it; an up-field player closest to its own goal
 returns to the centre spot; the rest back away from a very close opponent or teammate, else head
-for the ball. Every rule is symmetric under the mirror, so it runs in the own frame. The decision
-is one numba kernel (a Python loop over the players cost about three times as much); the helpers
-shared with Kechze are numba functions too.
+for the ball. Every rule is symmetric under the mirror, so it runs in the own frame, in one numba
+kernel (classic.py).
 """
 
 from __future__ import annotations
@@ -22,10 +21,17 @@ from numba import njit
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
+from soccer_env.teams.classic import (
+    angle,
+    between_posts,
+    closest_to,
+    motor_row,
+    nearest,
+    rim_points,
+    to_points,
+)
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import points
 
-TAU = 2 * math.pi
 SWERVE = math.pi / 3
 """Near the ball but not behind it, the chaser turns this far off its target."""
 
@@ -47,61 +53,10 @@ class Constants(NamedTuple):
 
 
 @njit(cache=True)
-def angle(v):
-    return math.atan2(v.imag, v.real)
-
-
-@njit(cache=True)
-def rim_points(me, others, skip, radius, out):
-    """Into ``out``: the point of each other robot's rim nearest me (skipping index ``skip``), as
-    the original teams rebuild it from their sensed rim vectors (me + vector); returns the count."""
-    k = 0
-    for j in range(others.shape[0]):
-        if j != skip:
-            d = others[j] - me
-            out[k] = others[j] - radius * d / abs(d)
-            k += 1
-    return k
-
-
-@njit(cache=True)
-def closest_to(me, mates, count, x, margin):
-    """Whether no teammate's rim point (nearest me) is nearer ``x`` than my centre by more than
-    ``margin``: several players, or all of them when they see no teammates, can be "closest"."""
-    mine = abs(me - x) - margin
-    for j in range(count):
-        if abs(mates[j] - x) < mine:
-            return False
-    return True
-
-
-@njit(cache=True)
-def nearest(me, pts, count):
-    """Index of the point nearest me (the first of equals), -1 for none."""
-    best, best_d = -1, math.inf
-    for j in range(count):
-        if abs(pts[j] - me) < best_d:
-            best, best_d = j, abs(pts[j] - me)
-    return best
-
-
-@njit(cache=True)
-def wrap0(a):
-    """An angle into [-pi, pi), as the originals' normalize_zero does it (but for pi itself)."""
-    return (a + math.pi) % TAU - math.pi
-
-
-@njit(cache=True)
-def between_posts(bearing, top, bottom):
-    """Whether ``bearing`` lies inside the angle between the two post bearings (the originals'
-    "0 between the wrapped differences", ends included)."""
-    a, b = wrap0(top - bearing), wrap0(bottom - bearing)
-    return min(a, b) <= 0.0 <= max(a, b)
-
-
-@njit(cache=True)
-def decide(own, opp, ball, east, alone, can_kick, R, c, out):
-    """Every player's command, own-frame headings, speeds and kicks, into out (n, 3)."""
+def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
+    """Every player's motor command into out (n, 3), from the view's own-frame arrays."""
+    own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
+    ball = complex(ball_xy[0], ball_xy[1])
     n = own.shape[0]
     goal = complex(c.goal, 0.0)
     top, bottom = complex(c.goal, c.post), complex(c.goal, -c.post)
@@ -131,15 +86,7 @@ def decide(own, opp, ball, east, alone, can_kick, R, c, out):
                 j = nearest(me, mates, count)
                 if j >= 0 and abs(mates[j] - me) < c.mate_gap:
                     heading = angle(me - mates[j])
-        out[i, 0] = heading
-        out[i, 1] = 1.0
-        out[i, 2] = 1.0 if kick and can_kick[i] else 0.0
-
-
-def motor_commands(out: np.ndarray) -> np.ndarray:
-    """(n, 3) float32 motor commands from own-frame headings (rad), speeds and kicks."""
-    out[:, 0] = (out[:, 0] + math.pi) % TAU / math.pi - 1.0
-    return out.astype(np.float32)
+        motor_row(out, i, heading, 1.0, kick and can_kick[i])
 
 
 class BrianTeam(Team):
@@ -153,12 +100,11 @@ class BrianTeam(Team):
             disc=0.3, goal_box=1.0, opp_gap=2 * R, mate_gap=4 * R, margin=0.05)
 
     def act(self, view: TeamView) -> np.ndarray:
-        out = np.empty((len(view.own_pos), 3))
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        decide(points(view.own_pos), points(view.opp_pos), complex(view.ball[0], view.ball[1]),
-               view.side == 1, view.time == 0, view.can_kick, self.config.robot_radius,
-               self.constants, out)
-        return motor_commands(out)
+        decide(view.own_pos, view.opp_pos, view.ball, view.side == 1, view.time == 0, view.can_kick,
+               self.config.robot_radius, self.constants, out)
+        return out
 
 
 register_team("brian", BrianTeam, "BrianTeam: drives at the ball when behind it, one or more "

@@ -8,7 +8,7 @@ field's centre. The backup and the centre drive when they think themselves close
 The original compares raw angles, some in (-pi, pi] and some in [0, 2pi), so it plays differently
 at each end; the rules are therefore evaluated in the absolute frame (``TeamView.side`` says which
 end), and only the headings sent back are turned into the own frame. The decision is one numba
-kernel: the same loop in Python cost about four times as much.
+kernel (classic.py).
 """
 
 from __future__ import annotations
@@ -22,8 +22,8 @@ from numba import njit
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
+from soccer_env.teams.classic import angle, motor_row, to_points
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import points
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
 TAU = 2 * math.pi
@@ -52,11 +52,6 @@ class Constants(NamedTuple):
 def clip_rad(a):
     """An angle into [0, 2pi), as the original's Vec2 stores a set or flipped angle."""
     return a % TAU
-
-
-@njit(cache=True)
-def angle(v):
-    return math.atan2(v.imag, v.real)
 
 
 @njit(cache=True)
@@ -93,8 +88,11 @@ def drive_ball(b, g, rotation, mate, opp, c):
 
 
 @njit(cache=True)
-def decide(own, opp, ball, goal, side, alone, rotation, can_kick, R, c, out):
-    """Every player's command, absolute headings (rad), speeds and kicks, into out (n, 3)."""
+def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R, c, out):
+    """Every player's motor command into out (n, 3), from the view's own-frame arrays; ``sx`` -1
+    mirrors them into the absolute frame of the east team."""
+    own, opp = to_points(own_pos, sx), to_points(opp_pos, sx)
+    ball, goal = complex(sx * ball_xy[0], ball_xy[1]), complex(sx * L, 0.0)
     n, m = own.shape[0], opp.shape[0]
     for i in range(n):
         me = own[i]
@@ -130,7 +128,8 @@ def decide(own, opp, ball, goal, side, alone, rotation, can_kick, R, c, out):
                 heading = math.atan2(SHUFFLE_LEAN if b.imag > 0 else -SHUFFLE_LEAN, side)
                 speed = 1.0 if abs(b.imag) >= c.still else 0.0
         elif i == DRIVER or ((i == BACKUP or i == CENTRE) and closest):
-            heading, kick = drive_ball(b, g, rotation[i], mate, opp_v, c)
+            rotation = clip_rad(headings[i] if sx > 0 else math.pi - headings[i])  # in [0, 2pi)
+            heading, kick = drive_ball(b, g, rotation, mate, opp_v, c)
         elif i == BLOCKER:
             move = goalie_v + R * (g - goalie_v) / abs(g - goalie_v)  # 0.06 past its rim, goal-wards
             if goalie < 0 or goalie != near_opp:  # no backing off the goalie it shoves
@@ -144,9 +143,7 @@ def decide(own, opp, ball, goal, side, alone, rotation, can_kick, R, c, out):
                 p = -me
                 a = clip_rad(angle(me) + math.pi)
             heading = angle(avoid_collision(get_behind(p, a, g, c.beside), mate, opp_v, c.too_close))
-        out[i, 0] = heading
-        out[i, 1] = speed
-        out[i, 2] = 1.0 if kick and can_kick[i] else 0.0
+        motor_row(out, i, heading if sx > 0 else math.pi - heading, speed, kick and can_kick[i])
 
 
 class DTeam(Team):
@@ -176,20 +173,12 @@ class DTeam(Team):
         return DTeam.shared_side
 
     def act(self, view: TeamView) -> np.ndarray:
-        sx = -1.0 if view.side else 1.0  # own frame -> absolute x
-        flip = np.array([sx, 1.0])
-        own, opp = points(view.own_pos * flip), points(view.opp_pos * flip)
-        ball = complex(sx * view.ball[0], view.ball[1])
-        goal = complex(sx * self.config.half_length, 0.0)
-        rotation = (view.own_heading if sx > 0 else math.pi - view.own_heading) % TAU
-        out = np.empty((len(own), 3))
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        decide(own, opp, ball, goal, self.side_constant(view), view.time == 0, rotation,
-               view.can_kick, self.config.robot_radius, self.constants, out)
-        if sx < 0:
-            out[:, 0] = math.pi - out[:, 0]
-        out[:, 0] = (out[:, 0] + math.pi) % TAU / math.pi - 1.0
-        return out.astype(np.float32)
+        decide(view.own_pos, view.opp_pos, view.ball, view.own_heading, -1.0 if view.side else 1.0,
+               self.side_constant(view), view.time == 0, view.can_kick, self.config.half_length,
+               self.config.robot_radius, self.constants, out)
+        return out
 
 
 register_team("dteam", DTeam, "DTeam: fixed roles (goalie, backup, blocker, driver, centre)")

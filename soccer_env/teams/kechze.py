@@ -9,8 +9,8 @@ close robot. Player 0 keeps goal where it predicts the ball 200 ms ahead; player
 opposing goalie has been seen most of the recent time, shoves along the opponents' goal line.
 
 The rules are mirror-symmetric apart from one raw angle test, so they run in the own frame; that
-test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel, as
-BrianTeam's is.
+test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel
+(classic.py).
 """
 
 from __future__ import annotations
@@ -24,16 +24,16 @@ from numba import njit
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.brian import (
+from soccer_env.teams.classic import (
     angle,
     between_posts,
     closest_to,
-    motor_commands,
+    motor_row,
     nearest,
     rim_points,
+    to_points,
 )
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import points
 
 GOALIE, BLOCKER = 0, 4
 TAU = 2 * math.pi
@@ -169,10 +169,12 @@ def goalie(me, ball, last, now, last_time, current, c):
 
 
 @njit(cache=True)
-def decide(own, opp, ball, east, alone, now, last_time, last_ball, steps, ratio, headings, can_kick,
-           R, c, out):
-    """Every player's command, own-frame headings, speeds and kicks, into out (n, 3); writes this
+def decide(own_pos, opp_pos, ball_xy, east, alone, now, last_time, last_ball, steps, ratio, headings,
+           can_kick, R, c, out):
+    """Every player's motor command into out (n, 3), from the view's own-frame arrays; writes this
     step's ball sightings into ``last_ball`` and returns player 4's new goalie-seen average."""
+    own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
+    ball = complex(ball_xy[0], ball_xy[1])
     n = own.shape[0]
     goal = complex(c.goal, 0.0)
     mates = np.empty(n, dtype=np.complex128)
@@ -217,9 +219,7 @@ def decide(own, opp, ball, east, alone, now, last_time, last_ball, steps, ratio,
             if ratio > c.blocking:
                 low = abs(c.goal - me.real) >= c.block_turn
                 heading, speed = angle(complex(c.goal, c.block_low if low else c.block_high) - me), 1.0
-        out[i, 0] = heading
-        out[i, 1] = speed
-        out[i, 2] = 1.0 if kick and can_kick[i] else 0.0
+        motor_row(out, i, heading, speed, kick and can_kick[i])
         last_ball[i] = seen
     return ratio
 
@@ -244,15 +244,14 @@ class Kechze(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         self.steps = min(self.steps + 1, MEMORY)
-        out = np.empty((len(view.own_pos), 3))
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        self.ratio = decide(points(view.own_pos), points(view.opp_pos),
-                            complex(view.ball[0], view.ball[1]), view.side == 1, view.time == 0,
+        self.ratio = decide(view.own_pos, view.opp_pos, view.ball, view.side == 1, view.time == 0,
                             view.time, self.last_time, self.last_ball, self.steps, self.ratio,
                             view.own_heading, view.can_kick, self.config.robot_radius, self.constants,
                             out)
         self.last_time = view.time
-        return motor_commands(out)
+        return out
 
 
 register_team("kechze", Kechze, "Kechze: a swarm on the predicted ball, a predicting goalie and a "
