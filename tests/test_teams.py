@@ -15,9 +15,9 @@ from soccer_env.tournament import round_robin
 CLASSIC = ["aikhomog", "riy", "basic", "schema", "dteam", "brian", "kechze"]
 FULL_GAME = 12_000
 STILL_FOR = 60.0
-#: Players whose rule lets them wait: DTeam's goalie, blocker and centre; Kechze's goalie, centre
-#: waiter and blocker. AIKHomoG's standing goalie and strikers never wait a minute against idle.
-MAY_WAIT = {"dteam": {0, 2, 4}, "kechze": {0, 3, 4}}
+#: Players whose rule lets them wait: DTeam's and Kechze's goalies (Kechze's centre waiter waits only
+#: while the ball is far out). AIKHomoG's standing goalie and strikers never wait a minute against idle.
+MAY_WAIT = {"dteam": {0}, "kechze": {0}}
 #: Goals they concede to idle, from the field's squeezed ball (the ball a robot pushes into a wall
 #: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
 #: (it kicks whenever it can, towards its own goal too).
