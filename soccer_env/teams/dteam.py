@@ -22,11 +22,10 @@ from numba import njit
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.classic import angle, motor_row, to_points
+from soccer_env.teams.classic import TAU, angle, motor_row, to_points
 from soccer_env.teams.registry import register_team
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
-TAU = 2 * math.pi
 SHUFFLE_LEAN = 7.0
 """The goalie shuffles along (SIDE, +-7): about 8 degrees off the y axis, towards its goal."""
 LINED_UP = math.pi / 10

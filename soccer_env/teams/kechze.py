@@ -25,6 +25,7 @@ from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.classic import (
+    TAU,
     angle,
     between_posts,
     closest_to,
@@ -36,7 +37,6 @@ from soccer_env.teams.classic import (
 from soccer_env.teams.registry import register_team
 
 GOALIE, BLOCKER = 0, 4
-TAU = 2 * math.pi
 STRAIGHT = math.pi / 6
 """GoBehindBall aims at the kick spot when the ball's and the goal's bearings differ by less than
 this (raw, unwrapped); else at the point 1.5R behind the ball."""
