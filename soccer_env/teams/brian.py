@@ -1,84 +1,111 @@
-"""BrianTeam: one chaser, everyone else keeps its distance (docs/teams.md).
+"""BrianTeam: homogeneous, always at full speed, ported rule for rule (shared/reference/teams.md
+section 4).
 
-Homogeneous and always at full speed. The player closest to the ball runs behind it, circling it
-when near but not behind; with the ball it drives at the goal, and kicks only with a clear shot in
-the attacking third or to clear from its own third. The others head for the ball but back away
-from any opponent closer than 2R and any teammate closer than 4R.
+A player that has the ball (near it, and the ball's bearing inside the angle its bearings to the
+opponents' posts span) drives straight at the ball, kicking only inside the original's shooting
+disc or in its own goal box. The others: whoever thinks itself closest runs to 0.08 behind the ball
+in x, swerving 60 degrees when near but not behind it; an up-field player closest to its own goal
+returns to the centre spot; the rest back away from a very close opponent or teammate, else head
+for the ball. Every rule is symmetric under the mirror, so it runs in the own frame, in one numba
+kernel (classic.py).
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
+from numba import njit
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import (
-    angle, back_away, behind_ball_in_x, clear_shot, commands, curl_behind, kick_spot, scene,
+from soccer_env.teams.classic import (
+    angle,
+    between_posts,
+    closest_to,
+    motor_row,
+    nearest,
+    rim_points,
+    to_points,
 )
+from soccer_env.teams.registry import register_team
+
+SWERVE = math.pi / 3
+"""Near the ball but not behind it, the chaser turns this far off its target."""
+
+
+class Constants(NamedTuple):
+    """BrianTeam's numbers, own frame, from the original's constants (its goal width 0.42, its
+    ball radius 0.01)."""
+
+    goal: float  # their goal's x
+    post: float  # the posts' y
+    near: float  # near the ball: R + 0.01 + 0.05
+    behind: float  # the approach point's distance behind the ball, in x: R + 0.02
+    top_half: float  # "top half of the field" is y > 0.1 in the code
+    disc: float  # the shooting disc: |G - 2M| < 0.3, the code subtracts my position twice
+    goal_box: float  # x < -1.0: in my own goal box
+    opp_gap: float  # backing away from an opponent's rim (2R), a teammate's (4R)
+    mate_gap: float
+    margin: float  # a teammate is nearer only by more than this (the code's fudge factor)
+
+
+@njit(cache=True)
+def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
+    """Every player's motor command into out (n, 3), from the view's own-frame arrays."""
+    own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
+    ball = complex(ball_xy[0], ball_xy[1])
+    n = own.shape[0]
+    goal = complex(c.goal, 0.0)
+    top, bottom = complex(c.goal, c.post), complex(c.goal, -c.post)
+    mates = np.empty(n, dtype=np.complex128)
+    opps = np.empty(opp.shape[0], dtype=np.complex128)
+    for i in range(n):
+        me = own[i]
+        count = 0 if alone else rim_points(me, own, i, R, mates)
+        heading, kick = angle(ball - me), False
+        near = abs(me - ball) <= c.near
+        if near and ball.real > me.real and between_posts(angle(ball - me), angle(top - me),
+                                                          angle(bottom - me)):
+            # it has the ball; the shot's clear-line test reduces to that (teams.md 4.1)
+            kick = abs(goal - 2 * me) < c.disc or me.real < -c.goal_box
+        elif closest_to(me, mates, count, ball, c.margin):
+            heading = angle(ball - c.behind - me)
+            if near:  # near, not behind: swerve round it
+                heading += SWERVE if me.imag > c.top_half else -SWERVE
+        elif closest_to(me, mates, count, -goal, c.margin) and (me.real >= 0 if east else me.real > 0):
+            heading = angle(-me)  # back to the centre spot (the code's test is me.x > 0, absolute)
+        else:
+            m = 0 if alone else rim_points(me, opp, -1, R, opps)
+            j = nearest(me, opps, m)
+            if j >= 0 and abs(opps[j] - me) < c.opp_gap:
+                heading = angle(me - opps[j])
+            else:
+                j = nearest(me, mates, count)
+                if j >= 0 and abs(mates[j] - me) < c.mate_gap:
+                    heading = angle(me - mates[j])
+        motor_row(out, i, heading, 1.0, kick and can_kick[i])
 
 
 class BrianTeam(Team):
     name = "brian"
 
-    MARGIN = 0.05
-    """A player chases unless a teammate is closer to the ball by more than this."""
-    SWING = math.radians(60)
-    """Near but not behind the ball, the chaser circles it by up to this much."""
-    NEAR = 0.3
-    """Near the ball, for circling it (ours: teams.md gives no number)."""
-    HAS_BALL = 0.13
-    """Within this of the ball, and behind it, the chaser has the ball."""
-
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
-        R, n = config.robot_radius, config.n_players
-        self.goal = complex(config.half_length, 0.0)
-        self.kick_offset = R
-        self.around = 2 * R
-        self.behind_margin = R / 2
-        self.third = config.length / 3
-        self.gaps = np.concatenate([np.full(n, 4 * R), np.full(n, 2 * R)])  # teammates, opponents
-
-    def chase(self, view: TeamView, p: complex, ball: complex, clear: bool) -> tuple[float, bool]:
-        """The chaser's heading and kick; ``clear`` says whether its shot at the goal is clear."""
-        behind = behind_ball_in_x(p, ball, self.behind_margin)
-        if behind and abs(ball - p) < self.HAS_BALL:
-            x = p.real + self.config.half_length  # from the own goal line
-            shoot = (clear and x > 2 * self.third) or x < self.third
-            return angle(self.goal - p), shoot
-        if abs(ball - p) < self.NEAR and not behind:
-            target = curl_behind(p, ball, self.goal, self.kick_offset, self.around, self.SWING)
-        else:
-            target = kick_spot(ball, self.goal, self.kick_offset)
-        return angle(target - p), False
-
-    def chasers(self, dist: list[float], candidates) -> set[int]:
-        """The candidates no other candidate beats to the ball by more than MARGIN."""
-        closest = min(dist[i] for i in candidates)
-        return {i for i in candidates if dist[i] <= closest + self.MARGIN}
+        R = config.robot_radius
+        self.constants = Constants(
+            goal=config.half_length, post=0.21, near=R + 0.01 + 0.05, behind=R + 0.02, top_half=0.1,
+            disc=0.3, goal_box=1.0, opp_gap=2 * R, mate_gap=4 * R, margin=0.05)
 
     def act(self, view: TeamView) -> np.ndarray:
-        c = self.config
-        pos, _, robots, ball, players, dist = scene(view)
-        chasing = self.chasers(dist, range(len(players)))
-        clear = clear_shot(pos, self.goal, robots, c)
-        crowded, away = back_away(pos, robots, c, self.gaps)
-        headings, kicks = [], []
-        for i, p in enumerate(players):
-            if i in chasing:
-                heading, kick = self.chase(view, p, ball, clear[i])
-            else:
-                heading, kick = (away[i] if crowded[i] else angle(ball - p)), False
-            kick = kick and view.can_kick[i]
-            headings.append(view.own_heading[i] if kick else heading)  # a kicker follows the ball's line
-            kicks.append(kick)
-        n = len(headings)
-        return commands(headings, [1.0] * n, kicks)
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
+        # the first step's sensors see no robots (teams.md 0.2)
+        decide(view.own_pos, view.opp_pos, view.ball, view.side == 1, view.time == 0, view.can_kick,
+               self.config.robot_radius, self.constants, out)
+        return out
 
 
-register_team("brian", BrianTeam, "BrianTeam: one chaser, the others keep their distance; "
-              "kicks only with a clear shot or to clear")
+register_team("brian", BrianTeam, "BrianTeam: drives at the ball when behind it, one or more "
+              "chasers, a centre-spot fallback; kicks only near the goal or to clear")

@@ -1,99 +1,183 @@
-"""DTeam: fixed roles by player number (docs/teams.md).
+"""DTeam: fixed roles by player number, ported rule for rule (shared/reference/teams.md section 3).
 
-A goalie that shuffles across its mouth and charges a ball that gets behind it; a backup waiting
-behind the ball; a blocker standing in front of the opponents' goalie; a driver that curls behind
-the ball and drives it at the goal; a centre waiting behind the middle of the field. The backup and
-the centre take over driving when they are the team's closest player to the ball.
+A goalie that charges a ball behind it and otherwise shuffles along its goal line; a backup that
+gets behind a point 3R goal-side of the ball; an "offside" blocker that drives into the opponents'
+goalie; a driver that gets behind the ball and charges the goal; a centre that gets behind the
+field's centre. The backup and the centre drive when they think themselves closest to the ball.
+
+The original compares raw angles, some in (-pi, pi] and some in [0, 2pi), so it plays differently
+at each end; the rules are therefore evaluated in the absolute frame (``TeamView.side`` says which
+end), and only the headings sent back are turned into the own frame. The decision is one numba
+kernel (classic.py).
 """
 
 from __future__ import annotations
 
 import math
+from typing import ClassVar, NamedTuple
 
 import numpy as np
+from numba import njit
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
+from soccer_env.teams.classic import TAU, angle, motor_row, to_points
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import (
-    angle, back_away, behind_ball, commands, curl_behind, direction, off_angle, scene,
-)
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
+SHUFFLE_LEAN = 7.0
+"""The goalie shuffles along (SIDE, +-7): about 8 degrees off the y axis, towards its goal."""
+LINED_UP = math.pi / 10
+"""The driver charges when the ball's and the goal's bearings differ by less than this (raw)."""
+FACING = math.pi / 8
+"""... and kicks when its heading in [0, 2pi) and the goal's bearing differ by less (raw)."""
+
+
+class Constants(NamedTuple):
+    """DTeam's distances, from the robot radius R."""
+
+    beside: float  # get_behind's distance from its point: 1.8R
+    backup_shift: float  # the backup's point from the ball, towards its own goal in x: 3R
+    too_close: float  # avoid_collision, to a rim: 1.4R
+    box_x: float  # the goalie's box, from its goal centre: 1.4R in x, 4.25R in y
+    box_y: float
+    still: float  # the goalie stands when the ball is this close in y: 0.15R
+    charge_bearing: float  # the original compares the ball's bearing (rad) with 4R
+    shot_range: float  # the driver's shooting range, to the goal centre: 15R
+
+
+@njit(cache=True)
+def clip_rad(a):
+    """An angle into [0, 2pi), as the original's Vec2 stores a set or flipped angle."""
+    return a % TAU
+
+
+@njit(cache=True)
+def get_behind(p, a, g, beside):
+    """The move to the point ``beside`` from ``p`` on the far side from the goal, turned by +-90
+    degrees when I am on the goal's side of ``p``; ``a`` is the original's angle of ``p``. The side
+    comes from a raw, unwrapped angle difference, which differs at each end."""
+    back = (p - g) / abs(p - g)
+    delta = abs(a - clip_rad(angle(back)))
+    if math.cos(delta) > 0:
+        back *= 1j if math.sin(delta) > 0 else -1j
+    return p + beside * back
+
+
+@njit(cache=True)
+def avoid_collision(move, mate, opp, too_close):
+    """Away from the closest teammate within 1.4R of its rim, else the closest such opponent."""
+    for v in (mate, opp):
+        if abs(v) < too_close:
+            if v == 0:  # no robots seen: the original's Vec2 arithmetic turns the move north or
+                s = math.sin(angle(move))  # south by the sign of its y, rebuilt from its angle
+                return complex(0.0, math.copysign(1.0, s)) if s != 0 else move
+            return -v
+    return move
+
+
+@njit(cache=True)
+def drive_ball(b, g, rotation, mate, opp, c):
+    """Heading and kick flag: charge the goal when lined up (raw angle tests), else get behind."""
+    tb, tg = angle(b), angle(g)
+    if abs(tb - tg) < LINED_UP and tb < c.charge_bearing:
+        return tg, abs(rotation - tg) < FACING and abs(g) < c.shot_range
+    return angle(avoid_collision(get_behind(b, tb, g, c.beside), mate, opp, c.too_close)), False
+
+
+@njit(cache=True)
+def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R, c, out):
+    """Every player's motor command into out (n, 3), from the view's own-frame arrays; ``sx`` -1
+    mirrors them into the absolute frame of the east team."""
+    own, opp = to_points(own_pos, sx), to_points(opp_pos, sx)
+    ball, goal = complex(sx * ball_xy[0], ball_xy[1]), complex(sx * L, 0.0)
+    n, m = own.shape[0], opp.shape[0]
+    for i in range(n):
+        me = own[i]
+        b, g, h = ball - me, goal - me, -goal - me
+        # egocentric vectors to the nearest point of each robot's rim (none on the first step)
+        mate, mate_r, nearest, nearest_r = 0j, math.inf, 0j, math.inf
+        opp_v, opp_r, near_opp, goalie_v, goalie_r, goalie = 0j, math.inf, -1, 0j, math.inf, -1
+        if not alone:
+            for j in range(n):
+                if j != i:
+                    d = own[j] - me
+                    v = d * (1 - R / abs(d))
+                    if abs(v) < mate_r:
+                        mate, mate_r = v, abs(v)
+                    if abs(v - b) < nearest_r:
+                        nearest, nearest_r = v, abs(v - b)
+            for j in range(m):
+                d = opp[j] - me
+                v = d * (1 - R / abs(d))
+                if abs(v) < opp_r:
+                    opp_v, opp_r, near_opp = v, abs(v), j
+                if abs(v - g) < goalie_r:
+                    goalie_v, goalie_r, goalie = v, abs(v - g), j
+        # closest to the ball: the teammates' rim point nearest the ball is farther than my centre
+        closest = abs(nearest - b) > abs(b)
+        speed, kick = 1.0, False
+        if i == GOALIE:
+            if side * b.real > 0:  # the ball is behind me: at it, kicking whatever way I face
+                heading, kick = angle(b), True
+            elif abs(h.real) > c.box_x or abs(h.imag) > c.box_y:
+                heading = angle(h)
+            else:
+                heading = math.atan2(SHUFFLE_LEAN if b.imag > 0 else -SHUFFLE_LEAN, side)
+                speed = 1.0 if abs(b.imag) >= c.still else 0.0
+        elif i == DRIVER or ((i == BACKUP or i == CENTRE) and closest):
+            rotation = clip_rad(headings[i] if sx > 0 else math.pi - headings[i])  # in [0, 2pi)
+            heading, kick = drive_ball(b, g, rotation, mate, opp_v, c)
+        elif i == BLOCKER:
+            move = goalie_v + R * (g - goalie_v) / abs(g - goalie_v)  # 0.06 past its rim, goal-wards
+            if goalie < 0 or goalie != near_opp:  # no backing off the goalie it shoves
+                move = avoid_collision(move, mate, opp_v, c.too_close)
+            heading = angle(move)
+        else:
+            if i == BACKUP:
+                p = b + side * c.backup_shift
+                a = angle(p)
+            else:  # the centre's vector is its negated position, whose angle lies in [0, 2pi)
+                p = -me
+                a = clip_rad(angle(me) + math.pi)
+            heading = angle(avoid_collision(get_behind(p, a, g, c.beside), mate, opp_v, c.too_close))
+        motor_row(out, i, heading if sx > 0 else math.pi - heading, speed, kick and can_kick[i])
 
 
 class DTeam(Team):
     name = "dteam"
 
-    LINED_UP = math.cos(math.radians(18))
-    """The driver drives at the goal once the ball is within 18 degrees of its line to the goal."""
-    FACING = math.radians(22.5)
-    SHOT_RANGE = 0.9
-    """The driver kicks when facing the goal within FACING and within this of it."""
+    shared_side: ClassVar[float | None] = None
+    """The original keeps SIDE in a static field, which every DTeam robot in the simulator shares,
+    set by each robot's configure: all use the value of the last one configured. Against itself
+    both teams therefore play with the east team's +1, which turns the west goalie into a chaser
+    that kicks whenever it can and puts the west backup on the wrong side of the ball. Like the
+    original's, it is shared by the whole process: DTeam games run interleaved in one process, on
+    different ends, would disturb each other's (games one after another do not)."""
 
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
         R = config.robot_radius
-        L = config.half_length
-        self.goal = complex(L, 0.0)
-        self.box = (1.4 * R, 4.25 * R)  # the goalie returns when further out, from line and centre
-        self.home = complex(0.7 * R - L, 0.0)
-        self.curl_offset = 1.8 * R
-        self.backup_offset = 3 * R
-        self.centre_spot = complex(-3 * R, 0.0)
-        self.block_gap = 2 * R + 2 * config.ball_radius  # no ball passes between
-        self.arrived = config.kick_zone
-        self.shuffle_band = R / 4
-        self.gaps = np.full(2 * config.n_players, 1.4 * R)  # backing away from any robot this close
+        self.constants = Constants(
+            beside=1.8 * R, backup_shift=3 * R, too_close=1.4 * R, box_x=1.4 * R, box_y=4.25 * R,
+            still=0.15 * R, charge_bearing=4 * R, shot_range=15 * R)
+
+    def side_constant(self, view: TeamView) -> float:
+        """The original's SIDE: -1 for the west team, +1 for the east, set at the start of a game
+        (time 0) in a field shared by every DTeam, as the original's static one is (see
+        ``shared_side``)."""
+        if view.time == 0 or DTeam.shared_side is None:
+            DTeam.shared_side = 1.0 if view.side else -1.0
+        return DTeam.shared_side
 
     def act(self, view: TeamView) -> np.ndarray:
-        c = self.config
-        pos, opp, robots, ball, players, dist = scene(view)
-        closest = dist.index(min(dist))
-        crowded, away = back_away(pos, robots, c, self.gaps)
-        their_goalie = min(opp.tolist(), key=lambda o: abs(self.goal - o))
-
-        headings, speeds, kicks = [], [], []
-        for i, p in enumerate(players):
-            speed, kick = 1.0, False
-            if i == GOALIE:
-                if ball.real < p.real:  # the ball got behind: charge it
-                    target, kick = ball, view.can_kick[i]
-                elif p.real + c.half_length > self.box[0] or abs(p.imag) > self.box[1]:
-                    target = self.home
-                else:  # shuffle across the mouth towards the ball's side
-                    gap = ball.imag - p.imag
-                    target = p + (1j if gap > 0 else -1j)
-                    speed = float(abs(gap) > self.shuffle_band)
-                heading = angle(target - p)
-            elif i == DRIVER or (i in (BACKUP, CENTRE) and i == closest):
-                if behind_ball(p, ball, self.goal, self.LINED_UP):
-                    kick = (view.can_kick[i] and abs(self.goal - p) < self.SHOT_RANGE
-                            and off_angle(direction(view.own_heading[i]), self.goal - p) < self.FACING)
-                    # a kicker holds its heading the step it kicks, following the ball's line
-                    heading = view.own_heading[i] if kick else angle(self.goal - p)
-                else:
-                    heading = angle(curl_behind(p, ball, self.goal, self.curl_offset,
-                                                self.curl_offset, math.pi / 2) - p)
-            elif crowded[i]:  # goalie and driver apart, everyone backs away from a robot too close
-                heading = away[i]
-            else:
-                if i == BACKUP:
-                    target = curl_behind(p, ball, self.goal, self.backup_offset,
-                                         self.backup_offset, math.pi / 2)
-                elif i == BLOCKER:
-                    target = their_goalie - self.block_gap
-                else:
-                    target = self.centre_spot
-                if abs(target - p) < self.arrived:  # there: wait, facing the ball
-                    heading, speed = angle(ball - p), 0.0
-                else:
-                    heading = angle(target - p)
-            headings.append(heading)
-            speeds.append(speed)
-            kicks.append(kick)
-        return commands(headings, speeds, kicks)
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
+        # the first step's sensors see no robots (teams.md 0.2)
+        decide(view.own_pos, view.opp_pos, view.ball, view.own_heading, -1.0 if view.side else 1.0,
+               self.side_constant(view), view.time == 0, view.can_kick, self.config.half_length,
+               self.config.robot_radius, self.constants, out)
+        return out
 
 
 register_team("dteam", DTeam, "DTeam: fixed roles (goalie, backup, blocker, driver, centre)")
