@@ -1,6 +1,7 @@
 """How the ball moves on our field, beside SoccerBots' own figures (ball-statistics.md).
 
-    python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--minutes 10] [--workers 2]
+    python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--seeds 1,2]
+        [--update-order west_first] [--west-end-slip] [--minutes 10] [--workers 2]
 
 Plays the five pairings of classic teams of the reference measurement (seeds 1 and 2, each from
 both ends: 4 ten-minute games a pairing, 20 in all) and, with ``--mirror``, each classic team
@@ -25,7 +26,6 @@ from soccer_env import FieldConfig, play_match
 PAIRINGS = [("kechze", "schema"), ("dteam", "schema"), ("aikhomog", "kechze"), ("dteam", "kechze"),
             ("brian", "schema")]
 MIRRORS = ["basic", "brian", "dteam", "kechze", "aikhomog", "schema"]
-SEEDS = (1, 2)
 BINS = 10
 BIN_WIDTH = 0.05
 
@@ -54,7 +54,7 @@ SOCCERBOTS_MIRRORS = {  # goals, kicks, stall resets, shot-clock resets, still, 
 
 def game(args: tuple) -> dict:
     """One game's ball statistics: counts and the (BINS,) speed histogram of its steps."""
-    home, away, seed, side, physics, cycles = args
+    home, away, seed, side, config, cycles = args
     hist = np.zeros(BINS)
     counts = {"kicks": 0, "push_steps": 0}
 
@@ -64,7 +64,6 @@ def game(args: tuple) -> dict:
         speed = float(np.hypot(*field.ball_vel))
         hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
 
-    config = FieldConfig(physics=physics)
     r = play_match(home, away, seed=seed, home_side=side, config=config, max_cycles=cycles,
                    on_step=on_step)
     return {"goals": sum(r.score), "kicks": counts["kicks"], "stall_resets": r.stalled_resets,
@@ -96,31 +95,40 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--physics", default="soccerbots", choices=["soccerbots", "rigid"])
     parser.add_argument("--mirror", action="store_true", help="also each classic team against itself")
+    parser.add_argument("--seeds", default="1,2", help="comma-separated game seeds (SoccerBots': 1,2)")
+    parser.add_argument("--update-order", default="west_first", choices=["west_first", "alternate"])
+    parser.add_argument("--west-end-slip", action="store_true", help="SoccerBots' west end wall slip")
     parser.add_argument("--minutes", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     cycles = FieldConfig().max_cycles if args.minutes == 10.0 else FieldConfig().cycles(args.minutes)
-    jobs = [(h, a, s, side, args.physics, cycles) for h, a in PAIRINGS for s in SEEDS
+    seeds = [int(s) for s in args.seeds.split(",")]
+    config = FieldConfig(physics=args.physics, update_order=args.update_order,
+                         west_end_slip=args.west_end_slip)
+    jobs = [(h, a, s, side, config, cycles) for h, a in PAIRINGS for s in seeds
             for side in ("west", "east")]
     if args.mirror:
-        jobs += [(t, t, s, "west", args.physics, cycles) for t in MIRRORS for s in SEEDS]
+        jobs += [(t, t, s, "west", config, cycles) for t in MIRRORS for s in seeds]
     start = time.perf_counter()
     with ProcessPoolExecutor(args.workers) as pool:
         results = list(pool.map(game, jobs))
     wall = time.perf_counter() - start
-    pairing_games = results[:4 * len(PAIRINGS)]
+    per_pairing = 2 * len(seeds)
+    pairing_games = results[:per_pairing * len(PAIRINGS)]
 
-    print(f"physics={args.physics}, {len(results)} games of {cycles} steps in {wall:.0f} s")
+    print(f"physics={args.physics}, update_order={args.update_order}, west_end_slip={args.west_end_slip}, "
+          f"seeds {seeds}: {len(results)} games of {cycles} steps in {wall:.0f} s")
     print(f"{'pairing':18s} {'goals':>6s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
           f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
     for k, (h, a) in enumerate(PAIRINGS):
-        s = summary(pairing_games[4 * k:4 * k + 4])
+        s = summary(pairing_games[per_pairing * k:per_pairing * (k + 1)])
         ref = SOCCERBOTS_PAIRINGS[f"{h} v {a}"]
         print(f"{h + ' v ' + a:18s} {s['goals_per_game']:6.1f} {s['kicks_per_game']:5.0f}/{ref[0]:<5.0f}"
               f" {s['stall_resets_per_game']:5.1f}/{ref[1]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[2]:<4.2f}"
               f" {s['still_share']:5.1%}/{ref[3]:<5.1%} {s['push_share']:5.1%}/{ref[4]:<5.1%}")
     out = summary(pairing_games)
-    out["physics"] = args.physics
+    out.update(physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip,
+               seeds=seeds)
     out["speed_hist_tv"] = round(total_variation(out["speed_hist"], SOCCERBOTS["speed_hist"]), 4)
     print("\nall five pairings, a game:        ours    SoccerBots")
     for key in ("goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
@@ -136,8 +144,8 @@ def main() -> None:
         print(f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
               f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
         for k, team in enumerate(MIRRORS):
-            base = len(pairing_games) + len(SEEDS) * k
-            s = summary(results[base:base + len(SEEDS)])
+            base = len(pairing_games) + len(seeds) * k
+            s = summary(results[base:base + len(seeds)])
             ref = SOCCERBOTS_MIRRORS[team]
             out["mirror"][team] = {key: s[key] for key in (
                 "goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
