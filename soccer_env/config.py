@@ -52,7 +52,8 @@ class FieldConfig:
     to nose over the centre spot hold the ball there for minutes (docs/env.md)."""
     west_end_slip: bool = False
     """SoccerBots' west end wall reflects the ball 4 cm deeper than the east one (a sign slip,
-    soccerbots.md 6.2); True reproduces it (ours: off, so the two ends are the same)."""
+    soccerbots.md 6.2); True reproduces it (ours: off, so the two ends are the same). A rule of
+    the soccerbots physics only."""
 
     # --- geometry -------------------------------------------------------------------------------
     half_length: float = 1.37
@@ -85,7 +86,8 @@ class FieldConfig:
     kick_noise: float = 0.1
     """A kick's direction turns counter-clockwise by U * kick_noise rad, U uniform in [0, 1)."""
     push_noise: float = 0.1
-    """The same for every push of the ball by a robot (soccerbots; the rigid physics has none)."""
+    """The same for every push of the ball by a robot (soccerbots; the rigid physics' contacts
+    have no noise)."""
     robot_mass: float = 20.0
     """Heavy compared to the ball, so a robot is never knocked about by it (rigid)."""
     bench_gap: float = 0.3
@@ -143,7 +145,8 @@ class FieldConfig:
 
         need("physics", self.physics in PHYSICS, f"one of {PHYSICS}")
         need("update_order", self.update_order in UPDATE_ORDERS, f"one of {UPDATE_ORDERS}")
-        need("west_end_slip", isinstance(self.west_end_slip, bool), "True or False")
+        need("west_end_slip", isinstance(self.west_end_slip, bool) and not (
+            self.west_end_slip and self.physics == "rigid"), "True or False; True only with physics='soccerbots'")
         real("half_length", 0.5, 10.0)
         real("half_width", 0.3, 10.0)
         real("goal_half_width", 0.0, 0.9 * self.half_width if math.isfinite(self.half_width) else 0)
