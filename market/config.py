@@ -1,5 +1,6 @@
-"""The market's two configuration objects: the cost weights and auction (``MarketConfig``), and the
-radio (``CommConfig``). docs/market.md explains every default.
+"""The market's configuration objects: the cost weights and auction (``MarketConfig``), the radio
+(``CommConfig``) and the plays (``PlaysConfig``), both carried by ``MarketConfig``. docs/market.md
+explains every default.
 
 The paper's point is that the game plan changes with the cost functions, so every weight is a
 field here and ``MarketConfig().replace(mu_7=0.0)`` gives a new plan without touching code.
@@ -11,6 +12,8 @@ import dataclasses
 import math
 import numbers
 from dataclasses import dataclass, field
+
+from soccer_env.teams.riy import RIYWeights
 
 
 def _real(v) -> bool:
@@ -43,6 +46,51 @@ class CommConfig:
         if not (_whole(self.latency) and self.latency >= 0):
             problems.append(f"latency={self.latency!r} (expected a whole number of steps >= 0)")
         _raise("CommConfig", problems)
+
+
+@dataclass(frozen=True)
+class PlaysConfig:
+    """The plays' potential field and the attacker's geometry (plays.py). The field's gains are
+    RIYTeam's (``RIYWeights``), the attacker's cones AIKHomoG's."""
+
+    mates: float = RIYWeights.mates
+    """Repulsion gain / d^2 from each teammate (d to its rim)."""
+    opponents: float = RIYWeights.opponents
+    """Repulsion gain / d^2 from each opponent."""
+    walls: float = RIYWeights.walls
+    """Repulsion gain / r^2 from each wall."""
+    arrive: float = RIYWeights.arrive
+    """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
+    restart_gap: float = 0.002
+    """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a ball
+    put back there, so a restarted ball lands in its kick zone, m."""
+    stand_within: float = 0.01
+    """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
+    hold_x: float = -0.274
+    """THIRD holds midfield at this x (0.274 m behind the halfway line) ..."""
+    hold_y: float = 0.31
+    """... and this far off the long axis on the far side of the ball, m."""
+    near: float = 0.3
+    """Robots within this count for the attacker's free direction and steering, m."""
+    free_cone: float = math.radians(30)
+    """A free direction further than this off the goal gives way to the goal centre."""
+    kick_cone: float = math.radians(15)
+    """The attacker kicks when the ball's bearing is this close to its aim."""
+    goalie_depth: float = 0.03
+    """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
+    line, so a ball pushed along the line meets it instead of slipping behind it."""
+    goalie_reach: float = 0.5
+    """Within this of its goal's centre the goalie plays the ball as the attacker does, m."""
+    help_reach: float = 0.5
+    """Within this of the ball THIRD plays it as the attacker does, m."""
+
+    def __post_init__(self) -> None:
+        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        bad = [f"{k}={v!r}" for k, v in values.items()  # only hold_x (behind halfway) is negative
+               if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")]
+        if bad:
+            raise ValueError(f"PlaysConfig: expected finite numbers >= 0 (hold_x of any sign), got "
+                             f"{', '.join(bad)}")
 
 
 @dataclass(frozen=True)
@@ -83,6 +131,7 @@ class MarketConfig:
     pass_lead: float = 0.12
     """A pass is aimed this far ahead of the receiver, towards the opponents' goal, m."""
     comm: CommConfig = field(default_factory=CommConfig)
+    plays: PlaysConfig = field(default_factory=PlaysConfig)
 
     def __post_init__(self) -> None:
         problems = []
@@ -98,10 +147,11 @@ class MarketConfig:
         need("aim_span", _real(self.aim_span) and 0.0 <= self.aim_span <= 1.0, "a finite number in [0, 1]")
         need("pass_range", _real(self.pass_range) and self.pass_range > 0, "a finite number > 0")
         need("comm", isinstance(self.comm, CommConfig), "a CommConfig")
+        need("plays", isinstance(self.plays, PlaysConfig), "a PlaysConfig")
         _raise("MarketConfig", problems)
 
     def replace(self, **changes) -> "MarketConfig":
         return dataclasses.replace(self, **changes)
 
 
-__all__ = ["CommConfig", "MarketConfig"]
+__all__ = ["CommConfig", "MarketConfig", "PlaysConfig"]
