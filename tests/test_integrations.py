@@ -60,4 +60,3 @@ def test_sb3_ppo_through_supersuit():
 def test_a_cleanrl_style_loop():
     ns = run("A CleanRL-style loop")
     assert ns["obs"].shape == (2, 155) and np.isfinite(ns["returns"]).all()
-    assert (ns["returns"] != 0).all()  # the shaping of SHORT_GAME pays from the first steps

@@ -333,5 +333,5 @@ def test_the_plays_are_configured_through_market_config_and_share_riy_teams_gain
     assert make_team("market", plays=PlaysConfig(near=0.2)).market_config.plays.near == 0.2  # the CLI's way
     with pytest.raises(ValueError, match="PlaysConfig.*mates=-1"):
         PlaysConfig(mates=-1)
-    with pytest.raises(ValueError, match="plays a PlaysConfig"):
+    with pytest.raises(ValueError, match="invalid plays=.*expected a PlaysConfig"):
         MarketConfig(plays={"near": 0.2})
