@@ -129,18 +129,10 @@ def test_inverse_square_and_wall_forces():
     assert S.wall_forces(np.array([complex(x, 0)]), C, 1.0)[0] == pytest.approx(expected)
 
 
-def test_attraction_avoid_and_swirl_lengths():
+def test_attraction_lengths():
     assert S.attraction(0j, 1 + 0j, 0.0, 0.5) == pytest.approx(1 + 0j)
     assert S.attraction(0j, 0.25 + 0j, 0.0, 0.5) == pytest.approx(0.5 + 0j)
     assert S.attraction(0j, 0.1j, 0.2, 0.3) == 0j  # inside the dead zone
-    near = S.avoid(np.array([0j]), np.array([0.2 + 0j]), C, 0.16, 1.0)[0]
-    assert near == pytest.approx(-1 + 0j)  # rim 0.14 away, inside safety
-    mid = S.avoid(np.array([0j]), np.array([0.64 + 0j]), C, 0.16, 1.0)[0]
-    assert mid == pytest.approx(-(1.0 - 0.58) / (1.0 - 0.16) + 0j)
-    # in front of the ball, a touch to the left: swirl round the left, towards behind
-    s = S.swirl(0.1 + 0.01j, 0j, -0.06 + 0j, 0.12, 0.5)
-    assert s.imag > 0.9 and abs(s) == pytest.approx(1.0)
-    assert S.swirl(0.6 + 0j, 0j, -0.06 + 0j, 0.08, 0.5) == 0j
 
 
 def test_approach_keeps_the_coordinate_form_of_the_chaser():

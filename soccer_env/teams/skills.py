@@ -4,10 +4,10 @@ Points and vectors are complex numbers x + iy; ``points`` turns an (n, 2) array 
 (n,) points. Two kinds of skill:
 
 - point skills take one player's point, a Python complex (kick spot, curling behind the ball,
-  the goalie spot, attractions, swirls, "behind the ball" tests);
+  the goalie spot, attractions, "behind the ball" tests);
 - team skills take the (n,) points of all players and the (m,) points of the robots around them
   and work on the (n, m) pairs (free directions, steering clear, backing away, clear shots,
-  inverse-square fields, avoidance, wall forces); they are loops compiled with numba.
+  inverse-square fields, wall forces); they are loops compiled with numba.
 
 That split is for speed: numpy costs about a microsecond per operation on arrays this small,
 whatever their size, and a Python operation on one complex number a twentieth of that; a team's
@@ -392,35 +392,3 @@ def _wall_forces(pos, half_length, half_width, gain):
 def wall_forces(pos, config: FieldConfig, gain: float) -> np.ndarray:
     """(n,) forces pushing the players off the four walls, ``gain`` / r^2 from each."""
     return _wall_forces(pos, config.half_length, config.half_width, gain)
-
-
-@njit(cache=True)
-def _avoid(pos, robots, R, safety, influence):
-    out = np.zeros_like(pos)
-    for i in range(pos.shape[0]):
-        for j in range(robots.shape[0]):
-            v = pos[i] - robots[j]
-            d = abs(v)
-            gap = d - R
-            if d > R and gap < influence:
-                out[i] += min((influence - gap) / (influence - safety), 1.0) / d * v
-    return out
-
-
-def avoid(pos, robots, config: FieldConfig, safety: float, influence: float) -> np.ndarray:
-    """(n,) sums of vectors away from each robot whose rim is within ``influence``: length 1 up to
-    ``safety``, falling linearly to 0 at ``influence``."""
-    return _avoid(pos, robots, config.robot_radius, safety, influence)
-
-
-def swirl(pos: complex, centre: complex, towards: complex, inner: float, influence: float) -> complex:
-    """The vector circling ``centre`` in the sense that brings the player round towards the point
-    ``towards``: length 1 within ``inner``, falling linearly to 0 at ``influence``."""
-    v = pos - centre
-    d = abs(v)
-    if d < TINY or d >= influence:
-        return 0j
-    tangent = 1j * v / d
-    if (tangent * (towards - pos).conjugate()).real < 0:
-        tangent = -tangent
-    return min((influence - d) / (influence - inner), 1.0) * tangent
