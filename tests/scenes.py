@@ -13,8 +13,8 @@ CONFIG = FieldConfig()
 R = CONFIG.robot_radius
 GOAL = complex(CONFIG.half_length, 0.0)
 OWN_GOAL = -GOAL
-#: Where unused opponents stand in a scene: far from everything, in the opponents' half.
-FAR_OPPONENTS = [complex(1.2, 0.6 - 0.3 * k) for k in range(5)]
+#: Where unused opponents stand in a scene: in the corners by the team's own goal, out of the way.
+FAR_OPPONENTS = [-1.25 + 0.65j, -1.25 - 0.65j, -1.1 + 0.65j, -1.1 - 0.65j, -1.25 + 0.5j]
 
 
 def view(own, ball, opp=FAR_OPPONENTS, can_kick=(), time=1.0, side=0) -> TeamView:

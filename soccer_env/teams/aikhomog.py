@@ -1,9 +1,15 @@
-"""AIKHomoG, the strongest classic SoccerBots team (docs/teams.md).
+"""AIKHomoG, the strongest classic SoccerBots team (docs/teams.md; teams.md section 6).
 
-Homogeneous: every player runs the same rule and the roles emerge each step. Players near the ball,
-or clearly the closest to it, chase it at full speed and shoot through the best free direction;
-everyone else drifts at half speed in a potential field towards a goalie spot and two striker spots
-off the opponents' posts, and stands still on a spot or where the forces balance.
+Homogeneous: every player runs the same rule and the roles emerge each step. A player chases unless
+a teammate has the ball covered; a chaser drives at full speed to a kick position just behind the
+ball, shoots along the free direction to the goal (robots all the way to it block arcs) and, with
+the ball off that direction, turns to the free direction's mirror image. Everyone else drifts at
+half speed in a potential field towards a goalie spot and two striker spots off the opponents'
+posts, and stands facing the ball on a spot or where the forces are weak.
+
+The rules are evaluated in absolute coordinates, as the original's are: its free-direction
+obstacle list is ordered counter-clockwise and only its first (most counter-clockwise) arc can
+deflect, so the two ends play differently; ``TeamView.side`` says which end this is.
 """
 
 from __future__ import annotations
@@ -11,89 +17,244 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import (
-    angle, commands, curl_behind, direction, free_direction, goalie_spot, inverse_square,
-    off_angle, scene, steer_clear, wall_forces,
-)
+
+MARGIN = 0.02
+"""Closer than this to a spot is on it; a teammate this much nearer the ball has it."""
+RANGE = 0.3
+"""Who covers the ball, and how far a robot counts when deflecting round robots."""
+TEAMMATE_G, WALL_G, SPOT_G = 1.0, 1.0, 2.0
+FORCE_LIMIT = 1.0
+"""Under a total force this weak a field player stands."""
+FIELD_SPEED = 0.5
+STRIKER_X = 0.4
+"""The striker spots' distance from the centre line, as a fraction of the field's length."""
+TAU = 2 * math.pi
+
+
+@njit(cache=True)
+def angdist(a, b):
+    return math.acos(math.cos(a - b))
+
+
+@njit(cache=True)
+def covers(right, left, a):
+    """Whether angle ``a`` lies strictly inside the counter-clockwise sweep from right to left."""
+    if left > right:
+        return right < a < left
+    return a < left or a > right
+
+
+@njit(cache=True)
+def compare(o, t, left, right):
+    """0 when obstacles o and t overlap, else 1 when o is to the right of t, -1 to its left."""
+    if (covers(right[o], left[o], left[t]) or covers(right[o], left[o], right[t])
+            or covers(right[t], left[t], left[o]) or covers(right[t], left[t], right[o])):
+        return 0
+    return 1 if angdist(left[o], right[t]) < angdist(right[o], left[t]) else -1
+
+
+@njit(cache=True)
+def insert(order, length, at, value):
+    for k in range(length, at, -1):
+        order[k] = order[k - 1]
+    order[at] = value
+    return length + 1
+
+
+@njit(cache=True)
+def free_direction(g, others, R, reach):
+    """The original's getFreeDirection: the heading nearest ``g`` (a vector from me) past the
+    robots ``others`` (vectors from me to their centres, opponents first) that block it.
+
+    A robot within 2R + MARGIN blocks 99 degrees either side of it; one within ``reach``, not
+    beyond the target and nearer it than I am, an arc from 2R + MARGIN beside it to as far short
+    of it. The arcs go into a list meant to run counter-clockwise to clockwise, by the original's
+    insertion (which leaves some arcs in twice); when the list's span covers ``g`` only its first
+    arc can turn the heading, to that arc's nearer edge.
+    """
+    d = 2 * R + MARGIN
+    m = others.shape[0]
+    left, right = np.empty(m), np.empty(m)
+    order = np.empty(1 << m, np.int64)  # an insertion at most doubles the list
+    length = 0
+    g_len, g_t = abs(g), math.atan2(g.imag, g.real)
+    for j in range(m):
+        p = others[j]
+        r = abs(p)
+        if not (r < d or (r < reach and r < g_len + R and abs(g - p) < g_len)):
+            continue
+        cp = g.real * p.imag - g.imag * p.real
+        p_t = math.atan2(p.imag, p.real)
+        if r <= d:
+            lt, rt = p_t + 0.55 * math.pi, p_t - 0.55 * math.pi
+            left[j] = math.atan2(math.sin(lt), math.cos(lt))
+            right[j] = math.atan2(math.sin(rt), math.cos(rt))
+        else:
+            back = p - d * g / g_len
+            if cp >= 0.0:
+                side = p + d * complex(math.cos(g_t - math.pi / 2), math.sin(g_t - math.pi / 2))
+                left[j], right[j] = math.atan2(back.imag, back.real), math.atan2(side.imag, side.real)
+            else:
+                side = p + d * complex(math.cos(g_t + math.pi / 2), math.sin(g_t + math.pi / 2))
+                left[j], right[j] = math.atan2(side.imag, side.real), math.atan2(back.imag, back.real)
+        o = j
+        if length == 0:
+            order[0] = o
+            length = 1
+            continue
+        i = length - 1
+        while i >= 0:
+            t = order[i]
+            c = compare(o, t, left, right)
+            if c < 0:  # o to the left: t appears twice, and o takes the front when i is 0
+                length = insert(order, length, i + 1, t)
+                if i == 0:
+                    order[0] = o
+            elif c > 0:
+                length = insert(order, length, i + 1, o)
+                break
+            else:  # overlap: t takes o's covering edges and, unless at the front, moves on as o
+                l_covered = covers(right[o], left[o], left[t])
+                r_covered = covers(right[o], left[o], right[t])
+                if l_covered:
+                    left[t] = left[o]
+                if r_covered:
+                    right[t] = right[o]
+                if i > 0:
+                    first = 0
+                    while order[first] != t:
+                        first += 1
+                    for k in range(first, length - 1):
+                        order[k] = order[k + 1]
+                    length -= 1
+                    o = t
+            i -= 1
+    heading = g_t
+    if length > 0 and covers(right[order[length - 1]], left[order[0]], heading):
+        f = order[0]
+        if covers(right[f], left[f], heading):
+            heading = left[f] if angdist(heading, left[f]) < angdist(right[f], heading) else right[f]
+    return heading
+
+
+@njit(cache=True)
+def kick_position(ball, target, R):
+    """The original's getKickPosition (vectors from me): R/sqrt(2) behind the ball on the line from
+    ``target`` through it, turned square to my line of sight when I am on the target's side."""
+    v = target - ball
+    alpha = math.atan2(v.imag, v.real) + math.pi
+    o = R / math.sqrt(2) * complex(math.cos(alpha), math.sin(alpha))
+    cos_a = (ball.real * o.real + ball.imag * o.imag) / (abs(ball) * abs(o))
+    a = math.acos(min(max(cos_a, -1.0), 1.0))
+    if a < math.pi / 2:
+        turn = math.pi / 2 - a
+        if ball.real * o.imag - ball.imag * o.real <= 0.0:
+            turn = -turn
+        o *= complex(math.cos(turn), math.sin(turn))
+    return ball + o
+
+
+@njit(cache=True)
+def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goal_half_width, out):
+    """out (n, 3): every player's motor command, all in absolute coordinates; ``fwd`` is +1 for the
+    west team and -1 for the east; ``alone``: the first step, seeing no other robot."""
+    n = pos.shape[0]
+    forward = 0.0 if fwd > 0 else math.pi
+    goal = complex(fwd * half_length, 0.0)
+    anchor = complex(-fwd * (half_length - R), 0.0)
+    strikers = (complex(fwd * STRIKER_X * 2 * half_length, goal_half_width + R),
+                complex(fwd * STRIKER_X * 2 * half_length, -goal_half_width - R))
+    n_opp = 0 if alone else opp.shape[0]
+    others = np.empty(n_opp + n - 1, np.complex128)
+    for i in range(n):
+        me = pos[i]
+        b = ball - me
+        k = 0
+        for j in range(n_opp):
+            others[k] = opp[j] - me
+            k += 1
+        for j in range(n):
+            if j != i and not alone:
+                others[k] = pos[j] - me
+                k += 1
+        mates = others[n_opp:k]
+        chaser = True
+        for T in mates:
+            e = abs(b - T)
+            if (fwd * T.real < fwd * b.real and fwd * b.real < 0.0 and e < RANGE) or (
+                    abs(b) >= RANGE and e + MARGIN < abs(b)):
+                chaser = False
+                break
+        if chaser:
+            g = goal - me
+            free = free_direction(g, others[:k], R, abs(g))
+            f = abs(g) * complex(math.cos(free), math.sin(free))
+            aim = g if angdist(free, forward) > math.pi / 6 else f
+            kick = False
+            if not can_kick[i]:
+                heading = free_direction(kick_position(b, aim, R), others[:k], R, RANGE)
+            elif angdist(free, math.atan2(b.imag, b.real)) > math.pi / 12:
+                heading = -free  # the original's: the free direction reflected in the x-axis
+            else:
+                kick = True
+                spot = kick_position(b, f, R)  # the original's: along f even when aiming at the goal
+                heading = math.atan2(spot.imag, spot.real)
+            speed = 1.0
+        else:
+            force = 0j
+            for T in mates:
+                force -= TEAMMATE_G / abs(T) ** 3 * T
+            y, x = me.imag, me.real
+            force += complex(WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
+                             WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2)
+            from_anchor = ball - anchor
+            if fwd * from_anchor.real < 0.0:  # the ball beyond the anchor: the goalie spot at a post
+                ky = -1.0 if from_anchor.imag < 0.0 else 1.0
+            else:
+                ky = from_anchor.imag / abs(from_anchor) if from_anchor != 0j else 0.0
+            spots = (complex(anchor.real, ky * goal_half_width), strikers[0], strikers[1])
+            for s in spots:
+                v = s - me
+                if abs(v) < MARGIN:  # I hold this spot
+                    force = 0j
+                    break
+                held = False
+                for T in mates:
+                    if abs(T - v) < MARGIN:
+                        held = True
+                if not held:
+                    force += SPOT_G / abs(v) ** 3 * v
+            if abs(force) < FORCE_LIMIT:
+                heading, speed = math.atan2(b.imag, b.real), 0.0
+            else:
+                heading, speed = free_direction(force, others[:k], R, RANGE), FIELD_SPEED
+            kick = False
+        if fwd < 0:
+            heading = math.pi - heading  # back into the team's own frame
+        out[i, 0] = (heading + math.pi) % TAU / math.pi - 1.0
+        out[i, 1] = speed
+        out[i, 2] = 1.0 if kick else 0.0
 
 
 class AIKHomoG(Team):
     name = "aikhomog"
 
-    NEAR = 0.3
-    """Near the ball (who chases), and the reach of blocking and of deflecting round robots."""
-    CLOSER_BY = 0.02
-    """A player beyond NEAR backs off for a teammate closer to the ball by more than this."""
-    FREE_CONE = math.radians(30)
-    """A free direction further than this off straight down the field gives way to the goal centre."""
-    KICK_CONE = math.radians(15)
-    """A chaser kicks when the ball's bearing is this close to its aim."""
-    SPOT_HELD = 0.02
-    """A player this close to a spot holds it: it stands there, and the spot attracts nobody else."""
-    STILL_FORCE = 1.0
-    """Under a total force this weak a player stands still."""
-    MATE_GAIN, WALL_GAIN, SPOT_GAIN = 1.0, 1.0, 2.0
-    """Potential field: repulsion 1/d^2 from teammates and walls, attraction 2/d^2 to the spots."""
-    FIELD_SPEED = 0.5
-
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R, n = config.robot_radius, config.n_players
-        self.goal = complex(config.half_length, 0.0)
-        self.approach_offset = R / math.sqrt(2)
-        self.around = R + 2 * config.ball_radius  # circling the ball, clear of it
-        y = config.goal_half_width + R  # just off the posts
-        self.spots = np.array([0j, complex(0.4 * config.length, y), complex(0.4 * config.length, -y)])
-        self.mate_gains = np.full((n, n), self.MATE_GAIN)
-
     def act(self, view: TeamView) -> np.ndarray:
         c = self.config
-        pos, _, robots, ball, players, dist = scene(view)
-        closest = min(dist)
-        # a teammate near the ball on its own-goal side covers a ball that is behind us
-        covered = any(d < self.NEAR and p.real < ball.real for p, d in zip(players, dist))
-        free = free_direction(pos, self.goal, robots, c, self.NEAR).tolist()
-
-        # the field of the goalie spot and the striker spots; a held spot pulls only its holder
-        self.spots[0] = goalie_spot(ball, c, c.robot_radius)
-        at_spot = np.abs(self.spots[None, :] - pos[:, None]) < self.SPOT_HELD
-        pulls = at_spot | ~at_spot.any(axis=0)
-        force = (inverse_square(pos, self.spots, -self.SPOT_GAIN * pulls, 0.0)
-                 + inverse_square(pos, pos, self.mate_gains, c.robot_radius)
-                 + wall_forces(pos, c, self.WALL_GAIN)).tolist()
-        holding = at_spot.any(axis=1).tolist()
-
-        headings, speeds, kicks, reach = [], [], [], []
-        for i, p in enumerate(players):
-            backs_off = ((ball.real < p.real and covered)
-                         or (dist[i] >= self.NEAR and closest < dist[i] - self.CLOSER_BY))
-            if not backs_off:  # chase: aim through the free direction, or at the goal centre
-                aim = free[i] if abs(free[i]) <= self.FREE_CONE else angle(self.goal - p)
-                target = curl_behind(p, ball, ball + direction(aim), self.approach_offset,
-                                     self.around, math.pi / 2)
-                kick = view.can_kick[i] and off_angle(ball - p, direction(aim)) < self.KICK_CONE
-                # a kicker holds its heading the step it kicks, following the ball's line
-                headings.append(view.own_heading[i] if kick else angle(target - p))
-                speeds.append(1.0)
-                kicks.append(kick)
-                reach.append(0.0 if kick else abs(target - p))  # deflect round robots short of it
-            elif holding[i] or abs(force[i]) < self.STILL_FORCE:  # stand, facing the ball
-                headings.append(angle(ball - p))
-                speeds.append(0.0)
-                kicks.append(False)
-                reach.append(0.0)
-            else:
-                headings.append(angle(force[i]))
-                speeds.append(self.FIELD_SPEED)
-                kicks.append(False)
-                reach.append(self.NEAR)
-        headings = steer_clear(pos, np.array(headings), robots, c, self.NEAR, np.array(reach))
-        return commands(headings.tolist(), speeds, kicks)
+        flip = np.array([1.0, 1.0]) if view.side == 0 else np.array([-1.0, 1.0])
+        pos = np.ascontiguousarray(view.own_pos * flip).view(np.complex128)[:, 0]
+        opp = np.ascontiguousarray(view.opp_pos * flip).view(np.complex128)[:, 0]
+        ball = complex(view.ball[0] * flip[0], view.ball[1])
+        out = np.empty((len(pos), 3), np.float32)
+        decide(pos, opp, ball, view.can_kick, 1.0 - 2.0 * view.side, view.time == 0, c.robot_radius,
+               c.half_length, c.half_width, c.goal_half_width, out)
+        return out
 
 
 register_team("aikhomog", AIKHomoG,
