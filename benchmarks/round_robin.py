@@ -1,10 +1,11 @@
 """Round robin of the scripted teams: standings and head-to-head table.
 
-    python benchmarks/round_robin.py [--teams a,b,...] [--seeds 2] [--minutes 10] [--workers 2]
+    python benchmarks/round_robin.py [--teams a,b,...] [--seeds 2] [--minutes 10] [--workers 2] [--mirror]
 
 Every pair plays once per seed from each end. Prints the standings (W-T-L, goals for and against),
-then the head-to-head table (row's goals for-against the column, summed over its games), and last
-a JSON object of the standings.
+then the head-to-head table (row's goals for-against the column, summed over its games), with
+``--mirror`` each team's games against itself (goals a game), and last a JSON object of the
+standings (a team's mirror record under its "mirror" key).
 """
 
 from __future__ import annotations
@@ -38,6 +39,14 @@ def print_head_to_head(s: Standings) -> None:
         print(f"{a:10s}" + "".join(f"{c:>9s}" for c in cells))
 
 
+def print_mirror(s: Standings) -> None:
+    print("mirror games (each team against itself, from both ends):")
+    print(f"{'team':10s} {'P':>3s} {'home W-T-L':>11s} {'goals a game':>13s}")
+    for team, r in s.mirror.items():
+        print(f"{team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>11s} "
+              f"{r.goals_per_game:13.2f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--teams", default=",".join(CLASSIC),
@@ -45,14 +54,18 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=2, help="seeds 0..N-1 for every pair and end")
     parser.add_argument("--minutes", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--mirror", action="store_true", help="also every team against itself")
     args = parser.parse_args()
     teams = args.teams.split(",")
     start = time.perf_counter()
-    standings = round_robin(teams, list(range(args.seeds)), args.minutes, args.workers)
+    standings = round_robin(teams, list(range(args.seeds)), args.minutes, args.workers,
+                            mirror=args.mirror)
     print(f"{len(standings.games)} games of {args.minutes:g} min, seeds 0..{args.seeds - 1}, "
           f"both ends, {args.workers} workers, {time.perf_counter() - start:.0f} s")
     print_standings(standings)
     print_head_to_head(standings)
+    if args.mirror:
+        print_mirror(standings)
     print(json.dumps(standings.to_dict()))
 
 

@@ -169,6 +169,7 @@ def tournament(
     ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
     results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
     as_json: bool = typer.Option(False, "--json", help="Print the standings as one JSON object."),
+    mirror: bool = typer.Option(False, help="Also each team against itself, from both ends (not in the standings)."),
 ) -> None:
     """A round robin: every pair from both ends; standings (W-T-L, goals) and head-to-head."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
@@ -180,14 +181,14 @@ def tournament(
         fail(f"--teams needs two or more different team names, got {teams!r}")
     for name in names:
         check_team(name)
-    total = len(names) * (len(names) - 1) * seeds
+    total = len(names) * (len(names) - 1) * seeds + (2 * len(names) * seeds if mirror else 0)
     with Progress(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
                   TimeRemainingColumn(), console=Console(stderr=True)) as progress:
         task = progress.add_task("games", total=total)
         try:
             standings = round_robin(names, list(range(seeds)), minutes, workers, results_path=results,
                                     ray_address=ray_address,
-                                    on_result=lambda spec, r: progress.advance(task))
+                                    on_result=lambda spec, r: progress.advance(task), mirror=mirror)
         except RuntimeError as err:
             fail(str(err))
     if as_json:
@@ -203,6 +204,12 @@ def tournament(
         h2h.add_row(a, *("" if a == b else f"{standings.head_to_head[a][b].goals_for}-"
                          f"{standings.head_to_head[a][b].goals_against}" for b in names))
     console.print(h2h)
+    if mirror:
+        own = Table("team", "P", "home W-T-L", "goals a game", title="mirror games (against itself)")
+        for team, r in standings.mirror.items():
+            own.add_row(team, str(r.played), f"{r.won}-{r.tied}-{r.lost}",
+                        f"{r.goals_per_game:.2f}")
+        console.print(own)
 
 
 @app.command()

@@ -1,7 +1,8 @@
 """Round robin between scripted teams: every pair, from both ends, over several seeds.
 
 Each game depends only on its own (home, away, seed, end), so the standings are the same whatever
-the number of workers.
+the number of workers. Mirror games (a team against itself, from each end) are an option; they are
+kept apart from the standings, in ``Standings.mirror``.
 """
 
 from __future__ import annotations
@@ -31,6 +32,11 @@ class Record:
         return self.won + self.tied + self.lost
 
     @property
+    def goals_per_game(self) -> float:
+        """Goals by both sides, a game."""
+        return (self.goals_for + self.goals_against) / max(self.played, 1)
+
+    @property
     def points(self) -> int:
         """Three for a win, one for a tie."""
         return 3 * self.won + self.tied
@@ -52,18 +58,27 @@ class Standings:
     head_to_head: dict[str, dict[str, Record]]
     """``head_to_head[a][b]``: a's record against b."""
     games: list[MatchResult] = field(repr=False)
+    mirror: dict[str, Record] = field(default_factory=dict)
+    """With mirror games: each team's record against itself, as the home side (its goals for and
+    against add up to the goals of its mirror games)."""
 
     def to_dict(self) -> dict:
-        return {r.team: {**asdict(r), "points": r.points} for r in self.table}
+        out = {r.team: {**asdict(r), "points": r.points} for r in self.table}
+        for team, r in self.mirror.items():
+            out[team]["mirror"] = {**asdict(r), "played": r.played, "goals_per_game": r.goals_per_game}
+        return out
 
 
 def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
-                results_path=None, ray_address: str | None = None, on_result=None) -> Standings:
+                results_path=None, ray_address: str | None = None, on_result=None,
+                mirror: bool = False) -> Standings:
     """Play every pair of ``teams`` once per seed from each end, through ``runner.run_games``
-    (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes)."""
+    (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes); with
+    ``mirror``, also every team against itself, once per seed from each end."""
     steps = FieldConfig().cycles(minutes)
+    pairs = list(itertools.combinations(teams, 2)) + ([(t, t) for t in teams] if mirror else [])
     specs = [GameSpec(home, away, seed=seed, home_side=end, max_cycles=steps)
-             for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
+             for home, away in pairs for seed in seeds for end in SIDES]
     report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
                        on_result=on_result)
     if report.failed:
@@ -71,12 +86,16 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
 
     records = {t: Record(t) for t in teams}
     head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
+    mirrors = {t: Record(t) for t in teams} if mirror else {}
     for spec, r in zip(specs, report.results):
         h, a = r.score
+        if spec.home == spec.away:
+            mirrors[spec.home].add(h, a)
+            continue
         records[spec.home].add(h, a)
         records[spec.away].add(a, h)
         head_to_head[spec.home][spec.away].add(h, a)
         head_to_head[spec.away][spec.home].add(a, h)
     table = sorted(records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for,
                                                     -r.goals_for, r.team))
-    return Standings(table, head_to_head, report.results)
+    return Standings(table, head_to_head, report.results, mirrors)
