@@ -34,10 +34,12 @@ class RIYWeights:
     """Attraction to the task's target, at full strength beyond ``arrive``."""
     arrive: float = 0.1
     """Within this of its target the attraction fades linearly, so a player settles there."""
-    mates: float = 0.002
-    """Repulsion gain / d^2 from each teammate (d to its rim): 0.2 at 10 cm, 0.02 at 30 cm."""
-    opponents: float = 0.001
-    """Repulsion gain / d^2 from each opponent: half the teammates', so it still contests the ball."""
+    mates: float = 0.0036
+    """Repulsion gain / d^2 from each teammate (d from my centre to its rim): 1, the full
+    attraction, at contact (d = R), so a player never keeps driving into a robot it touches
+    (SoccerBots robots do not slide: such a move is cancelled every step); 0.1 at 19 cm."""
+    opponents: float = 0.0036
+    """The same from each opponent."""
     walls: float = 0.0005
     """Repulsion gain / r^2 from each wall: 0.2 at 5 cm from it, nothing much beyond 20 cm."""
     attack_offset: float = 0.06
