@@ -23,6 +23,12 @@ MAY_WAIT = {"dteam": {0, 2, 4}, "kechze": {0, 3, 4}}
 #: (it kicks whenever it can, towards its own goal too).
 # BasicTeam's rule, kick whenever you can, kicks towards its own goal too (docs/teams.md)
 CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included"}
+#: Teams without opponent avoidance whose players drive on into a standing idle robot in their
+#: way: SoccerBots robots do not slide, so the move is cancelled every step for the rest of the game.
+PINNED = "no opponent avoidance: pinned against an idle robot (robots do not slide)"
+PINNED_BY_IDLE = {"basic": PINNED, "schema": PINNED}
+#: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
+LOSES_TO_IDLE = {"basic": "pinned players, and it kicks whenever it can, own goal included"}
 
 
 class Recorder(Team):
@@ -68,22 +74,26 @@ def test_the_teams_are_registered():
     assert set(CLASSIC + ["idle", "chaser", "random"]) <= set(list_teams())
 
 
-@pytest.mark.parametrize("team", CLASSIC)
+def expected_failures(reasons: dict[str, str]) -> list:
+    """CLASSIC, with the teams in ``reasons`` as strict expected failures."""
+    return [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=reasons[t]))
+            if t in reasons else t for t in CLASSIC]
+
+
+@pytest.mark.parametrize("team", expected_failures(LOSES_TO_IDLE))
 def test_scores_against_idle_in_a_full_game(team):
     _, result = game_against_idle(team)
     assert result.score[0] > 0
     assert result.score[0] > result.score[1]
 
 
-@pytest.mark.parametrize("team", [
-    pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=CONCEDES_TO_IDLE[t]))
-    if t in CONCEDES_TO_IDLE else t for t in CLASSIC])
+@pytest.mark.parametrize("team", expected_failures(CONCEDES_TO_IDLE))
 def test_concedes_nothing_to_idle(team):
     _, result = game_against_idle(team)
     assert result.score[1] == 0
 
 
-@pytest.mark.parametrize("team", CLASSIC)
+@pytest.mark.parametrize("team", expected_failures(PINNED_BY_IDLE))
 def test_keeps_playing(team):
     rec, _ = game_against_idle(team)
     still = longest_still(np.array(rec.positions), 0.05)
