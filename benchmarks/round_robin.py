@@ -40,7 +40,7 @@ def print_head_to_head(s: Standings) -> None:
 
 
 def print_mirror(s: Standings) -> None:
-    print("mirror games (each team against itself, from both ends):")
+    print("mirror games (each team against itself, once a seed):")
     print(f"{'team':10s} {'P':>3s} {'home W-T-L':>11s} {'goals a game':>13s}")
     for team, r in s.mirror.items():
         print(f"{team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>11s} "

@@ -169,7 +169,7 @@ def tournament(
     ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
     results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
     as_json: bool = typer.Option(False, "--json", help="Print the standings as one JSON object."),
-    mirror: bool = typer.Option(False, help="Also each team against itself, from both ends (not in the standings)."),
+    mirror: bool = typer.Option(False, help="Also each team against itself, once a seed (not in the standings)."),
 ) -> None:
     """A round robin: every pair from both ends; standings (W-T-L, goals) and head-to-head."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
@@ -181,7 +181,7 @@ def tournament(
         fail(f"--teams needs two or more different team names, got {teams!r}")
     for name in names:
         check_team(name)
-    total = len(names) * (len(names) - 1) * seeds + (2 * len(names) * seeds if mirror else 0)
+    total = len(names) * (len(names) - 1) * seeds + (len(names) * seeds if mirror else 0)
     with Progress(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
                   TimeRemainingColumn(), console=Console(stderr=True)) as progress:
         task = progress.add_task("games", total=total)

@@ -1,8 +1,8 @@
 """Round robin between scripted teams: every pair, from both ends, over several seeds.
 
 Each game depends only on its own (home, away, seed, end), so the standings are the same whatever
-the number of workers. Mirror games (a team against itself, from each end) are an option; they are
-kept apart from the standings, in ``Standings.mirror``.
+the number of workers. Mirror games (a team against itself, once per seed: from the other end it is
+the same game) are an option; they are kept apart from the standings, in ``Standings.mirror``.
 """
 
 from __future__ import annotations
@@ -74,11 +74,12 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
                 mirror: bool = False) -> Standings:
     """Play every pair of ``teams`` once per seed from each end, through ``runner.run_games``
     (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes); with
-    ``mirror``, also every team against itself, once per seed from each end."""
+    ``mirror``, also every team against itself, once per seed."""
     steps = FieldConfig().cycles(minutes)
-    pairs = list(itertools.combinations(teams, 2)) + ([(t, t) for t in teams] if mirror else [])
     specs = [GameSpec(home, away, seed=seed, home_side=end, max_cycles=steps)
-             for home, away in pairs for seed in seeds for end in SIDES]
+             for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
+    if mirror:
+        specs += [GameSpec(team, team, seed=seed, max_cycles=steps) for team in teams for seed in seeds]
     report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
                        on_result=on_result)
     if report.failed:

@@ -1,4 +1,4 @@
-"""Mirror games in the round robin: each team against itself, from both ends, kept out of the
+"""Mirror games in the round robin: each team against itself once a seed, kept out of the
 standings."""
 
 import json
@@ -11,15 +11,15 @@ from soccer_env.tournament import round_robin
 
 def test_mirror_games_are_played_and_kept_apart_from_the_standings():
     teams = ["chaser", "basic"]
-    plain = round_robin(teams, [0], minutes=0.25)
-    both = round_robin(teams, [0], minutes=0.25, mirror=True)
-    assert len(both.games) == len(plain.games) + 2 * len(teams)  # each team from both ends
+    plain = round_robin(teams, [0, 1], minutes=0.25)
+    both = round_robin(teams, [0, 1], minutes=0.25, mirror=True)
+    assert len(both.games) == len(plain.games) + 2 * len(teams)  # each team once a seed
     assert [r.__dict__ for r in both.table] == [r.__dict__ for r in plain.table]
     assert plain.mirror == {}
     for team in teams:
         own = [g for g in both.games if g.home == g.away == team]
         r = both.mirror[team]
-        assert r.played == len(own) == 2
+        assert r.played == len(own) == 2 and sorted(g.seed for g in own) == [0, 1]
         assert r.goals_for + r.goals_against == sum(sum(g.score) for g in own)
         assert r.goals_per_game == sum(sum(g.score) for g in own) / 2
     assert both.to_dict()["basic"]["mirror"]["played"] == 2
@@ -31,5 +31,5 @@ def test_the_tournament_command_offers_mirror_games():
     assert out.exit_code == 0, out.output
     standings = json.loads(out.stdout)
     assert standings["chaser"]["won"] + standings["chaser"]["tied"] + standings["chaser"]["lost"] == 2
-    assert standings["idle"]["mirror"]["played"] == 2
+    assert standings["idle"]["mirror"]["played"] == 1
     assert standings["idle"]["mirror"]["goals_per_game"] == 0.0  # idle never scores
