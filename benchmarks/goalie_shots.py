@@ -21,7 +21,7 @@ import numpy as np
 from soccer_env import Field, FieldConfig
 from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
-from soccer_env.teams.skills import goalie_spot
+from soccer_env.teams.aikhomog import goalie_spot
 
 CONFIG = FieldConfig()
 SPOTS = [(x, y) for x in (0.8, 0.95, 1.1) for y in (0.0, 0.2, 0.4)]
@@ -40,8 +40,8 @@ def shot(bx: float, by: float, aim_y: float, seed: int, screen: bool) -> bool:
             (-0.5, -0.7), (-0.7, -0.7), (-0.9, -0.7)]
     for k, xy in enumerate(west):
         field.place_robot(k, xy, aim if k == 1 else 0.0)
-    keeper = goalie_spot(complex(-bx, by), CONFIG, R)  # AIKHomoG's own frame: its goal at -x
-    gx, gy = -keeper.real, keeper.imag
+    keeper = goalie_spot(complex(bx, by), -1.0, R, L, CONFIG.goal_half_width)  # east: attacks -x
+    gx, gy = keeper.real, keeper.imag
     east = [(gx, gy), (-1.096, 0.31), (-1.096, -0.31), (-0.3, 0.6), (0.2, -0.6)]
     for k, (x, y) in enumerate(east):
         field.place_robot(5 + k, (x, y), math.atan2(by - y, bx - x))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scenes import CONFIG, GOAL, R, bearing, decide, same_heading, unit, view
 
-from soccer_env.teams.aikhomog import free_direction, kick_position
+from soccer_env.teams.aikhomog import free_direction, goalie_spot, kick_position
 
 D = 2 * R + 0.02  # 0.14: a robot this close blocks 99 degrees either side of it
 ANCHOR = complex(R - CONFIG.half_length, 0.0)  # (-1.31, 0): the goalie spot's x and reference
@@ -69,6 +69,18 @@ def test_the_kick_position_lies_0_0424_behind_the_ball_or_square_to_my_line_of_s
     kp = kick_position(ball, target, R)
     assert abs(kp - ball) == pytest.approx(R / math.sqrt(2))
     assert abs(((kp - ball) * ball.conjugate()).real) < 1e-12  # square to the ball's bearing
+
+
+def test_the_goalie_spot_follows_the_ball_seen_from_the_anchor_or_goes_to_a_post():
+    def spot(ball, fwd=1.0):
+        return goalie_spot(ball, fwd, R, CONFIG.half_length, CONFIG.goal_half_width)
+
+    ball = -1.2 + 0.1j  # from the anchor (-1.31, 0): sine 0.67; from the goal centre it would be 0.51
+    assert spot(ball) == pytest.approx(complex(ANCHOR.real, 0.25 * 0.1 / abs(ball - ANCHOR)))
+    assert spot(-1.34 + 0.05j) == pytest.approx(complex(ANCHOR.real, 0.25))  # beyond the anchor
+    assert spot(-1.34 - 0.05j) == pytest.approx(complex(ANCHOR.real, -0.25))
+    east = 1.2 + 0.1j  # the east team's anchor is (1.31, 0)
+    assert spot(east, -1.0) == pytest.approx(complex(-ANCHOR.real, 0.25 * 0.1 / abs(east + ANCHOR)))
 
 
 #: Five players, each far from the others, the ball and the spots, unless a test moves one.

@@ -161,13 +161,26 @@ def kick_position(ball, target, R):
 
 
 @njit(cache=True)
+def goalie_spot(ball, fwd, R, half_length, goal_half_width):
+    """The goalie spot, absolute, of the team attacking +x (``fwd`` 1) or -x (-1): R in front of
+    its goal line, at y = half the mouth times the sine of the ball's bearing from the spot's
+    anchor on the line's centre, or at a post when the ball is beyond the anchor in x."""
+    anchor = -fwd * (half_length - R)
+    v = ball - anchor
+    if fwd * v.real < 0.0:
+        k = -1.0 if v.imag < 0.0 else 1.0
+    else:
+        k = v.imag / abs(v) if v != 0j else 0.0
+    return complex(anchor, k * goal_half_width)
+
+
+@njit(cache=True)
 def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goal_half_width, out):
     """out (n, 3): every player's motor command, all in absolute coordinates; ``fwd`` is +1 for the
     west team and -1 for the east; ``alone``: the first step, seeing no other robot."""
     n = pos.shape[0]
     forward = 0.0 if fwd > 0 else math.pi
     goal = complex(fwd * half_length, 0.0)
-    anchor = complex(-fwd * (half_length - R), 0.0)
     strikers = (complex(fwd * STRIKER_X * 2 * half_length, goal_half_width + R),
                 complex(fwd * STRIKER_X * 2 * half_length, -goal_half_width - R))
     n_opp = 0 if alone else opp.shape[0]
@@ -213,12 +226,7 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
             y, x = me.imag, me.real
             force += complex(WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
                              WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2)
-            from_anchor = ball - anchor
-            if fwd * from_anchor.real < 0.0:  # the ball beyond the anchor: the goalie spot at a post
-                ky = -1.0 if from_anchor.imag < 0.0 else 1.0
-            else:
-                ky = from_anchor.imag / abs(from_anchor) if from_anchor != 0j else 0.0
-            spots = (complex(anchor.real, ky * goal_half_width), strikers[0], strikers[1])
+            spots = (goalie_spot(ball, fwd, R, half_length, goal_half_width), strikers[0], strikers[1])
             for s in spots:
                 v = s - me
                 if abs(v) < MARGIN:  # I hold this spot
