@@ -4,6 +4,8 @@ import json
 import os
 from pathlib import Path
 
+import pytest
+
 from soccer_env.runner import GameSpec, play_game, run_games
 
 SHORT = 600  # 30 s games: the runner is under test here, not the teams
@@ -53,6 +55,7 @@ def test_interrupted_run_resumes_without_replaying(tmp_path):
     assert len(keys) == len(set(keys)) == 6
 
 
+@pytest.mark.slow
 def test_a_dead_worker_costs_only_its_game(tmp_path, monkeypatch):
     monkeypatch.setenv("MARKETSOCCER_TEST_MARKER", str(tmp_path / "crashed"))
     report = run_games(specs(), workers=2, game=crashing_game, retries=1)
@@ -69,6 +72,7 @@ def test_an_exception_is_retried_then_reported_serially_too():
     assert all(report.results[i] is not None for i in (0, 1, 3))
 
 
+@pytest.mark.slow
 def test_ray_runs_the_same_games():
     """Against a local Ray instance (the optional extra marketsoccer[ray], part of the test extras)."""
     import ray
