@@ -193,7 +193,7 @@ class QLambdaAgent:
         return {"tile_coder": self.coder.config.to_dict(), "qlambda": asdict(self.config), "n_actions": self.n_actions}
 
     def save(self, path, extra: dict | None = None) -> None:
-        """Write weights, tile-coder layout, hyperparameters and package version to `path` (.npz).
+        """Write weights, tile-coder layout and hyperparameters to `path` (.npz).
 
         `extra` (JSON-able) is stored beside them, e.g. the configuration of the run that trained
         the agent; `checkpoint.read(path)[1]["extra"]` gives it back."""
@@ -214,18 +214,26 @@ class QLambdaAgent:
         found = checkpoint.first_difference(mine, theirs)
         if found:
             raise ValueError(f"checkpoint {path} does not match this agent: {found}")
-        np.copyto(self.weights, arrays["weights"])
-        self.decisions = int(meta["decisions"])
+        weights = checkpoint.weights(path, arrays, self.weights.shape)
+        if not isinstance(meta.get("decisions"), int):
+            raise ValueError(f"checkpoint {path}: decisions: expected a whole number, got {meta.get('decisions')!r}")
+        np.copyto(self.weights, weights)
+        self.decisions = meta["decisions"]
 
     @classmethod
     def from_checkpoint(cls, path, *, rng: np.random.Generator | int, config: QLambdaConfig | None = None,
                         backend: str = "auto") -> QLambdaAgent:
         """A new agent with the checkpoint's tile coder and weights, and its hyperparameters unless `config`."""
         arrays, meta = checkpoint.read(path)
-        stored = QLambdaConfig(**meta["qlambda"])  # fields added since take their defaults
-        agent = cls(TileCoder(TileCoderConfig(**meta["tile_coder"])), meta["n_actions"], config or stored,
-                    rng=rng, backend=backend)
-        np.copyto(agent.weights, arrays["weights"])
-        agent.decisions = int(meta["decisions"])
+        try:
+            stored = QLambdaConfig(**meta["qlambda"])  # fields added since take their defaults
+            coder = TileCoder(TileCoderConfig(**meta["tile_coder"]))
+            n_actions, decisions = int(meta["n_actions"]), int(meta["decisions"])
+        except (KeyError, TypeError, ValueError) as err:
+            raise ValueError(f"checkpoint {path}: its metadata does not describe an agent: "
+                             f"{type(err).__name__}: {err}") from None
+        agent = cls(coder, n_actions, config or stored, rng=rng, backend=backend)
+        np.copyto(agent.weights, checkpoint.weights(path, arrays, agent.weights.shape))
+        agent.decisions = decisions
         return agent
 

@@ -1,9 +1,8 @@
-"""Checkpoints: round trip, what they carry, atomic writes, and loud refusal of a mismatched agent."""
+"""Checkpoints: round trip, what they carry, atomic writes, and loud refusal of a mismatched agent
+or a damaged file (every error names the file)."""
 
 import dataclasses
 import json
-from importlib.metadata import version
-
 import numpy as np
 import pytest
 
@@ -45,7 +44,7 @@ def test_the_file_is_plain_numpy_and_carries_the_configuration(tmp_path):
     with np.load(path, allow_pickle=False) as data:
         meta = json.loads(str(data["meta"]))
         assert data["weights"].shape == (TileCoder(paper_tiling("paper")).n_features, 4)
-    assert meta["package_version"] == version("marketsoccer")
+    assert "package_version" not in meta  # learners stands alone: its callers record versions in extra
     assert meta["qlambda"] == dataclasses.asdict(CONFIG) and meta["n_actions"] == 4
     assert meta["tile_coder"] == json.loads(json.dumps(paper_tiling("paper").to_dict()))
 
@@ -110,3 +109,46 @@ def test_extra_metadata_travels_with_the_checkpoint(tmp_path):
     assert ckpt.read(path)[1]["extra"] == {"run": {"opponent": "riy", "games": 3}}
     agent.save(path)
     assert ckpt.read(path)[1]["extra"] == {}
+
+
+@pytest.mark.parametrize("damage", ["empty", "cut", "garbage"])
+def test_a_damaged_file_is_one_error_naming_it(tmp_path, damage):
+    path = tmp_path / "agent.npz"
+    trained_agent().save(path)
+    data = path.read_bytes()
+    path.write_bytes({"empty": b"", "cut": data[: len(data) // 2], "garbage": b"\x00\xff" * 100}[damage])
+    agent = QLambdaAgent(TileCoder(paper_tiling("paper")), 4, CONFIG, rng=0)
+    for load in (agent.load, lambda p: QLambdaAgent.from_checkpoint(p, rng=0), ckpt.read):
+        with pytest.raises(ValueError, match=f"checkpoint {path}: unreadable"):
+            load(path)
+    with pytest.raises(FileNotFoundError, match=str(tmp_path / "none.npz")):
+        ckpt.read(tmp_path / "none.npz")
+
+
+@pytest.mark.parametrize("weights, message", [
+    (lambda w: np.where(np.arange(w.size).reshape(w.shape) == 7, np.nan, w), "1 values are NaN or infinite"),
+    (lambda w: np.full_like(w, np.inf), "are NaN or infinite"),
+    (lambda w: w[:-1], "expected floats of shape"),
+    (lambda w: w.astype(np.int64), "expected floats of shape"),
+])
+def test_bad_weights_are_refused_at_load(tmp_path, weights, message):
+    path = tmp_path / "agent.npz"
+    saved = trained_agent()
+    saved.save(path)
+    arrays, meta = ckpt.read(path)
+    ckpt.write(path, {"weights": weights(arrays["weights"])}, meta)
+    agent = QLambdaAgent(TileCoder(paper_tiling("paper")), 4, CONFIG, rng=0)
+    with pytest.raises(ValueError, match=f"checkpoint {path}: weights: .*{message}"):
+        agent.load(path)
+    with pytest.raises(ValueError, match=message):
+        QLambdaAgent.from_checkpoint(path, rng=0)
+    assert not agent.weights.any()
+
+
+def test_temporary_files_of_interrupted_saves_are_removed(tmp_path):
+    trained_agent().save(tmp_path / "agent.npz")
+    left = tmp_path / ".agent.npz.k2j3h.tmp"
+    left.write_bytes(b"half a checkpoint")
+    (tmp_path / "notes.tmp").write_text("not ours")
+    assert ckpt.remove_temporary(tmp_path) == [left]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["agent.npz", "notes.tmp"]
