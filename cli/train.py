@@ -24,9 +24,7 @@ import dataclasses
 import json
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Callable
 
@@ -249,7 +247,9 @@ def train(config: TrainConfig, run: Path, resume: bool = False,
 
     pool = None
     if config.workers > 1:
-        pool = ProcessPoolExecutor(config.workers, mp_context=get_context("spawn"))
+        from soccer_env.runner import worker_pool
+
+        pool = worker_pool(config.workers)
     try:
         while done < config.games:
             batch = list(range(done, min(done + config.workers, config.games)))

@@ -1,10 +1,19 @@
-"""Many games: parallel equals serial, resume without replaying, a crash costs only its game."""
+"""Many games: parallel equals serial, resume without replaying, a crash costs only its game, a
+damaged results file costs only its bad lines, and no worker outlives its parent."""
 
 import json
 import os
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
-from soccer_env.runner import GameSpec, play_game, run_games
+import pytest
+
+from soccer_env.runner import GameSpec, check_ray_address, play_game, run_games
+
+ROOT = Path(__file__).resolve().parent.parent
 
 SHORT = 600  # 30 s games: the runner is under test here, not the teams
 
@@ -79,3 +88,118 @@ def test_ray_runs_the_same_games():
     finally:
         ray.shutdown()
     assert [r.to_dict() for r in report.results] == [r.to_dict() for r in run_games(specs(4)).results]
+
+
+def damaged(lines: list[bytes], kind: str) -> tuple[list[bytes], int]:
+    """The results file's lines with one damage; the line number (1-based) that is bad."""
+    row = json.loads(lines[1])
+    if kind == "missing field":
+        del row["result"]["kicks"]
+    elif kind == "extra field":
+        row["result"]["colour"] = "blue"
+    edited = json.dumps(row).encode()
+    return {"garbage": ([lines[0], b"no game here", *lines[1:]], 2),
+            "blank": ([lines[0], b"", *lines[1:]], 2),
+            "binary": ([lines[0], b"\x00\x9f\xff\xfe", *lines[1:]], 2),
+            "cut mid-file": ([lines[0], lines[1][: len(lines[1]) // 2], lines[2]], 2),
+            "missing field": ([lines[0], edited, lines[2]], 2),
+            "extra field": ([lines[0], edited, lines[2]], 2)}[kind]
+
+
+@pytest.mark.parametrize("kind", ["garbage", "blank", "binary", "cut mid-file", "missing field", "extra field"])
+def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind):
+    path = tmp_path / "games.jsonl"
+    run_games(specs()[:3], results_path=path)
+    lines, bad = damaged(path.read_bytes().splitlines(), kind)
+    path.write_bytes(b"".join(line + b"\n" for line in lines))
+    played = []
+    again = run_games(specs(4), results_path=path, on_result=lambda spec, r: played.append(spec.seed))
+    lost = {"cut mid-file": [1], "missing field": [1], "extra field": [1]}.get(kind, [])
+    assert sorted(played) == sorted(lost + [3]) and again.resumed == 4 - len(played)
+    assert len(again.skipped) == 1 and f"{path} line {bad}: " in again.skipped[0]
+    assert "played again" in again.skipped[0]
+    assert [r.to_dict() for r in again.results] == [r.to_dict() for r in run_games(specs(4)).results]
+    kept = path.read_bytes().splitlines()
+    assert kept[: len(lines)] == lines  # nothing that was there is lost, the bad line included
+    assert len(kept) == len(lines) + len(played)
+
+
+def test_a_cut_last_line_is_removed_and_a_whole_one_without_newline_kept(tmp_path):
+    path = tmp_path / "games.jsonl"
+    run_games(specs()[:2], results_path=path)
+    text = path.read_bytes()
+    path.write_bytes(text[:-1])  # the second line lost only its newline
+    again = run_games(specs(3), results_path=path)
+    assert again.resumed == 2 and not again.skipped
+    assert [json.loads(line)["spec"]["seed"] for line in path.read_bytes().splitlines()] == [0, 1, 2]
+
+
+@pytest.mark.parametrize("where, message", [
+    (lambda tmp: tmp, "is a directory"),
+    (lambda tmp: tmp / "afile" / "games.jsonl", "afile is a file, not a directory"),
+    (lambda tmp: Path("/proc/marketsoccer-test/games.jsonl"), "cannot be written"),
+])
+def test_an_unwritable_results_file_fails_before_any_game(tmp_path, where, message):
+    (tmp_path / "afile").write_text("")
+    played = []
+    with pytest.raises(ValueError, match=f"results file {where(tmp_path)}.*{message}"):
+        run_games(specs(2), results_path=where(tmp_path), game=lambda spec: played.append(spec))
+    assert played == []
+
+
+def test_an_unreachable_ray_address_fails_at_once_naming_it():
+    with pytest.raises(RuntimeError, match="no Ray cluster answers at 127.0.0.1:1"):
+        run_games(specs(1), ray_address="127.0.0.1:1")
+    with pytest.raises(ValueError, match="'nowhere'"):
+        check_ray_address("nowhere")
+
+
+def state(pid: int) -> str | None:
+    """A process's state letter (Z: dead, not yet reaped), or None when it is gone."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return None
+
+
+def wait_dead(pids: list[int], limit: float = 60.0) -> list[int]:
+    """The processes of ``pids`` still alive after up to ``limit`` seconds of waiting."""
+    deadline = time.monotonic() + limit
+    while time.monotonic() < deadline and any(state(p) not in (None, "Z") for p in pids):
+        time.sleep(0.1)
+    return [p for p in pids if state(p) not in (None, "Z")]
+
+
+def python_env() -> dict:
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+
+
+@pytest.mark.parametrize("command", [
+    ["games=1", "eval", "--team", "chaser", "--opponent", "idle", "--games", "6", "--minutes", "0.5",
+     "--workers", "2"],
+    ["training=2", "train", "--games", "6", "--minutes", "0.05", "--workers", "2", "--eval-games", "0"],
+])
+def test_workers_die_with_their_parent_under_kill_9(tmp_path, command):
+    where, *args = command
+    if args[0] == "train":
+        args += ["--out", str(tmp_path / "run")]
+    pids = tmp_path / "pids"
+    with (tmp_path / "out").open("w") as out:  # not a pipe: a surviving worker would hold it open
+        proc = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), where, str(pids), *args],
+                              stdout=out, stderr=out, env=python_env())
+    assert proc.returncode == -signal.SIGKILL, (tmp_path / "out").read_text()
+    children = [int(p) for p in pids.read_text().split()]
+    assert len(children) >= 2  # the two workers (and multiprocessing's resource tracker)
+    assert wait_dead(children) == []
+
+
+def test_a_worker_whose_parent_is_gone_exits(tmp_path):
+    """The watcher thread alone (as on systems without prctl): the parent exits, the worker follows."""
+    worker = ("import sys, time; from soccer_env.runner import die_with_parent; sys.platform = 'other'; "
+              "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)")
+    parent = ("import os, subprocess, sys; "
+              f"p = subprocess.Popen([sys.executable, '-c', {worker!r}, str(os.getpid())], stdout=subprocess.PIPE); "
+              "assert p.stdout.readline() == b'ready\\n'; print(p.pid, flush=True)")
+    out = subprocess.run([sys.executable, "-c", parent], capture_output=True, text=True, env=python_env(),
+                         check=True)
+    assert wait_dead([int(out.stdout)]) == []

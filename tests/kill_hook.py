@@ -1,0 +1,72 @@
+"""Run the marketsoccer command and SIGKILL it at a chosen point, through the hooks the runner and
+the training already call (``on_result`` after a game is saved, ``on_game`` after a checkpoint):
+
+    python tests/kill_hook.py games=N|training=N PIDS_FILE marketsoccer-args...
+
+Before dying it writes the ids of its descendant processes (workers, helpers) to PIDS_FILE, one a
+line, so a test can check that none outlives it. Deterministic: no timer, no polling.
+"""
+
+import os
+import signal
+import sys
+from pathlib import Path
+
+
+def descendants(pid: int) -> list[int]:
+    parents = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        parents.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+    found, todo = [], [pid]
+    while todo:
+        for child in parents.get(todo.pop(), []):
+            found.append(child)
+            todo.append(child)
+    return found
+
+
+def main() -> None:
+    where, count = sys.argv[1].split("=")
+    pids_file, args = Path(sys.argv[2]), sys.argv[3:]
+    seen = []
+
+    def count_one(*_):
+        seen.append(1)
+        if len(seen) == int(count):
+            pids_file.write_text("".join(f"{p}\n" for p in descendants(os.getpid())))
+            os.kill(os.getpid(), signal.SIGKILL)  # no chance to tidy up
+
+    import cli.train
+    import soccer_env.runner
+
+    if where == "games":
+        run_games = soccer_env.runner.run_games
+
+        def hooked(*a, on_result=None, **k):
+            def both(spec, result):
+                on_result(spec, result)
+                count_one()
+            return run_games(*a, on_result=both, **k)
+
+        soccer_env.runner.run_games = hooked
+    else:
+        train = cli.train.train
+
+        def hooked(*a, on_game=None, **k):
+            def both(record):
+                on_game(record)
+                count_one()
+            return train(*a, on_game=both, **k)
+
+        cli.train.train = hooked
+    from cli.main import app
+
+    app(args)
+
+
+if __name__ == "__main__":
+    main()
