@@ -20,9 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-from learners import QLambdaAgent, StateLayout, checkpoint, paper_tiling
+from learners import QLambdaAgent, checkpoint
 from market.config import MarketConfig
-from market.coordinator import cost_high, market_state
+from market.coordinator import MARKET_ROLES, cost_high, market_state, played_roles
 from market.engine import Market
 from market.roles import N_ACTIONS, Role, as_action
 from soccer_env.config import FieldConfig
@@ -31,10 +31,6 @@ from soccer_env.teams import Team, register_team
 
 from cli.train import TrainConfig
 
-STATE_LAYOUT = StateLayout(n_categories=5)
-"""The 33-value state as cli.train tiles it (the nearest player's number, 1..4, is the category)."""
-MARKET_ROLES = (Role.ATTACKER, Role.GOALIE, Role.OUT)
-"""Roles the market keeps whatever the learner chose (as MarketCoordinator.step)."""
 SITUATIONS = ("attack", "defence")
 """The ball in the opponents' half, and in the own half."""
 ROLE_NAMES = tuple(Role(a).name for a in range(N_ACTIONS))
@@ -65,7 +61,7 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
         train_config = TrainConfig(**stored)
     except ValueError as err:
         raise ValueError(f"checkpoint {path}: extra.train_config: {err}") from err
-    expected = json.loads(json.dumps({"tile_coder": paper_tiling(train_config.tiling, STATE_LAYOUT).to_dict(),
+    expected = json.loads(json.dumps({"tile_coder": train_config.tile_coder().to_dict(),
                                       "n_actions": N_ACTIONS}))
     found = checkpoint.first_difference(expected, {key: meta.get(key) for key in expected})
     if found:
@@ -103,7 +99,7 @@ class MarketQLTeam(Team):
         if self.steps % self.interval == 0:
             self._choose(view, decision.roles)
         self.steps += 1
-        roles = [r if r in MARKET_ROLES else self.chosen[k] for k, r in enumerate(decision.roles)]
+        roles = played_roles(decision.roles, {k: r for k, r in enumerate(self.chosen) if r is not None})
         return self.market.act(view, decision, roles)
 
     def _choose(self, view: TeamView, market_roles: list[Role]) -> None:

@@ -15,20 +15,27 @@ With one worker this is plain online training.
 
 The run folder holds ``config.json``, ``metrics.jsonl`` (a line per game), ``checkpoints/`` (one
 per round, written atomically, each carrying this config and the package version) and
-``learning_curve.png``. ``resume`` continues from the last checkpoint without replaying a game.
+``learning_curve.png``. ``resume`` continues from the last checkpoint without replaying a game,
+with the configuration stored in the folder: a different one is refused. A last checkpoint that
+cannot be read (cut by a crash, NaN weights) is passed over, with a warning, for the one before it;
+temporary files of interrupted saves are removed.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import time
 from dataclasses import asdict, dataclass
+from importlib.metadata import version
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
+
+from cli.common import MAX_MINUTES
 
 
 @dataclass(frozen=True)
@@ -43,10 +50,12 @@ class TrainConfig:
     minutes: float = 10.0
     """Length of a training game."""
     seed: int = 0
+    """Seed of the run: the same seed and options train the same weights."""
     algorithm: str = "watkins"
     """"watkins" or "peng" (the paper cites Peng and Williams); with the market's heuristic,
     Watkins's learnt the better team (docs/training.md)."""
     lambda_: float = 0.9
+    """Trace decay lambda."""
     alpha: float = 0.1
     """Step size, divided by the number of active tiles."""
     gamma: float = 0.999
@@ -54,6 +63,7 @@ class TrainConfig:
     epsilon: float = 0.1
     """Exploration at the first game, decaying linearly to ``epsilon_final`` at the last."""
     epsilon_final: float = 0.01
+    """Exploration at the last game."""
     tiling: str = "fine"
     """Tile preset of learners.paper_tiling: "fine" or "paper"."""
     decision_interval: int = 10
@@ -68,7 +78,9 @@ class TrainConfig:
     the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
     market's role only where it has learnt that much better (docs/training.md)."""
     workers: int = 1
-    """Games played in parallel per round."""
+    """Games played in parallel per round, each in its own process. Part of the experiment: a round's
+    games all start from the same weights, so 2 workers train other weights than 1 (each setting
+    replays exactly)."""
 
     def __post_init__(self) -> None:
         problems = []
@@ -76,6 +88,13 @@ class TrainConfig:
             problems.append(f"games must be at least 1, got {self.games}")
         if self.workers < 1:
             problems.append(f"workers must be at least 1, got {self.workers}")
+        if not (math.isfinite(self.minutes) and 0 < self.minutes <= MAX_MINUTES):
+            problems.append(f"minutes must be a number of minutes in (0, {MAX_MINUTES}], got {self.minutes}")
+        if self.seed < 0:
+            problems.append(f"seed must be a whole number >= 0, got {self.seed}")
+        if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
+            problems.append(f"ball_progress_reward and heuristic_weight must be finite, got "
+                            f"{self.ball_progress_reward} and {self.heuristic_weight}")
         if self.tiling not in ("fine", "paper"):
             problems.append(f"tiling must be 'fine' or 'paper', got {self.tiling!r}")
         if self.decision_interval < 1:
@@ -86,6 +105,13 @@ class TrainConfig:
         if problems:
             raise ValueError("; ".join(problems))
         self.qlambda()  # the learner checks its own values (algorithm, alpha, gamma, lambda)
+
+    def tile_coder(self):
+        """MarketQL's tiling of the state: the preset ``tiling`` over STATE_LAYOUT."""
+        from learners import StateLayout, paper_tiling
+
+        # the 33-value state of market_state; the nearest player's number, 1..4, is the category
+        return paper_tiling(self.tiling, StateLayout(n_categories=5))
 
     @property
     def steps(self) -> int:
@@ -115,26 +141,40 @@ class TrainConfig:
 
 # ---------------------------------------------------------------------- one training game
 _SESSION: dict = {}
+"""What a process keeps between games: the tile coder and the envs (never an agent's state)."""
 
 
-def _learner(config: TrainConfig):
-    """This process's coder and four agents on one shared table (built once per process)."""
+def _coder(config: TrainConfig):
+    """This process's tile coder for ``config`` (built once: its tables take a while)."""
     key = json.dumps(asdict(config), sort_keys=True)
     if _SESSION.get("key") != key:
-        from learners import QLambdaAgent, StateLayout, TileCoder, paper_tiling
+        from learners import TileCoder
 
-        from market import N_ACTIONS
+        _SESSION.update(key=key, coder=TileCoder(config.tile_coder()), envs={})
+    return _SESSION["coder"]
 
-        coder = TileCoder(paper_tiling(config.tiling, StateLayout(n_categories=5)))  # nearest player 1..4
-        first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(), rng=0)
-        agents = [first] + [first.teammate(rng=k) for k in range(1, 4)]
-        _SESSION.update(key=key, agents=agents, envs={})
-    return _SESSION["agents"]
+
+def agents_for(config: TrainConfig, weights: np.ndarray | None, game: int, decisions: int) -> list:
+    """The four learning agents of training game ``game``, on one table starting from ``weights``
+    (a copy: the caller's array is left alone), with the game's epsilon and generators."""
+    from learners import QLambdaAgent
+
+    from market import N_ACTIONS
+
+    coder = _coder(config)
+    table = np.zeros((coder.n_features, N_ACTIONS)) if weights is None else np.array(weights, dtype=np.float64)
+    first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(game), rng=np.random.default_rng([config.seed, game, 0]),
+                         weights=table)
+    agents = [first] + [first.teammate(rng=np.random.default_rng([config.seed, game, k])) for k in range(1, 4)]
+    for agent in agents:
+        agent.decisions = decisions  # the run's count so far, as a loaded checkpoint restores it
+    return agents
 
 
 def _env(config: TrainConfig, game: int):
     import market
 
+    _coder(config)
     kwargs = config.env_kwargs(game)
     envs = _SESSION["envs"]
     if kwargs["home_side"] not in envs:
@@ -147,13 +187,8 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
     figures. Everything is seeded from (config.seed, game): a game replays exactly."""
     from market.roles import as_action  # the market's own role: the learner's heuristic
 
-    agents = _learner(config)
+    agents = agents_for(config, weights, game, decisions)
     env = _env(config, game)
-    np.copyto(agents[0].weights, weights)
-    for k, agent in enumerate(agents):
-        agent.config = config.qlambda(game)
-        agent.rng = np.random.default_rng([config.seed, game, k])
-        agent.decisions = decisions
     names = env.possible_agents
     start = time.perf_counter()
     obs, infos = env.reset(seed=config.game_seed(game))
@@ -201,48 +236,94 @@ def checkpoints(run: Path) -> list[Path]:
 
 def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_done: int, decisions: int) -> Path:
     """Atomic, and carrying the run's config and the package version (learners' checkpoint format)."""
-    agents = _learner(config)
-    np.copyto(agents[0].weights, weights)
-    agents[0].decisions = decisions
-    agents[0].config = config.qlambda(max(games_done - 1, 0))
+    agent = agents_for(config, weights, max(games_done - 1, 0), decisions)[0]
     path = checkpoint_path(run, games_done)
     path.parent.mkdir(parents=True, exist_ok=True)
-    agents[0].save(path, extra={"train_config": asdict(config), "games_done": games_done})
+    agent.save(path, extra={"train_config": asdict(config), "games_done": games_done,
+                            "package_version": version("marketsoccer")})
     return path
 
 
-def read_run(run: Path) -> tuple[TrainConfig, np.ndarray | None, int, int]:
-    """The run's config, and the weights, games done and decisions of its last checkpoint."""
+def stored_config(run: Path) -> TrainConfig:
+    """The configuration a run folder was started with; a ValueError naming the file if unreadable."""
+    path = run / "config.json"
+    try:
+        return TrainConfig(**json.loads(path.read_text()))
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no training run to resume in {run} ({path.name} is missing)") from None
+    except (OSError, ValueError, TypeError) as err:
+        raise ValueError(f"{path}: not a training configuration ({err})") from None
+
+
+def last_good_checkpoint(run: Path, config: TrainConfig, warn: Callable[[str], None]):
+    """Weights, games done and decisions of the run's newest readable checkpoint, passing over (with
+    a warning each) those a crash or a disk left unreadable; (None, 0, 0) when there is none."""
     from learners import checkpoint
 
-    config = TrainConfig(**json.loads((run / "config.json").read_text()))
-    found = checkpoints(run)
-    if not found:
-        return config, None, 0, 0
-    arrays, meta = checkpoint.read(found[-1])
-    return config, arrays["weights"], int(meta["extra"]["games_done"]), int(meta["decisions"])
+    from market import N_ACTIONS
+
+    shape = (_coder(config).n_features, N_ACTIONS)
+    for path in reversed(checkpoints(run)):
+        try:
+            arrays, meta = checkpoint.read(path)
+            weights = checkpoint.weights(path, arrays, shape)
+            done, decisions = int(meta["extra"]["games_done"]), int(meta["decisions"])
+        except (ValueError, KeyError, TypeError) as err:
+            message = str(err) if str(path) in str(err) else f"checkpoint {path}: {type(err).__name__}: {err}"
+            warn(f"{message}: passed over for the checkpoint before it")
+            continue
+        return weights, done, decisions
+    return None, 0, 0
 
 
-def train(config: TrainConfig, run: Path, resume: bool = False,
-          on_game: Callable[[dict], None] | None = None) -> list[dict]:
-    """Train (or, with ``resume``, continue) the run in folder ``run``; return every game's record."""
+def read_run(run: Path, warn: Callable[[str], None] = lambda message: None):
+    """The run's config, and the weights, games done and decisions of its last good checkpoint."""
+    config = stored_config(run)
+    return (config, *last_good_checkpoint(run, config, warn))
+
+
+def contradictions(stored: TrainConfig, config: TrainConfig) -> list[str]:
+    """The fields where ``config`` differs from the run's ``stored`` one, as "name: stored, not given"."""
+    return [f"{f.name}: {getattr(stored, f.name)!r}, not {getattr(config, f.name)!r}"
+            for f in dataclasses.fields(TrainConfig) if getattr(stored, f.name) != getattr(config, f.name)]
+
+
+def train(config: TrainConfig | None, run: Path, resume: bool = False,
+          on_game: Callable[[dict], None] | None = None,
+          on_warning: Callable[[str], None] | None = None) -> list[dict]:
+    """Train (or, with ``resume``, continue) the run in folder ``run``; return every game's record.
+
+    Resuming uses the configuration stored in ``run`` (``config`` may be None); a ``config`` that
+    differs from it is a ValueError listing the differences. ``on_warning`` hears of checkpoints
+    passed over and temporary files removed (default: nothing is said)."""
     run = Path(run)
+    warn = on_warning or (lambda message: None)
     metrics = run / "metrics.jsonl"
     if resume:
-        if not (run / "config.json").exists():
-            raise FileNotFoundError(f"no training run to resume in {run} (config.json is missing)")
-        stored, weights, done, decisions = read_run(run)
-        config = dataclasses.replace(stored, games=config.games, workers=config.workers)
+        stored = stored_config(run)
+        if config is not None and contradictions(stored, config):
+            raise ValueError(f"{run} holds a run with another configuration ("
+                             + "; ".join(contradictions(stored, config))
+                             + "): resume it with its own, or train into another folder")
+        config = stored
+        weights, done, decisions = last_good_checkpoint(run, config, warn)
         lines = metrics.read_text().splitlines() if metrics.exists() else []
         metrics.write_text("".join(line + "\n" for line in lines[:done]))  # games past the checkpoint replay
     else:
+        if config is None:
+            raise ValueError("a new training run needs a TrainConfig")
         if (run / "config.json").exists():
             raise FileExistsError(f"{run} already holds a training run: use --resume, or another --out")
         run.mkdir(parents=True, exist_ok=True)
         (run / "config.json").write_text(json.dumps(asdict(config), indent=2) + "\n")
         weights, done, decisions = None, 0, 0
+    if (run / "checkpoints").is_dir():
+        from learners import checkpoint
+
+        for tmp in checkpoint.remove_temporary(run / "checkpoints"):
+            warn(f"removed {tmp}, left by a save that was interrupted")
     if weights is None:
-        weights = np.zeros_like(_learner(config)[0].weights)
+        weights = agents_for(config, None, 0, 0)[0].weights
     records = [json.loads(line) for line in metrics.read_text().splitlines()] if metrics.exists() else []
 
     pool = None

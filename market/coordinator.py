@@ -82,6 +82,15 @@ N_LOGICAL = 9
 N_STATE = N_PERCEPTUAL + N_LOGICAL
 
 
+MARKET_ROLES = (Role.ATTACKER, Role.GOALIE, Role.OUT)
+"""Roles the market keeps whatever the learner chose: the primary attacker, the goalie, a removed player."""
+
+
+def played_roles(market_roles: list[Role], chosen: dict[int, Role]) -> list[Role]:
+    """Each player's role: the market's where it keeps it (or nothing was chosen), else the chosen one."""
+    return [r if r in MARKET_ROLES or k not in chosen else chosen[k] for k, r in enumerate(market_roles)]
+
+
 def cost_high(config: FieldConfig, market_config: MarketConfig) -> np.ndarray:
     """(2 (n - 1),) the observation space's upper bounds of the field players' C_ES, then
     C_defender: the longest drive and turn and every robot in the way."""
@@ -176,8 +185,7 @@ class MarketCoordinator(ParallelEnv, EzPickle):
         chosen = self._roles(actions)
         reward, steps = 0.0, 0
         while True:
-            roles = [r if r in (Role.ATTACKER, Role.GOALIE, Role.OUT) or k not in chosen else chosen[k]
-                     for k, r in enumerate(self.decision.roles)]
+            roles = played_roles(self.decision.roles, chosen)
             motors = self.market.act(self.env.view(), self.decision, roles)
             _, field_rewards, _, field_trunc, field_infos = self.env.step(
                 {f"blue_{k}": motors[k] for k in range(self.n)})

@@ -21,6 +21,7 @@ import os
 import signal
 import socket
 import sys
+import tempfile
 import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -146,21 +147,25 @@ def _append(path: Path, spec: GameSpec, result: MatchResult) -> None:
         os.fsync(f.fileno())
 
 
-def check_results_path(path: Path) -> None:
-    """Fail before any game if the results file cannot be written: a ValueError naming it."""
-    if path.is_dir():
-        raise ValueError(f"results file {path} is a directory: expected a file name (JSON lines)")
-    ancestor = path.parent
+def check_writable(path: str | Path, what: str, folder: bool = False) -> None:
+    """Fail early if ``path`` cannot be written: a ValueError naming ``what`` and the path. ``path``
+    is a file (with ``folder``, a folder); missing folders on the way are made."""
+    path = Path(path)
+    if path.exists() and path.is_dir() != folder:
+        raise ValueError(f"{what} {path} is a {'file' if folder else 'folder'}: expected a {'folder' if folder else 'file'}")
+    home = path if folder else path.parent
+    ancestor = home
     while not ancestor.exists():
         ancestor = ancestor.parent
     if not ancestor.is_dir():
-        raise ValueError(f"results file {path}: {ancestor} is a file, not a directory")
+        raise ValueError(f"{what} {path}: {ancestor} is a file, not a folder")
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with path.open("a"):
-            pass
+        home.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=home).close()
+        if path.is_file():
+            path.open("a").close()
     except OSError as err:
-        raise ValueError(f"results file {path} cannot be written: {err.strerror or err}") from None
+        raise ValueError(f"{what} {path} cannot be written: {err.strerror or err}") from None
 
 
 def run_games(specs: list[GameSpec], workers: int = 1, results_path: str | Path | None = None,
@@ -178,7 +183,7 @@ def run_games(specs: list[GameSpec], workers: int = 1, results_path: str | Path 
     path = Path(results_path) if results_path is not None else None
     report = RunReport(results=[None] * len(specs))
     if path is not None:
-        check_results_path(path)
+        check_writable(path, "results file")
     done = _load(path, report.skipped) if path is not None else {}
     todo: dict[str, list[int]] = {}
     for i, spec in enumerate(specs):

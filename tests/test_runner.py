@@ -135,8 +135,8 @@ def test_a_cut_last_line_is_removed_and_a_whole_one_without_newline_kept(tmp_pat
 
 
 @pytest.mark.parametrize("where, message", [
-    (lambda tmp: tmp, "is a directory"),
-    (lambda tmp: tmp / "afile" / "games.jsonl", "afile is a file, not a directory"),
+    (lambda tmp: tmp, "is a folder: expected a file"),
+    (lambda tmp: tmp / "afile" / "games.jsonl", "afile is a file, not a folder"),
     (lambda tmp: Path("/proc/marketsoccer-test/games.jsonl"), "cannot be written"),
 ])
 def test_an_unwritable_results_file_fails_before_any_game(tmp_path, where, message):

@@ -47,6 +47,6 @@ def make_team(team: str | Team, **kwargs) -> Team:
     if team not in _REGISTRY:
         _load_entry_points(team)
     if team not in _REGISTRY:
-        known = ", ".join(sorted(_REGISTRY))
+        known = ", ".join(list_teams())  # every plugin's teams too, not only those imported so far
         raise ValueError(f"unknown team {team!r}: expected one of {known}")
     return _REGISTRY[team].factory(**kwargs)

@@ -1,0 +1,145 @@
+"""What the commands share: one-line errors, teams from the command line, output checks, the field,
+and series of games with a progress bar. cli/main.py and cli/reproduce.py both build on it."""
+
+from __future__ import annotations
+
+import math
+from contextlib import contextmanager
+from pathlib import Path
+
+import typer
+from rich.console import Console
+from rich.markup import escape
+
+PHYSICS = ("soccerbots", "rigid")
+"""The field's engines (soccer_env.FieldConfig.physics): SoccerBots' rules, or rigid bodies (pymunk)."""
+MAX_MINUTES = 1440.0
+"""The longest game a command plays: a day of simulated time (a bound that catches typos and inf)."""
+CHECKPOINT_HINT = "RUN/checkpoints/games_NNNNN.npz, written by `marketsoccer train`"
+
+
+def fail(message: str) -> None:
+    """One clear line on stderr, exit code 2: no traceback for bad input."""
+    Console(stderr=True).print(f"[bold red]error:[/] {escape(message)}")  # keeps [video] and lists
+    raise typer.Exit(2)
+
+
+def warn(message: str) -> None:
+    Console(stderr=True).print(f"[yellow]warning:[/] {escape(message)}")
+
+
+def check_minutes(minutes: float) -> float:
+    """Typer callback: a game length in (0, MAX_MINUTES] simulated minutes, finite."""
+    if not (math.isfinite(minutes) and 0.05 <= minutes <= MAX_MINUTES):
+        raise typer.BadParameter(f"expected simulated minutes in [0.05, {MAX_MINUTES:g}], got {minutes}")
+    return minutes
+
+
+def minutes_option(default: float, help: str):
+    return typer.Option(default, callback=check_minutes, help=help)
+
+
+def seed_option(help: str):
+    return typer.Option(0, min=0, help=help)
+
+
+def physics_option():
+    return typer.Option("soccerbots", help=f"The field's physics: {' or '.join(PHYSICS)} "
+                                           "(SoccerBots' rules, or rigid bodies with momentum).")
+
+
+def field_config(physics: str):
+    """The FieldConfig of a command's ``--physics``."""
+    from soccer_env import FieldConfig
+
+    if physics not in PHYSICS:
+        fail(f"--physics must be one of {', '.join(PHYSICS)}, got {physics!r}")
+    return FieldConfig(physics=physics)
+
+
+def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
+    """A team from the command line: a registered name, or ``marketql:PATH`` (a MarketQL checkpoint);
+    a bare ``marketql`` takes ``checkpoint`` (--checkpoint). Built once here, so a bad name or
+    checkpoint is one clear line before any game."""
+    from soccer_env import list_teams, make_team
+
+    name, sep, path = spec.partition(":")
+    kwargs = {"checkpoint": path} if sep else {"checkpoint": str(checkpoint)} if checkpoint and name == "marketql" else {}
+    if name == "marketql" and not kwargs:
+        fail(f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, "
+             f"or name the team marketql:PATH")
+    if name not in list_teams():
+        fail(f"unknown team {name!r}: expected one of {', '.join(list_teams())} (marketql as marketql:PATH)")
+    try:
+        make_team(name, **kwargs)
+    except TypeError:
+        fail(f"team {name} takes no checkpoint: {spec!r}")
+    except (ValueError, FileNotFoundError) as err:
+        fail(str(err))
+    return name, kwargs
+
+
+def check_output(path: Path, option: str, folder: bool = False) -> None:
+    """Fail before any game, in one line, if ``path`` cannot be written (see runner.check_writable)."""
+    from soccer_env.runner import check_writable
+
+    try:
+        check_writable(path, option, folder=folder)
+    except ValueError as err:
+        fail(str(err))
+
+
+@contextmanager
+def progress_bar(*columns):
+    """A progress bar on stderr that an error takes away with it (no empty bar above the error)."""
+    from rich.progress import Progress
+
+    progress = Progress(*columns, console=Console(stderr=True))
+    with progress:
+        try:
+            yield progress
+        except BaseException:
+            progress.live.transient = True
+            raise
+
+
+def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float, team_kwargs: dict | None = None,
+               field=None, opponent_kwargs: dict | None = None):
+    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
+    from soccer_env import FieldConfig
+    from soccer_env.runner import GameSpec, kwargs_of
+
+    field = field or FieldConfig()
+    steps = field.cycles(minutes)
+    return [GameSpec(team, opponent, seed=seed + i // 2, home_side=("west", "east")[i % 2], max_cycles=steps,
+                     home_kwargs=kwargs_of(team_kwargs), away_kwargs=kwargs_of(opponent_kwargs), field=field)
+            for i in range(games)]
+
+
+def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
+    """Run games with a progress bar showing the running W-T-L; one clear line per failed game and
+    per line of the results file that could not be read."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
+
+    from soccer_env.runner import run_games
+
+    tally = {"W": 0, "T": 0, "L": 0}
+    with progress_bar(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                      TextColumn("W-T-L {task.fields[record]}"), TimeRemainingColumn()) as progress:
+        task = progress.add_task(label, total=len(specs), record="0-0-0")
+
+        def on_result(spec, result):
+            tally[result.outcome] += 1
+            progress.update(task, advance=1, record=f"{tally['W']}-{tally['T']}-{tally['L']}")
+
+        try:
+            report = run_games(specs, workers=workers, results_path=results, ray_address=ray_address,
+                               on_result=on_result)
+        except (ValueError, RuntimeError) as err:
+            fail(str(err))
+        progress.update(task, completed=len(specs))
+    for line in report.skipped:
+        warn(line)
+    for key, error in report.failed.items():
+        Console(stderr=True).print(f"[yellow]game {escape(key)} failed after retries:[/] {escape(error)}")
+    return report
