@@ -16,7 +16,7 @@ setup: $(STAMP)
 
 # a short but real MarketQL training against RIYTeam, then its evaluation: a few minutes
 train: $(STAMP)
-	$(VENV)/bin/marketsoccer train --out runs/train-$$(date +%Y%m%d-%H%M%S)
+	$(VENV)/bin/marketsoccer train --games 20 --workers 2 --out runs/train-$$(date +%Y%m%d-%H%M%S)
 
 test: $(STAMP)
 	SDL_VIDEODRIVER=dummy $(PY) -m pytest -n 2 -q

@@ -11,8 +11,8 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-PHYSICS = ("soccerbots", "rigid")
-"""The field's engines (soccer_env.FieldConfig.physics): SoccerBots' rules, or rigid bodies (pymunk)."""
+from soccer_env.config import PHYSICS
+
 MAX_MINUTES = 1440.0
 """The longest game a command plays: a day of simulated time (a bound that catches typos and inf)."""
 CHECKPOINT_HINT = "RUN/checkpoints/games_NNNNN.npz, written by `marketsoccer train`"
@@ -52,9 +52,10 @@ def field_config(physics: str):
     """The FieldConfig of a command's ``--physics``."""
     from soccer_env import FieldConfig
 
-    if physics not in PHYSICS:
-        fail(f"--physics must be one of {', '.join(PHYSICS)}, got {physics!r}")
-    return FieldConfig(physics=physics)
+    try:
+        return FieldConfig(physics=physics)
+    except ValueError as err:
+        fail(f"--physics: {err}")
 
 
 def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:

@@ -11,26 +11,32 @@
 
 from __future__ import annotations
 
+import ast
+import dataclasses
+import inspect
 import json
+import os
+import sys
+import textwrap
+import typing
 from pathlib import Path
 from typing import Optional
 
 import numpy as np
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
+from cli.common import (check_output, fail, field_config, game_specs, minutes_option, physics_option,
+                        play_series, progress_bar, seed_option, team_entry, warn)
 from cli.train import TrainConfig
 
 app = typer.Typer(help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
                   no_args_is_help=True, add_completion=False)
 console = Console()
-
-
-def fail(message: str) -> None:
-    """One clear line on stderr, exit code 2: no traceback for bad input."""
-    Console(stderr=True).print(f"[bold red]error:[/] {message}")
-    raise typer.Exit(2)
+WORKERS_HELP = "Games in parallel processes (the same results as serial)."
+CHECKPOINT_HELP = "MarketQL checkpoint for a team named marketql (or name the team marketql:PATH)."
 
 
 @app.command()
@@ -46,19 +52,23 @@ def teams() -> None:
 
 @app.command()
 def match(
-    home: str = typer.Argument(..., help="Home team: a registered name (see `marketsoccer teams`)."),
-    away: str = typer.Argument(..., help="Away team: a registered name."),
-    seed: int = typer.Option(0, help="Seed of the game: the same seed replays the same game."),
-    minutes: float = typer.Option(10.0, min=0.05, help="Game length in simulated minutes (SoccerBots: 10)."),
+    home: str = typer.Argument(..., help="Home team: a registered name (see `marketsoccer teams`), or marketql:PATH."),
+    away: str = typer.Argument(..., help="Away team: a registered name, or marketql:PATH."),
+    seed: int = seed_option("Seed of the game: the same seed replays the same game."),
+    minutes: float = minutes_option(10.0, "Game length in simulated minutes (SoccerBots: 10)."),
     home_side: str = typer.Option("west", help="The end the home team defends: west or east."),
+    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
 ) -> None:
     """Play one game between two scripted teams and print the score."""
-    from soccer_env import FieldConfig, play_match
+    from soccer_env import play_match
 
-    steps = FieldConfig().cycles(minutes)
+    field = field_config(physics)
+    (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
     try:
-        result = play_match(home, away, seed=seed, max_cycles=steps, home_side=home_side)
+        result = play_match(home_name, away_name, seed=seed, max_cycles=field.cycles(minutes), home_side=home_side,
+                            config=field, home_kwargs=home_kwargs, away_kwargs=away_kwargs)
     except ValueError as err:
         fail(str(err))
     if as_json:
@@ -74,79 +84,37 @@ def match(
                   f"(shot-clock resets {result.shot_clock_resets}, stalled-ball resets {result.stalled_resets})")
 
 
-def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float,
-               team_kwargs: dict | None = None):
-    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
-    from soccer_env import FieldConfig
-    from soccer_env.runner import GameSpec, kwargs_of
-
-    steps = FieldConfig().cycles(minutes)
-    return [GameSpec(team, opponent, seed=seed + i // 2, home_side=("west", "east")[i % 2],
-                     max_cycles=steps, home_kwargs=kwargs_of(team_kwargs)) for i in range(games)]
-
-
-def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
-    """Run games with a progress bar showing the running W-T-L; one clear line per failed game."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-    from soccer_env.runner import run_games
-
-    tally = {"W": 0, "T": 0, "L": 0}
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                  TextColumn("W-T-L {task.fields[record]}"), TimeRemainingColumn(),
-                  console=Console(stderr=True), transient=False) as progress:
-        task = progress.add_task(label, total=len(specs), record="0-0-0")
-
-        def on_result(spec, result):
-            tally[result.outcome] += 1
-            progress.update(task, advance=1, record=f"{tally['W']}-{tally['T']}-{tally['L']}")
-
-        report = run_games(specs, workers=workers, results_path=results, ray_address=ray_address,
-                           on_result=on_result)
-        progress.update(task, completed=len(specs))
-    for key, error in report.failed.items():
-        Console(stderr=True).print(f"[yellow]game {key} failed after retries:[/] {error}")
-    return report
-
-
-def check_team(name: str, kwargs: dict | None = None) -> None:
-    """Build a team once here, so a bad name or checkpoint is one clear line before any game."""
-    from soccer_env import make_team
-
-    try:
-        make_team(name, **(kwargs or {}))
-    except (ValueError, FileNotFoundError, TypeError) as err:
-        fail(str(err))
-
-
 @app.command(name="eval")
 def evaluate(
-    team: str = typer.Option("market", help="The team evaluated: a registered name, e.g. market or marketql."),
+    team: str = typer.Option("market", help="The team evaluated: a registered name, e.g. market, or marketql:PATH."),
     opponent: str = typer.Option("riy", help="The opponent: riy (the paper's RIYTeam), aikhomog, ..."),
-    checkpoint: Optional[Path] = typer.Option(None, help="Learner checkpoint, for --team marketql."),
+    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
     games: int = typer.Option(30, min=1, help="Number of games (the paper played 30)."),
-    seed: int = typer.Option(0, help="First seed; game i uses seed + i // 2, from alternate ends."),
-    minutes: float = typer.Option(10.0, min=0.05, help="Length of each game in simulated minutes."),
-    workers: int = typer.Option(1, min=1, help="Games in parallel processes (same results as serial)."),
+    seed: int = seed_option("First seed; game i uses seed + i // 2, from alternate ends."),
+    minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
+    workers: int = typer.Option(TrainConfig.workers, min=1, help=WORKERS_HELP),
     ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
     results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: an interrupted eval resumes from it."),
+    physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the table as one JSON object."),
 ) -> None:
     """Play a series of games and print the paper's table: W, T, L, own and opponent scores, and
     the mean goal difference with a 95% confidence interval."""
     from soccer_env.stats import summarise
 
-    kwargs = {"checkpoint": str(checkpoint)} if checkpoint is not None else None
-    check_team(team, kwargs)
-    check_team(opponent)
-    specs = game_specs(team, opponent, games, seed, minutes, kwargs)
+    field = field_config(physics)
+    team_name, kwargs = team_entry(team, checkpoint)
+    opponent_name, opponent_kwargs = team_entry(opponent, checkpoint)
+    if results is not None:
+        check_output(results, "--results")
+    specs = game_specs(team_name, opponent_name, games, seed, minutes, kwargs, field, opponent_kwargs)
     report = play_series(specs, workers, results, ray_address, f"{team} v {opponent}")
     played = [r for r in report.results if r is not None]
     if not played:
         fail("no game finished")
     summary = summarise(played)
     if as_json:
-        print(json.dumps({"team": team, "opponent": opponent, **summary.to_dict(),
+        print(json.dumps({"team": team_name, "opponent": opponent_name, **summary.to_dict(),
                           "failed": len(report.failed), "resumed": report.resumed}))
         return
     table = Table(title=f"{team} against {opponent}: {summary.games} games of {minutes:g} min, both ends")
@@ -162,33 +130,37 @@ def evaluate(
 @app.command()
 def tournament(
     teams: str = typer.Option("aikhomog,riy,market,schema,kechze,dteam,brian,basic,chaser",
-                              help="Comma-separated registered teams."),
+                              help="Comma-separated teams: registered names, or marketql:PATH."),
     seeds: int = typer.Option(1, min=1, help="Every pair plays once per seed from each end."),
-    minutes: float = typer.Option(10.0, min=0.05, help="Length of each game in simulated minutes."),
-    workers: int = typer.Option(1, min=1, help="Games in parallel processes (same standings as serial)."),
+    minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
+    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    workers: int = typer.Option(TrainConfig.workers, min=1, help=WORKERS_HELP),
     ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
     results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
+    physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the standings as one JSON object."),
 ) -> None:
     """A round robin: every pair from both ends; standings (W-T-L, goals) and head-to-head."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
     from soccer_env.tournament import round_robin
 
+    field = field_config(physics)
     names = [t.strip() for t in teams.split(",") if t.strip()]
     if len(names) < 2 or len(set(names)) != len(names):
         fail(f"--teams needs two or more different team names, got {teams!r}")
-    for name in names:
-        check_team(name)
+    entries = {name: team_entry(name, checkpoint) for name in names}
+    if results is not None:
+        check_output(results, "--results")
     total = len(names) * (len(names) - 1) * seeds
-    with Progress(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
-                  TimeRemainingColumn(), console=Console(stderr=True)) as progress:
+    with progress_bar(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
+                      TimeRemainingColumn()) as progress:
         task = progress.add_task("games", total=total)
         try:
             standings = round_robin(names, list(range(seeds)), minutes, workers, results_path=results,
-                                    ray_address=ray_address,
-                                    on_result=lambda spec, r: progress.advance(task))
-        except RuntimeError as err:
+                                    ray_address=ray_address, on_result=lambda spec, r: progress.advance(task),
+                                    entries=entries, field=field)
+        except (RuntimeError, ValueError) as err:
             fail(str(err))
     if as_json:
         print(json.dumps(standings.to_dict()))
@@ -205,49 +177,62 @@ def tournament(
     console.print(h2h)
 
 
-@app.command()
-def train(
-    opponent: str = typer.Option(TrainConfig.opponent, help="Training opponent (the paper: a moderate team, RIYTeam)."),
-    games: int = typer.Option(20, min=1, help="Training games."),
-    minutes: float = typer.Option(TrainConfig.minutes, min=0.05, help="Length of a training game in simulated minutes."),
-    seed: int = typer.Option(TrainConfig.seed, help="Seed of the run: the same seed and options train the same weights."),
-    algorithm: str = typer.Option(TrainConfig.algorithm, help="watkins, or peng (Peng and Williams, as the paper)."),
-    lambda_: float = typer.Option(TrainConfig.lambda_, "--lambda", help="Trace decay lambda."),
-    alpha: float = typer.Option(TrainConfig.alpha, help="Step size, divided by the number of active tiles."),
-    gamma: float = typer.Option(TrainConfig.gamma, help="Discount per 50 ms field step."),
-    epsilon: float = typer.Option(TrainConfig.epsilon, help="Exploration at the first game..."),
-    epsilon_final: float = typer.Option(TrainConfig.epsilon_final, help="...decaying linearly to this at the last game."),
-    tiling: str = typer.Option(TrainConfig.tiling, help="Tile preset: fine, or paper (the paper's coarse bands)."),
-    decision_interval: int = typer.Option(TrainConfig.decision_interval, min=1, help="Field steps per role decision (the paper: 1)."),
-    shaping: float = typer.Option(TrainConfig.ball_progress_reward, help="Reward per metre of ball progress towards the goal (0: goals only)."),
-    heuristic_weight: float = typer.Option(TrainConfig.heuristic_weight, min=0.0, help="HAQL: the greedy role maximises Q plus this weight for the market's own role (0: plain Q(lambda))."),
-    workers: int = typer.Option(2, min=1, help="Games per round, each in its own process, feeding one learner."),
-    out: Path = typer.Option(Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."),
-    resume: bool = typer.Option(False, help="Continue the run in --out from its last checkpoint."),
-    eval_games: int = typer.Option(10, min=0, help="Games against the opponent after training (0: none)."),
-    as_json: bool = typer.Option(False, "--json", help="Print the final summary as one JSON object."),
-) -> None:
-    """Train MarketQL: the market team with its passive players' roles chosen by CMAC Q(lambda),
-    then evaluate it against the opponent. Writes everything to the --out folder."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+# ---------------------------------------------------------------------- train: options from TrainConfig
+OPTION_NAMES = {"lambda_": "--lambda"}
+"""Options whose name is not the field's (``lambda`` is a Python keyword)."""
 
+
+def option_name(field: str) -> str:
+    return OPTION_NAMES.get(field, "--" + field.replace("_", "-"))
+
+
+def field_docs(cls) -> dict[str, str]:
+    """The docstring under each field of a dataclass, as one line (the text its --help shows)."""
+    body = ast.parse(textwrap.dedent(inspect.getsource(cls))).body[0].body
+    docs = {}
+    for node, after in zip(body, body[1:]):
+        if isinstance(node, ast.AnnAssign) and isinstance(after, ast.Expr) and isinstance(after.value, ast.Constant):
+            docs[node.target.id] = " ".join(str(after.value.value).split())
+    return docs
+
+
+def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) -> None:
+    """Train MarketQL: the market team with its passive players' roles chosen by CMAC Q(lambda),
+    then evaluate it against the opponent. Writes everything to the --out folder. The training
+    options are TrainConfig's fields; with --resume the run's stored ones are used, and an option
+    that contradicts them is refused."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
+
+    from cli.train import contradictions, stored_config
     from cli.train import train as run_training
 
-    check_team(opponent)
-    try:
-        config = TrainConfig(opponent=opponent, games=games, minutes=minutes, seed=seed,
-                             algorithm=algorithm, lambda_=lambda_, alpha=alpha, gamma=gamma,
-                             epsilon=epsilon, epsilon_final=epsilon_final, tiling=tiling,
-                             decision_interval=decision_interval, ball_progress_reward=shaping,
-                             heuristic_weight=heuristic_weight, workers=workers)
-    except ValueError as err:
-        fail(str(err))
+    given = {name: value for name, value in options.items() if value is not None}
+    if resume:
+        try:
+            stored = stored_config(out)
+            config = dataclasses.replace(stored, **given)
+        except (FileNotFoundError, ValueError) as err:
+            fail(str(err))
+        differ = contradictions(stored, config)
+        if differ:
+            fail(f"{out} was trained with other options ("
+                 + "; ".join(f"{option_name(name)} {was} (not {now})" for name, was, now in differ)
+                 + "): resume without those options, or train into another --out")
+    else:
+        try:
+            config = TrainConfig(**given)
+        except ValueError as err:
+            fail(str(err))
+        if (out / "config.json").exists():
+            fail(f"{out} already holds a training run: use --resume, or another --out")
+    check_output(out, "--out", folder=True)
+    team_entry(config.opponent)
     tally = {"W": 0, "T": 0, "L": 0}
     recent: list[str] = []
-    with Progress(TextColumn("[bold]training"), BarColumn(), MofNCompleteColumn(),
-                  TextColumn("W-T-L {task.fields[record]}  last {task.fields[recent]}"),
-                  TimeRemainingColumn(), console=Console(stderr=True)) as progress:
-        task = progress.add_task("train", total=games, record="0-0-0", recent="")
+    with progress_bar(TextColumn("[bold]training"), BarColumn(), MofNCompleteColumn(),
+                      TextColumn("W-T-L {task.fields[record]}  last {task.fields[recent]}"),
+                      TimeRemainingColumn()) as progress:
+        task = progress.add_task("train", total=config.games, record="0-0-0", recent="")
 
         def on_game(record: dict) -> None:
             gd = record["goal_difference"]
@@ -258,7 +243,7 @@ def train(
                             recent="".join(recent))
 
         try:
-            records = run_training(config, out, resume=resume, on_game=on_game)
+            records = run_training(config, out, resume=resume, on_game=on_game, on_warning=warn)
         except (FileExistsError, FileNotFoundError, ValueError) as err:
             fail(str(err))
     summary = {"run": str(out), "games": len(records),
@@ -277,20 +262,46 @@ def train(
         console.print(table)
         console.print(f"learning curve: {out / 'learning_curve.png'}")
     if eval_games:
-        evaluate(team="marketql", opponent=opponent, checkpoint=latest_checkpoint(out), games=eval_games,
-                 seed=10_000 + seed, minutes=minutes, workers=workers, ray_address=None,
-                 results=out / f"eval_{opponent}.jsonl", as_json=as_json)
+        evaluate(team="marketql", opponent=config.opponent, checkpoint=latest_checkpoint(out), games=eval_games,
+                 seed=10_000 + config.seed, minutes=config.minutes, workers=config.workers, ray_address=None,
+                 results=out / f"eval_{config.opponent}.jsonl", physics=config.physics, as_json=as_json)
+
+
+def _train_signature() -> inspect.Signature:
+    """train's parameters: its own four, then one option per TrainConfig field (default None: not
+    given), each with the field's type, docstring and default, written once in TrainConfig."""
+    keyword = inspect.Parameter.KEYWORD_ONLY
+    own = [
+        inspect.Parameter("out", keyword, annotation=Path, default=typer.Option(
+            Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot.")),
+        inspect.Parameter("resume", keyword, annotation=bool, default=typer.Option(
+            False, help="Continue the run in --out from its last checkpoint, with its stored options.")),
+        inspect.Parameter("eval_games", keyword, annotation=int, default=typer.Option(
+            10, min=0, help="Games against the opponent after training (0: none).")),
+        inspect.Parameter("as_json", keyword, annotation=bool, default=typer.Option(
+            False, "--json", help="Print the final summary as one JSON object.")),
+    ]
+    docs, types = field_docs(TrainConfig), typing.get_type_hints(TrainConfig)
+    generated = [inspect.Parameter(f.name, keyword, annotation=Optional[types[f.name]], default=typer.Option(
+        None, option_name(f.name), help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"), show_default=False))
+        for f in dataclasses.fields(TrainConfig)]
+    return inspect.Signature(own + generated)
+
+
+train.__signature__ = _train_signature()
+app.command()(train)
 
 
 @app.command()
 def reproduce(
     games: int = typer.Option(30, min=1, help="Games per opponent in each table (the paper: 30)."),
     train_games: int = typer.Option(60, min=1, help="MarketQL's training games against riy."),
-    minutes: float = typer.Option(10.0, min=0.05, help="Length of every game in simulated minutes."),
+    minutes: float = minutes_option(10.0, "Length of every game in simulated minutes."),
     workers: int = typer.Option(2, min=1, help="Games in parallel; training rounds too, so it is part of the experiment."),
     out: Path = typer.Option(Path("runs/reproduce"), help="Run folder: every game and the training run; rerun to resume."),
-    seed: int = typer.Option(0, help="First seed of the tables and the training run's seed."),
+    seed: int = seed_option("First seed of the tables and the training run's seed."),
     docs: Path = typer.Option(Path("docs/results.md"), help="The results page to write."),
+    physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print everything on the page as one JSON object."),
 ) -> None:
     """The paper's experiment end to end: Table 1 (MarketTeam v aikhomog and riy), MarketQL trained
@@ -298,10 +309,13 @@ def reproduce(
     from cli.reproduce import ReproduceConfig, run
 
     command = (f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
-               f"--workers {workers} --out {out} --seed {seed} --docs {docs}")
+               f"--workers {workers} --out {out} --seed {seed} --docs {docs} --physics {physics}")
+    field_config(physics)
+    check_output(out, "--out", folder=True)
+    check_output(docs, "--docs")
     try:
         report = run(ReproduceConfig(games=games, train_games=train_games, minutes=minutes, seed=seed,
-                                     workers=workers), out, docs, command)
+                                     workers=workers, physics=physics), out, docs, command)
     except (ValueError, RuntimeError) as err:
         fail(str(err))
     if as_json:
@@ -330,27 +344,42 @@ def latest_checkpoint(run: Path) -> Path:
     return found[-1]
 
 
+def has_display() -> bool:
+    """Whether a window can open: SDL has a video driver that shows one (not dummy or offscreen)
+    and, on Linux and the BSDs, an X or Wayland display to show it on."""
+    if os.environ.get("SDL_VIDEODRIVER", "").lower() in ("dummy", "offscreen"):
+        return False
+    if sys.platform.startswith(("linux", "freebsd", "openbsd")):
+        return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return True
+
+
 @app.command()
 def watch(
-    home: str = typer.Argument(..., help="Home team (blue)."),
-    away: str = typer.Argument(..., help="Away team (red)."),
-    seed: int = typer.Option(0, help="Seed of the game."),
-    minutes: float = typer.Option(1.0, min=0.05, help="How much of the game to show."),
+    home: str = typer.Argument(..., help="Home team (blue): a registered name, or marketql:PATH."),
+    away: str = typer.Argument(..., help="Away team (red): a registered name, or marketql:PATH."),
+    seed: int = seed_option("Seed of the game."),
+    minutes: float = minutes_option(1.0, "How much of the game to show."),
     record: Optional[Path] = typer.Option(None, help="Write a .gif or .mp4 instead of opening a window (headless)."),
     every: int = typer.Option(2, min=1, help="With --record: keep one frame in this many steps."),
+    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    physics: str = physics_option(),
 ) -> None:
     """Show a game in a pygame window, or record it to a GIF or MP4 without a screen."""
     import soccer_env
 
-    if record is not None and record.suffix.lower() not in (".gif", ".mp4"):
-        fail(f"--record must name a .gif or .mp4 file, got {record}")
-    check_team(home)
-    check_team(away)
-    steps = soccer_env.FieldConfig().cycles(minutes)
-    env = soccer_env.parallel_env(opponent=away, max_cycles=steps,
-                                  render_mode="rgb_array" if record else "human")
+    if record is None and not has_display():
+        fail("no display to open a window on: use --record game.gif (or .mp4) to record the game instead")
+    if record is not None:
+        if record.suffix.lower() not in (".gif", ".mp4"):
+            fail(f"--record must name a .gif or .mp4 file, got {record}")
+        check_output(record, "--record")
+    field = field_config(physics)
+    (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
+    env = soccer_env.parallel_env(opponent=away_name, opponent_kwargs=away_kwargs, max_cycles=field.cycles(minutes),
+                                  config=field, render_mode="rgb_array" if record else "human")
     env.reset(seed=seed)
-    team = soccer_env.make_team(home)
+    team = soccer_env.make_team(home_name, **home_kwargs)
     team.reset(env.config, env.home_rng)
     frames = []
     while env.agents:

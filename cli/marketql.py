@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -45,11 +44,7 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
     if not path.is_file():
         raise FileNotFoundError(f"MarketQL checkpoint {path} not found (`marketsoccer train` writes "
                                 f"them to RUN/checkpoints/games_NNNNN.npz)")
-    try:
-        _, meta = checkpoint.read(path)
-    except (OSError, ValueError, zipfile.BadZipFile) as err:
-        message = str(err) if str(path) in str(err) else f"checkpoint {path}: not a learners checkpoint ({err})"
-        raise ValueError(message) from err
+    _, meta = checkpoint.read(path)  # its errors name the file
     stored = meta.get("extra", {}).get("train_config")
     if stored is None:
         raise ValueError(f"checkpoint {path}: extra.train_config is missing: not a MarketQL training checkpoint")

@@ -25,10 +25,9 @@ from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
-from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-from cli.main import game_specs, play_series
+from cli.common import game_specs, play_series, progress_bar, warn
 from cli.marketql import ROLE_NAMES, role_summary
 from cli.train import TrainConfig, checkpoint_path, read_run, train
 from soccer_env.stats import permutation_test, summarise, t_quantile
@@ -55,6 +54,8 @@ class ReproduceConfig:
     minutes: float = 10.0
     """Length of every game (TeamBots': 10 minutes)."""
     seed: int = 0
+    physics: str = "soccerbots"
+    """The field's physics for every game, training included."""
     workers: int = 2
     """Games in parallel; it shapes training too (a round's games start from the same weights)."""
 
@@ -67,7 +68,7 @@ class ReproduceConfig:
 
     def train_config(self) -> TrainConfig:
         return TrainConfig(opponent="riy", games=self.train_games, minutes=self.minutes, seed=self.seed,
-                           workers=self.workers)
+                           physics=self.physics, workers=self.workers)
 
 
 def claim_folder(out: Path, config: ReproduceConfig) -> None:
@@ -104,7 +105,8 @@ def difference_ci(a, b, level: float = 0.95) -> tuple[float, tuple[float, float]
 def series(team: str, opponent: str, config: ReproduceConfig, results: Path, label: str,
            team_kwargs: dict | None = None) -> tuple[list, int, int]:
     """One table row's games: (results of the finished games, games resumed, games failed)."""
-    specs = game_specs(team, opponent, config.games, config.seed, config.minutes, team_kwargs)
+    specs = game_specs(team, opponent, config.games, config.seed, config.minutes, team_kwargs,
+                       config.train_config().field)
     report = play_series(specs, config.workers, results, None, label)
     played = [r for r in report.results if r is not None]
     if not played:
@@ -116,10 +118,10 @@ def train_marketql(config: ReproduceConfig, run: Path) -> tuple[list[dict], int]
     """Train (or continue training) MarketQL in ``run``; its records and the games resumed."""
     resume = (run / "config.json").exists()
     done = read_run(run)[2] if resume else 0
-    with Progress(TextColumn("[bold]training MarketQL v riy"), BarColumn(), MofNCompleteColumn(),
-                  TimeRemainingColumn(), console=Console(stderr=True)) as progress:
+    with progress_bar(TextColumn("[bold]training MarketQL v riy"), BarColumn(), MofNCompleteColumn(),
+                      TimeRemainingColumn()) as progress:
         task = progress.add_task("train", total=config.train_games, completed=done)
-        records = train(config.train_config(), run, resume=resume,
+        records = train(config.train_config(), run, resume=resume, on_warning=warn,
                         on_game=lambda record: progress.update(task, completed=record["game"] + 1))
     return records, done
 

@@ -77,6 +77,8 @@ class TrainConfig:
     one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
     the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
     market's role only where it has learnt that much better (docs/training.md)."""
+    physics: str = "soccerbots"
+    """The field's physics (soccer_env.FieldConfig.physics): "soccerbots" (its rules) or "rigid"."""
     workers: int = 1
     """Games played in parallel per round, each in its own process. Part of the experiment: a round's
     games all start from the same weights, so 2 workers train other weights than 1 (each setting
@@ -92,6 +94,10 @@ class TrainConfig:
             problems.append(f"minutes must be a number of minutes in (0, {MAX_MINUTES}], got {self.minutes}")
         if self.seed < 0:
             problems.append(f"seed must be a whole number >= 0, got {self.seed}")
+        try:
+            self.field
+        except ValueError as err:
+            problems.append(str(err))
         if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
             problems.append(f"ball_progress_reward and heuristic_weight must be finite, got "
                             f"{self.ball_progress_reward} and {self.heuristic_weight}")
@@ -114,10 +120,15 @@ class TrainConfig:
         return paper_tiling(self.tiling, StateLayout(n_categories=5))
 
     @property
-    def steps(self) -> int:
+    def field(self):
+        """The FieldConfig of the training games."""
         from soccer_env import FieldConfig
 
-        return FieldConfig().cycles(self.minutes)
+        return FieldConfig(physics=self.physics)
+
+    @property
+    def steps(self) -> int:
+        return self.field.cycles(self.minutes)
 
     def qlambda(self, game: int = 0):
         """The learner's hyperparameters for one game, epsilon on its schedule."""
@@ -132,7 +143,7 @@ class TrainConfig:
         """Games alternate ends, so the learner meets the field from both."""
         return {"opponent": self.opponent, "home_side": ("west", "east")[game % 2],
                 "max_cycles": max(1, self.steps // self.decision_interval),
-                "decision_interval": self.decision_interval,
+                "decision_interval": self.decision_interval, "config": self.field,
                 "ball_progress_reward": self.ball_progress_reward}
 
     def game_seed(self, game: int) -> int:
@@ -282,10 +293,10 @@ def read_run(run: Path, warn: Callable[[str], None] = lambda message: None):
     return (config, *last_good_checkpoint(run, config, warn))
 
 
-def contradictions(stored: TrainConfig, config: TrainConfig) -> list[str]:
-    """The fields where ``config`` differs from the run's ``stored`` one, as "name: stored, not given"."""
-    return [f"{f.name}: {getattr(stored, f.name)!r}, not {getattr(config, f.name)!r}"
-            for f in dataclasses.fields(TrainConfig) if getattr(stored, f.name) != getattr(config, f.name)]
+def contradictions(stored: TrainConfig, config: TrainConfig) -> list[tuple[str, object, object]]:
+    """(field, stored value, given value) wherever ``config`` differs from the run's ``stored`` one."""
+    return [(f.name, getattr(stored, f.name), getattr(config, f.name)) for f in dataclasses.fields(TrainConfig)
+            if getattr(stored, f.name) != getattr(config, f.name)]
 
 
 def train(config: TrainConfig | None, run: Path, resume: bool = False,
@@ -303,7 +314,8 @@ def train(config: TrainConfig | None, run: Path, resume: bool = False,
         stored = stored_config(run)
         if config is not None and contradictions(stored, config):
             raise ValueError(f"{run} holds a run with another configuration ("
-                             + "; ".join(contradictions(stored, config))
+                             + "; ".join(f"{name} {was!r}, not {now!r}" for name, was, now in
+                                         contradictions(stored, config))
                              + "): resume it with its own, or train into another folder")
         config = stored
         weights, done, decisions = last_good_checkpoint(run, config, warn)

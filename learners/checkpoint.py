@@ -57,8 +57,8 @@ def read(path) -> tuple[dict[str, np.ndarray], dict]:
             arrays = {k: data[k] for k in data.files if k != "meta"}
     except (OSError, EOFError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError) as err:
         size = path.stat().st_size
-        raise ValueError(f"checkpoint {path}: unreadable ({size} bytes, cut short or not an .npz: "
-                         f"{type(err).__name__}: {err})") from None
+        raise ValueError(f"checkpoint {path}: unreadable: cut short, or not a learners checkpoint "
+                         f"({size} bytes; {type(err).__name__}: {err})") from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         found = meta.get("format") if isinstance(meta, dict) else meta
         raise ValueError(f"checkpoint {path}: format: expected {FORMAT!r}, got {found!r}")

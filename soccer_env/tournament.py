@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, field
 from soccer_env.config import FieldConfig
 from soccer_env.field import SIDES
 from soccer_env.match import MatchResult
-from soccer_env.runner import GameSpec, run_games
+from soccer_env.runner import GameSpec, kwargs_of, run_games
 
 
 @dataclass
@@ -58,12 +58,19 @@ class Standings:
 
 
 def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
-                results_path=None, ray_address: str | None = None, on_result=None) -> Standings:
-    """Play every pair of ``teams`` once per seed from each end, through ``runner.run_games``
-    (``workers`` processes or Ray; with ``results_path`` an interrupted round robin resumes)."""
-    steps = FieldConfig().cycles(minutes)
-    specs = [GameSpec(home, away, seed=seed, home_side=end, max_cycles=steps)
+                results_path=None, ray_address: str | None = None, on_result=None,
+                entries: dict[str, tuple[str, dict]] | None = None, field: FieldConfig | None = None) -> Standings:
+    """Play every pair of ``teams`` once per seed from each end on ``field``, through
+    ``runner.run_games`` (``workers`` processes or Ray; with ``results_path`` an interrupted round
+    robin resumes). ``entries`` maps a name of ``teams`` to a registered team and its keyword
+    arguments, so one team can enter twice (two MarketQL checkpoints); by default a name is a team."""
+    field = field or FieldConfig()
+    steps = field.cycles(minutes)
+    entry = {t: (entries or {}).get(t, (t, {})) for t in teams}
+    specs = [GameSpec(entry[home][0], entry[away][0], seed=seed, home_side=end, max_cycles=steps,
+                      home_kwargs=kwargs_of(entry[home][1]), away_kwargs=kwargs_of(entry[away][1]), field=field)
              for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
+    labels = [(home, away) for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
     report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
                        on_result=on_result)
     if report.failed:
@@ -71,12 +78,12 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
 
     records = {t: Record(t) for t in teams}
     head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
-    for spec, r in zip(specs, report.results):
+    for (home, away), r in zip(labels, report.results):
         h, a = r.score
-        records[spec.home].add(h, a)
-        records[spec.away].add(a, h)
-        head_to_head[spec.home][spec.away].add(h, a)
-        head_to_head[spec.away][spec.home].add(a, h)
+        records[home].add(h, a)
+        records[away].add(a, h)
+        head_to_head[home][away].add(h, a)
+        head_to_head[away][home].add(a, h)
     table = sorted(records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for,
                                                     -r.goals_for, r.team))
     return Standings(table, head_to_head, report.results)

@@ -13,7 +13,7 @@ import market
 import soccer_env
 from cli.main import app
 from cli.marketql import MarketQLTeam, load_policy, role_summary
-from cli.train import TrainConfig, _learner, train
+from cli.train import TrainConfig, agents_for, train
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_tiling
 from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
@@ -37,7 +37,7 @@ def runs(tmp_path_factory) -> dict[int, Path]:
 
 
 def test_the_nearest_player_4_has_a_tile_of_its_own():
-    features = _learner(TrainConfig())[0].features
+    features = agents_for(TrainConfig(), None, game=0, decisions=0)[0].features
     state = np.zeros(33)
     nearest = {}
     for player in (1, 2, 3, 4):
