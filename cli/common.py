@@ -20,12 +20,13 @@ CHECKPOINT_HINT = "RUN/checkpoints/games_NNNNN.npz, written by `marketsoccer tra
 
 def fail(message: str) -> None:
     """One clear line on stderr, exit code 2: no traceback for bad input."""
-    Console(stderr=True).print(f"[bold red]error:[/] {escape(message)}")  # keeps [video] and lists
+    # escaped: keeps [video] and lists; soft wrap: one line however long, for logs and greps
+    Console(stderr=True).print(f"[bold red]error:[/] {escape(message)}", soft_wrap=True)
     raise typer.Exit(2)
 
 
 def warn(message: str) -> None:
-    Console(stderr=True).print(f"[yellow]warning:[/] {escape(message)}")
+    Console(stderr=True).print(f"[yellow]warning:[/] {escape(message)}", soft_wrap=True)
 
 
 def check_minutes(minutes: float) -> float:
@@ -65,7 +66,9 @@ def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
     from soccer_env import list_teams, make_team
 
     name, sep, path = spec.partition(":")
-    kwargs = {"checkpoint": path} if sep else {"checkpoint": str(checkpoint)} if checkpoint and name == "marketql" else {}
+    kwargs = {"checkpoint": path} if sep else {}
+    if name == "marketql" and checkpoint is not None and not sep:
+        kwargs = {"checkpoint": str(checkpoint)}
     if name == "marketql" and not kwargs:
         fail(f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, "
              f"or name the team marketql:PATH")
@@ -104,8 +107,8 @@ def progress_bar(*columns):
             raise
 
 
-def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float, team_kwargs: dict | None = None,
-               field=None, opponent_kwargs: dict | None = None):
+def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float,
+               team_kwargs: dict | None = None, field=None, opponent_kwargs: dict | None = None):
     """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
     from soccer_env import FieldConfig
     from soccer_env.runner import GameSpec, kwargs_of

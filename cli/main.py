@@ -311,8 +311,8 @@ def reproduce(
     command = (f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
                f"--workers {workers} --out {out} --seed {seed} --docs {docs} --physics {physics}")
     field_config(physics)
-    check_output(out, "--out", folder=True)
     check_output(docs, "--docs")
+    check_output(out, "--out", folder=True)
     try:
         report = run(ReproduceConfig(games=games, train_games=train_games, minutes=minutes, seed=seed,
                                      workers=workers, physics=physics), out, docs, command)

@@ -173,10 +173,10 @@ def agents_for(config: TrainConfig, weights: np.ndarray | None, game: int, decis
     from market import N_ACTIONS
 
     coder = _coder(config)
-    table = np.zeros((coder.n_features, N_ACTIONS)) if weights is None else np.array(weights, dtype=np.float64)
-    first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(game), rng=np.random.default_rng([config.seed, game, 0]),
-                         weights=table)
-    agents = [first] + [first.teammate(rng=np.random.default_rng([config.seed, game, k])) for k in range(1, 4)]
+    table = np.zeros((coder.n_features, N_ACTIONS)) if weights is None else np.array(weights, np.float64)
+    rngs = [np.random.default_rng([config.seed, game, k]) for k in range(4)]
+    first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(game), rng=rngs[0], weights=table)
+    agents = [first] + [first.teammate(rng=rng) for rng in rngs[1:]]
     for agent in agents:
         agent.decisions = decisions  # the run's count so far, as a loaded checkpoint restores it
     return agents
@@ -245,7 +245,8 @@ def checkpoints(run: Path) -> list[Path]:
     return sorted((run / "checkpoints").glob("games_*.npz"))
 
 
-def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_done: int, decisions: int) -> Path:
+def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_done: int,
+                    decisions: int) -> Path:
     """Atomic, and carrying the run's config and the package version (learners' checkpoint format)."""
     agent = agents_for(config, weights, max(games_done - 1, 0), decisions)[0]
     path = checkpoint_path(run, games_done)
@@ -295,8 +296,9 @@ def read_run(run: Path, warn: Callable[[str], None] = lambda message: None):
 
 def contradictions(stored: TrainConfig, config: TrainConfig) -> list[tuple[str, object, object]]:
     """(field, stored value, given value) wherever ``config`` differs from the run's ``stored`` one."""
-    return [(f.name, getattr(stored, f.name), getattr(config, f.name)) for f in dataclasses.fields(TrainConfig)
-            if getattr(stored, f.name) != getattr(config, f.name)]
+    names = [f.name for f in dataclasses.fields(TrainConfig)]
+    pairs = [(n, getattr(stored, n), getattr(config, n)) for n in names]
+    return [(n, was, now) for n, was, now in pairs if was != now]
 
 
 def train(config: TrainConfig | None, run: Path, resume: bool = False,

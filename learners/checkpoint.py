@@ -52,7 +52,8 @@ def read(path) -> tuple[dict[str, np.ndarray], dict]:
             raise zipfile.BadZipFile("no zip directory at its end")
         with np.load(path, allow_pickle=False) as data:
             if "meta" not in data.files:
-                raise ValueError(f"checkpoint {path}: expected a 'meta' entry written by learners, found {data.files}")
+                raise ValueError(f"checkpoint {path}: expected a 'meta' entry written by learners, "
+                                 f"found {data.files}")
             meta = json.loads(str(data["meta"]))
             arrays = {k: data[k] for k in data.files if k != "meta"}
     except (OSError, EOFError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError) as err:

@@ -96,13 +96,15 @@ def _result_of(line: bytes) -> tuple[str, MatchResult]:
         raise ValueError("not UTF-8 text") from None
     except json.JSONDecodeError as err:
         raise ValueError(f"not a JSON object ({err.msg})") from None
-    if not isinstance(row, dict) or not isinstance(row.get("key"), str) or not isinstance(row.get("result"), dict):
+    row = row if isinstance(row, dict) else {}
+    if not (isinstance(row.get("key"), str) and isinstance(row.get("result"), dict)):
         raise ValueError('expected a JSON object with "key" (a string) and "result" (an object)')
     result = row["result"]
     missing = [name for name in RESULT_FIELDS if name not in result]
     extra = sorted(set(result) - set(RESULT_FIELDS))
     if missing or extra:
-        raise ValueError(f"result: missing fields {missing}" if missing else f"result: unknown fields {extra}")
+        raise ValueError(f"result: missing fields {missing}" if missing else
+                         f"result: unknown fields {extra}")
     try:
         result = {**result, "score": tuple(result["score"]), "kicks": tuple(result["kicks"]),
                   "goal_times": [tuple(g) for g in result["goal_times"]]}
@@ -152,7 +154,8 @@ def check_writable(path: str | Path, what: str, folder: bool = False) -> None:
     is a file (with ``folder``, a folder); missing folders on the way are made."""
     path = Path(path)
     if path.exists() and path.is_dir() != folder:
-        raise ValueError(f"{what} {path} is a {'file' if folder else 'folder'}: expected a {'folder' if folder else 'file'}")
+        kinds = ("file", "folder") if folder else ("folder", "file")
+        raise ValueError(f"{what} {path} is a {kinds[0]}: expected a {kinds[1]}")
     home = path if folder else path.parent
     ancestor = home
     while not ancestor.exists():

@@ -59,7 +59,8 @@ class Standings:
 
 def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
                 results_path=None, ray_address: str | None = None, on_result=None,
-                entries: dict[str, tuple[str, dict]] | None = None, field: FieldConfig | None = None) -> Standings:
+                entries: dict[str, tuple[str, dict]] | None = None,
+                field: FieldConfig | None = None) -> Standings:
     """Play every pair of ``teams`` once per seed from each end on ``field``, through
     ``runner.run_games`` (``workers`` processes or Ray; with ``results_path`` an interrupted round
     robin resumes). ``entries`` maps a name of ``teams`` to a registered team and its keyword
@@ -67,10 +68,11 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
     field = field or FieldConfig()
     steps = field.cycles(minutes)
     entry = {t: (entries or {}).get(t, (t, {})) for t in teams}
+    games = [(home, away, seed, end) for home, away in itertools.combinations(teams, 2)
+             for seed in seeds for end in SIDES]
     specs = [GameSpec(entry[home][0], entry[away][0], seed=seed, home_side=end, max_cycles=steps,
-                      home_kwargs=kwargs_of(entry[home][1]), away_kwargs=kwargs_of(entry[away][1]), field=field)
-             for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
-    labels = [(home, away) for home, away in itertools.combinations(teams, 2) for seed in seeds for end in SIDES]
+                      home_kwargs=kwargs_of(entry[home][1]), away_kwargs=kwargs_of(entry[away][1]),
+                      field=field) for home, away, seed, end in games]
     report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
                        on_result=on_result)
     if report.failed:
@@ -78,7 +80,7 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
 
     records = {t: Record(t) for t in teams}
     head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
-    for (home, away), r in zip(labels, report.results):
+    for (home, away, _, _), r in zip(games, report.results):
         h, a = r.score
         records[home].add(h, a)
         records[away].add(a, h)

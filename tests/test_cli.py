@@ -6,7 +6,6 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -15,6 +14,7 @@ from typer.testing import CliRunner
 from cli.main import app
 
 runner = CliRunner()
+ROOT = Path(__file__).resolve().parent.parent
 EVAL = ["eval", "--team", "chaser", "--opponent", "idle", "--minutes", "0.5"]
 
 
@@ -40,20 +40,24 @@ def console_script() -> list[str]:
     return [exe]
 
 
+def hooked(*args: str, kill: str, tmp_path: Path, check: int = -signal.SIGKILL) -> subprocess.CompletedProcess:
+    """The real command, SIGKILLed by tests/kill_hook.py after ``kill`` ("games=N" or "training=N")."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    with (tmp_path / "hook.out").open("w") as out:
+        done = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), kill, str(tmp_path / "pids"),
+                               *args], stdout=out, stderr=out, env=env)
+    assert done.returncode == check, (tmp_path / "hook.out").read_text()
+    return done
+
+
 def test_an_interrupted_eval_resumes_without_replaying(tmp_path):
     results = tmp_path / "games.jsonl"
-    cmd = console_script() + [*EVAL, "--games", "8", "--results", str(results), "--json"]
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline and (not results.exists() or len(results.read_text().splitlines()) < 2):
-        time.sleep(0.1)
-    os.kill(proc.pid, signal.SIGKILL)  # no chance to tidy up: what was written must be enough
-    proc.wait()
-    kept = len(results.read_text().splitlines())
-    assert 2 <= kept < 8
-    again = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    args = [*EVAL, "--games", "8", "--results", str(results), "--json"]
+    hooked(*args, kill="games=3", tmp_path=tmp_path)  # killed right after the third game was saved
+    assert len(results.read_text().splitlines()) == 3
+    again = subprocess.run(console_script() + args, capture_output=True, text=True, check=True)
     resumed = json.loads(again.stdout)
-    assert resumed["resumed"] >= kept - 1 and resumed["games"] == 8
+    assert resumed["resumed"] == 3 and resumed["games"] == 8
     fresh = eval_json("--games", "8")
     assert {k: v for k, v in resumed.items() if k != "resumed"} == {k: v for k, v in fresh.items() if k != "resumed"}
 

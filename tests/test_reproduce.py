@@ -6,7 +6,6 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -17,6 +16,7 @@ from cli.train import TrainConfig
 from cli.reproduce import difference_ci
 
 runner = CliRunner()
+ROOT = Path(__file__).resolve().parent.parent
 TINY = ["--games", "2", "--minutes", "0.25", "--workers", "1", "--json"]
 COMPARED = ("tables", "significance", "roles", "training", "train_config")
 
@@ -72,21 +72,18 @@ def test_difference_ci_is_welchs_interval():
 def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     args = ["--train-games", "5"]
     exe = shutil.which("marketsoccer", path=str(Path(sys.executable).parent))
-    cmd = [exe, "reproduce", *TINY, *args, "--out", str(tmp_path / "cut" / "run"),
-           "--docs", str(tmp_path / "cut" / "docs" / "results.md")]
+    cli_args = ["reproduce", *TINY, *args, "--out", str(tmp_path / "cut" / "run"),
+                "--docs", str(tmp_path / "cut" / "docs" / "results.md")]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    # SIGKILLed right after the second training game's checkpoint: no chance to tidy up
+    killed = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), "training=2",
+                             str(tmp_path / "pids"), *cli_args], capture_output=True, text=True, env=env)
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
     checkpoints = tmp_path / "cut" / "run" / "train" / "checkpoints"
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.time() + 120
-    while time.time() < deadline and not (checkpoints / "games_00002.npz").exists():
-        time.sleep(0.02)
-    assert proc.poll() is None, "killed while training"
-    os.kill(proc.pid, signal.SIGKILL)  # no chance to tidy up: what was written must be enough
-    proc.wait()
-    trained = int(sorted(checkpoints.glob("games_*.npz"))[-1].stem.split("_")[1])
-    assert 2 <= trained < 5
-    again = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert [p.name for p in sorted(checkpoints.glob("games_*.npz"))] == ["games_00001.npz", "games_00002.npz"]
+    again = subprocess.run([exe, *cli_args], capture_output=True, text=True, check=True)
     resumed = json.loads(again.stdout)
-    assert resumed["resumed"] == {"games": 4, "training_games": trained}
+    assert resumed["resumed"] == {"games": 4, "training_games": 2}
     fresh = reproduce(tmp_path / "fresh", *args)
     assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
     assert "were resumed from an earlier, interrupted one" in (tmp_path / "cut" / "docs" / "results.md").read_text()

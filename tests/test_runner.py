@@ -106,7 +106,8 @@ def damaged(lines: list[bytes], kind: str) -> tuple[list[bytes], int]:
             "extra field": ([lines[0], edited, lines[2]], 2)}[kind]
 
 
-@pytest.mark.parametrize("kind", ["garbage", "blank", "binary", "cut mid-file", "missing field", "extra field"])
+@pytest.mark.parametrize("kind", ["garbage", "blank", "binary", "cut mid-file", "missing field",
+                                  "extra field"])
 def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind):
     path = tmp_path / "games.jsonl"
     run_games(specs()[:3], results_path=path)
@@ -198,7 +199,8 @@ def test_a_worker_whose_parent_is_gone_exits(tmp_path):
     worker = ("import sys, time; from soccer_env.runner import die_with_parent; sys.platform = 'other'; "
               "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)")
     parent = ("import os, subprocess, sys; "
-              f"p = subprocess.Popen([sys.executable, '-c', {worker!r}, str(os.getpid())], stdout=subprocess.PIPE); "
+              f"p = subprocess.Popen([sys.executable, '-c', {worker!r}, str(os.getpid())], "
+              "stdout=subprocess.PIPE); "
               "assert p.stdout.readline() == b'ready\\n'; print(p.pid, flush=True)")
     out = subprocess.run([sys.executable, "-c", parent], capture_output=True, text=True, env=python_env(),
                          check=True)
