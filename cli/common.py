@@ -139,7 +139,7 @@ def play_series(specs, workers: int, results: Path | None, ray_address: str | No
         try:
             report = run_games(specs, workers=workers, results_path=results, ray_address=ray_address,
                                on_result=on_result)
-        except (ValueError, RuntimeError) as err:
+        except (ValueError, RuntimeError, OSError) as err:  # OSError: a result could not be saved
             fail(str(err))
         progress.update(task, completed=len(specs))
     for line in report.skipped:

@@ -7,6 +7,9 @@
     marketsoccer train                          train MarketQL, then evaluate it
     marketsoccer reproduce                      the paper's experiment end to end, into docs/results.md
     marketsoccer watch market riy --record g.gif  a game on screen, or recorded headless
+
+A team is a registered name, or marketql:PATH for a trained MarketQL checkpoint; every command that
+plays games takes --physics soccerbots|rigid. What each does on a fault: docs/training.md.
 """
 
 from __future__ import annotations
@@ -244,7 +247,7 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
 
         try:
             records = run_training(config, out, resume=resume, on_game=on_game, on_warning=warn)
-        except (FileExistsError, FileNotFoundError, ValueError) as err:
+        except (OSError, ValueError) as err:
             fail(str(err))
     summary = {"run": str(out), "games": len(records),
                "goals_for": sum(r["goals_for"] for r in records),
