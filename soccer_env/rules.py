@@ -53,10 +53,11 @@ def _reflect(vel, qx, qy, cx, cy):
 
 
 @njit(cache=True)
-def ball_update(ball, vel, robots, present, corners, corner_radius, robot_radius, half_length,
+def ball_update(ball, vel, robots, present, ids, corners, corner_radius, robot_radius, half_length,
                 half_width, goal_half_width, ball_radius, dt, friction, west_end_slip):
     """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball`` and changes
-    ``vel`` in place; returns the side that scored (0 west, 1 east) or -1."""
+    ``vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side that
+    scored (0 west, 1 east) or -1."""
     mx, my = vel[0] * dt, vel[1] * dt
     qx, qy = ball[0] + mx, ball[1] + my
     # end walls beside the mouths, reflected from the old position
@@ -78,7 +79,7 @@ def ball_update(ball, vel, robots, present, corners, corner_radius, robot_radius
             hit = True
             break
     if not hit:
-        for i in range(robots.shape[0]):
+        for i in ids:
             if present[i] and math.hypot(qx - robots[i, 0], qy - robots[i, 1]) <= robot_radius:
                 _reflect(vel, qx, qy, robots[i, 0], robots[i, 1])
                 hit = True
@@ -112,7 +113,12 @@ def robots_update(order, pos, heading, speed, active, present, cmd_heading, cmd_
             continue
         vx = vy = 0.0
         if active[i]:
-            turn = (cmd_heading[i] - heading[i] + math.pi) % TWO_PI - math.pi
+            # SoccerBots' shortest turn: both angles into [0, 2pi), so a half turn keeps its sign
+            turn = cmd_heading[i] % TWO_PI - heading[i] % TWO_PI
+            if turn > math.pi:
+                turn -= TWO_PI
+            elif turn < -math.pi:
+                turn += TWO_PI
             turn = min(max(turn, -slew), slew)
             heading[i] = (heading[i] + turn + math.pi) % TWO_PI - math.pi
             s = min(max(cmd_speed[i], 0.0), 1.0) * max_speed
@@ -171,11 +177,12 @@ class RulesField(Field):
             self.ball_vel[:] = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
         if kickers:
             events.kicker = self.last_toucher = int(kickers[-1])
+            events.kicks = len(kickers)
 
         before = self.ball_pos.copy()
         present = ~self.removed
-        goal = ball_update(self.ball_pos, self.ball_vel, self.robot_pos, present, self.corners,
-                           c.corner_radius, c.robot_radius, c.half_length, c.half_width,
+        goal = ball_update(self.ball_pos, self.ball_vel, self.robot_pos, present, self._orders[0],
+                           self.corners, c.corner_radius, c.robot_radius, c.half_length, c.half_width,
                            c.goal_half_width, c.ball_radius, c.dt, c.ball_friction, c.west_end_slip)
         self.clock_steps += 1
         if goal >= 0:
