@@ -80,7 +80,8 @@ def claim_folder(out: Path, config: ReproduceConfig) -> None:
         for name, value in mine.items():
             if stored.get(name) != value:
                 option = "--" + name.replace("_", "-")
-                raise ValueError(f"{out} holds a reproduce with {option} {stored.get(name)} (not {value}): "
+                was = stored[name] if name in stored else "unset (written before the option existed)"
+                raise ValueError(f"{out} holds a reproduce with {option} {was} (not {value}): "
                                  f"rerun with its options to resume it, or use another --out")
         return
     out.mkdir(parents=True, exist_ok=True)
