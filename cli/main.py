@@ -23,7 +23,6 @@ import sys
 import textwrap
 import typing
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 import typer
@@ -31,8 +30,19 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from cli.common import (check_output, fail, field_config, game_specs, minutes_option, physics_option,
-                        play_series, progress_bar, seed_option, team_entry, warn)
+from cli.common import (
+    check_output,
+    fail,
+    field_config,
+    game_specs,
+    minutes_option,
+    physics_option,
+    play_series,
+    progress_bar,
+    seed_option,
+    team_entry,
+    warn,
+)
 from cli.train import TrainConfig
 
 app = typer.Typer(help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
@@ -55,12 +65,12 @@ def teams() -> None:
 
 @app.command()
 def match(
-    home: str = typer.Argument(..., help="Home team: a registered name (see `marketsoccer teams`), or marketql:PATH."),
+    home: str = typer.Argument(..., help="Home team: a registered name (`marketsoccer teams`), or marketql:PATH."),
     away: str = typer.Argument(..., help="Away team: a registered name, or marketql:PATH."),
     seed: int = seed_option("Seed of the game: the same seed replays the same game."),
     minutes: float = minutes_option(10.0, "Game length in simulated minutes (SoccerBots: 10)."),
     home_side: str = typer.Option("west", help="The end the home team defends: west or east."),
-    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the result as one JSON object."),
 ) -> None:
@@ -70,8 +80,8 @@ def match(
     field = field_config(physics)
     (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
     try:
-        result = play_match(home_name, away_name, seed=seed, max_cycles=field.cycles(minutes), home_side=home_side,
-                            config=field, home_kwargs=home_kwargs, away_kwargs=away_kwargs)
+        result = play_match(home_name, away_name, seed=seed, max_cycles=field.cycles(minutes), config=field,
+                            home_side=home_side, home_kwargs=home_kwargs, away_kwargs=away_kwargs)
     except ValueError as err:
         fail(str(err))
     if as_json:
@@ -89,15 +99,15 @@ def match(
 
 @app.command(name="eval")
 def evaluate(
-    team: str = typer.Option("market", help="The team evaluated: a registered name, e.g. market, or marketql:PATH."),
+    team: str = typer.Option("market", help="The team evaluated: a registered name (market, ...) or marketql:PATH."),
     opponent: str = typer.Option("riy", help="The opponent: riy (the paper's RIYTeam), aikhomog, ..."),
-    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     games: int = typer.Option(30, min=1, help="Number of games (the paper played 30)."),
     seed: int = seed_option("First seed; game i uses seed + i // 2, from alternate ends."),
     minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
     workers: int = typer.Option(TrainConfig.workers, min=1, help=WORKERS_HELP),
-    ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
-    results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: an interrupted eval resumes from it."),
+    ray_address: str | None = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
+    results: Path | None = typer.Option(None, help="JSON-lines file of finished games: an interrupted eval resumes from it."),
     physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the table as one JSON object."),
 ) -> None:
@@ -136,10 +146,10 @@ def tournament(
                               help="Comma-separated teams: registered names, or marketql:PATH."),
     seeds: int = typer.Option(1, min=1, help="Every pair plays once per seed from each end."),
     minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
-    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     workers: int = typer.Option(TrainConfig.workers, min=1, help=WORKERS_HELP),
-    ray_address: Optional[str] = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
-    results: Optional[Path] = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
+    ray_address: str | None = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
+    results: Path | None = typer.Option(None, help="JSON-lines file of finished games: resume from it."),
     physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the standings as one JSON object."),
 ) -> None:
@@ -194,7 +204,8 @@ def field_docs(cls) -> dict[str, str]:
     body = ast.parse(textwrap.dedent(inspect.getsource(cls))).body[0].body
     docs = {}
     for node, after in zip(body, body[1:]):
-        if isinstance(node, ast.AnnAssign) and isinstance(after, ast.Expr) and isinstance(after.value, ast.Constant):
+        documented = isinstance(after, ast.Expr) and isinstance(after.value, ast.Constant)
+        if isinstance(node, ast.AnnAssign) and documented:
             docs[node.target.id] = " ".join(str(after.value.value).split())
     return docs
 
@@ -265,9 +276,10 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
         console.print(table)
         console.print(f"learning curve: {out / 'learning_curve.png'}")
     if eval_games:
-        evaluate(team="marketql", opponent=config.opponent, checkpoint=latest_checkpoint(out), games=eval_games,
-                 seed=10_000 + config.seed, minutes=config.minutes, workers=config.workers, ray_address=None,
-                 results=out / f"eval_{config.opponent}.jsonl", physics=config.physics, as_json=as_json)
+        evaluate(team="marketql", opponent=config.opponent, checkpoint=latest_checkpoint(out),
+                 games=eval_games, seed=10_000 + config.seed, minutes=config.minutes, workers=config.workers,
+                 ray_address=None, results=out / f"eval_{config.opponent}.jsonl", physics=config.physics,
+                 as_json=as_json)
 
 
 def _train_signature() -> inspect.Signature:
@@ -285,9 +297,9 @@ def _train_signature() -> inspect.Signature:
             False, "--json", help="Print the final summary as one JSON object.")),
     ]
     docs, types = field_docs(TrainConfig), typing.get_type_hints(TrainConfig)
-    generated = [inspect.Parameter(f.name, keyword, annotation=Optional[types[f.name]], default=typer.Option(
-        None, option_name(f.name), help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"), show_default=False))
-        for f in dataclasses.fields(TrainConfig)]
+    generated = [inspect.Parameter(f.name, keyword, annotation=types[f.name] | None, default=typer.Option(
+        None, option_name(f.name), show_default=False,
+        help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"))) for f in dataclasses.fields(TrainConfig)]
     return inspect.Signature(own + generated)
 
 
@@ -363,9 +375,9 @@ def watch(
     away: str = typer.Argument(..., help="Away team (red): a registered name, or marketql:PATH."),
     seed: int = seed_option("Seed of the game."),
     minutes: float = minutes_option(1.0, "How much of the game to show."),
-    record: Optional[Path] = typer.Option(None, help="Write a .gif or .mp4 instead of opening a window (headless)."),
+    record: Path | None = typer.Option(None, help="Write a .gif or .mp4 instead of opening a window (headless)."),
     every: int = typer.Option(2, min=1, help="With --record: keep one frame in this many steps."),
-    checkpoint: Optional[Path] = typer.Option(None, help=CHECKPOINT_HELP),
+    checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     physics: str = physics_option(),
 ) -> None:
     """Show a game in a pygame window, or record it to a GIF or MP4 without a screen."""
@@ -379,8 +391,8 @@ def watch(
         check_output(record, "--record")
     field = field_config(physics)
     (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
-    env = soccer_env.parallel_env(opponent=away_name, opponent_kwargs=away_kwargs, max_cycles=field.cycles(minutes),
-                                  config=field, render_mode="rgb_array" if record else "human")
+    env = soccer_env.parallel_env(opponent=away_name, opponent_kwargs=away_kwargs, config=field,
+                                  max_cycles=field.cycles(minutes), render_mode="rgb_array" if record else "human")
     env.reset(seed=seed)
     team = soccer_env.make_team(home_name, **home_kwargs)
     team.reset(env.config, env.home_rng)

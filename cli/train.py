@@ -95,7 +95,7 @@ class TrainConfig:
         if self.seed < 0:
             problems.append(f"seed must be a whole number >= 0, got {self.seed}")
         try:
-            self.field
+            _ = self.field  # FieldConfig validates the physics
         except ValueError as err:
             problems.append(str(err))
         if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
@@ -169,7 +169,6 @@ def agents_for(config: TrainConfig, weights: np.ndarray | None, game: int, decis
     """The four learning agents of training game ``game``, on one table starting from ``weights``
     (a copy: the caller's array is left alone), with the game's epsilon and generators."""
     from learners import QLambdaAgent
-
     from market import N_ACTIONS
 
     coder = _coder(config)
@@ -271,7 +270,6 @@ def last_good_checkpoint(run: Path, config: TrainConfig, warn: Callable[[str], N
     """Weights, games done and decisions of the run's newest readable checkpoint, passing over (with
     a warning each) those a crash or a disk left unreadable; (None, 0, 0) when there is none."""
     from learners import checkpoint
-
     from market import N_ACTIONS
 
     shape = (_coder(config).n_features, N_ACTIONS)

@@ -216,7 +216,8 @@ class QLambdaAgent:
             raise ValueError(f"checkpoint {path} does not match this agent: {found}")
         weights = checkpoint.weights(path, arrays, self.weights.shape)
         if not isinstance(meta.get("decisions"), int):
-            raise ValueError(f"checkpoint {path}: decisions: expected a whole number, got {meta.get('decisions')!r}")
+            raise ValueError(f"checkpoint {path}: decisions: expected a whole number, "
+                             f"got {meta.get('decisions')!r}")
         np.copyto(self.weights, weights)
         self.decisions = meta["decisions"]
 

@@ -16,6 +16,7 @@ with the process that started them, even under ``kill -9`` (``worker_pool``).
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 import json
 import os
 import signal
@@ -25,7 +26,6 @@ import tempfile
 import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-import dataclasses
 from dataclasses import asdict, dataclass, field
 from multiprocessing import get_context
 from pathlib import Path

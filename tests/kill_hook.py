@@ -40,8 +40,9 @@ def main() -> None:
             pids_file.write_text("".join(f"{p}\n" for p in descendants(os.getpid())))
             os.kill(os.getpid(), signal.SIGKILL)  # no chance to tidy up
 
-    import cli.train
     import soccer_env.runner
+
+    import cli.train
 
     if where == "games":
         run_games = soccer_env.runner.run_games

@@ -42,14 +42,13 @@ def console_script() -> list[str]:
     return [exe]
 
 
-def hooked(*args: str, kill: str, tmp_path: Path, check: int = -signal.SIGKILL) -> subprocess.CompletedProcess:
+def hooked(*args: str, kill: str, tmp_path: Path) -> None:
     """The real command, SIGKILLed by tests/kill_hook.py after ``kill`` ("games=N" or "training=N")."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    hook = [sys.executable, str(ROOT / "tests" / "kill_hook.py"), kill, str(tmp_path / "pids")]
     with (tmp_path / "hook.out").open("w") as out:
-        done = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), kill, str(tmp_path / "pids"),
-                               *args], stdout=out, stderr=out, env=env)
-    assert done.returncode == check, (tmp_path / "hook.out").read_text()
-    return done
+        done = subprocess.run([*hook, *args], stdout=out, stderr=out, env=env, check=False)
+    assert done.returncode == -signal.SIGKILL, (tmp_path / "hook.out").read_text()
 
 
 @pytest.mark.slow

@@ -231,8 +231,8 @@ def test_the_unknown_team_error_lists_every_team():
     from soccer_env import list_teams
 
     assert {"market", "marketql", "riy", "chaser"} <= set(list_teams())
-    refused = subprocess.run([sys.executable, "-m", "cli.main", "match", "nosuch", "riy"], capture_output=True,
-                             text=True)
+    refused = subprocess.run([sys.executable, "-m", "cli.main", "match", "nosuch", "riy"],
+                             capture_output=True, text=True, check=False)
     assert refused.returncode == 2 and all(name in refused.stderr for name in list_teams()), refused.stderr
     library = subprocess.run([sys.executable, "-c", "from soccer_env import make_team; make_team('nosuch')"],
                              capture_output=True, text=True)
@@ -266,9 +266,10 @@ def test_no_empty_progress_bar_after_an_error(tmp_path):
 
 # ---------------------------------------------------------------------- the field's physics, end to end
 def test_the_physics_option_reaches_every_game(tmp_path):
-    from cli.train import _env, play_training_game
     from soccer_env import FieldConfig, play_match
     from soccer_env.runner import GameSpec, run_games
+
+    from cli.train import _env, play_training_game
 
     rigid = FieldConfig(physics="rigid")
     spec = GameSpec("chaser", "basic", seed=3, max_cycles=600, field=rigid)

@@ -3,6 +3,7 @@ or a damaged file (every error names the file)."""
 
 import dataclasses
 import json
+
 import numpy as np
 import pytest
 
