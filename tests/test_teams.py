@@ -115,8 +115,9 @@ def mirror_rows(rows: np.ndarray) -> np.ndarray:
 def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     """Neither end is favoured: with the kick and push noise off (SoccerBots turns both
     counter-clockwise, which a mirror reverses), a scene and its mirror image (x negated, the
-    teams swapped, the update order swapped with them) play mirror-image games, step for step."""
-    config = FieldConfig(kick_noise=0.0, push_noise=0.0)
+    teams swapped, the update order swapped with them, which the alternate order allows) play
+    mirror-image games, step for step."""
+    config = FieldConfig(kick_noise=0.0, push_noise=0.0, update_order="alternate")
     rng = np.random.default_rng(2)
     a, b = Field(config), Field(config)
     a.reset(np.random.default_rng(0))
