@@ -16,7 +16,7 @@ setup: $(STAMP)
 
 # a short but real MarketQL training against RIYTeam, then its evaluation: a few minutes
 train: $(STAMP)
-	$(VENV)/bin/marketsoccer train --out runs/train-$$(date +%Y%m%d-%H%M%S)
+	$(VENV)/bin/marketsoccer train --games 20 --workers 2 --out runs/train-$$(date +%Y%m%d-%H%M%S)
 
 # the whole suite and the lint, as CI runs them
 test: lint
