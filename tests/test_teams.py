@@ -18,13 +18,22 @@ CLASSIC = ["aikhomog", "riy", "basic", "schema", "dteam", "brian", "kechze"]
 FULL_GAME = 12_000
 STILL_FOR = 60.0
 #: Players whose rule lets them wait: DTeam's and Kechze's goalies (Kechze's centre waiter waits only
-#: while the ball is far out). AIKHomoG's standing goalie and strikers never wait a minute against idle.
+#: while the ball is far out).
 MAY_WAIT = {"dteam": {0}, "kechze": {0}}
 #: Goals they concede to idle, from the field's squeezed ball (the ball a robot pushes into a wall
 #: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
 #: (it kicks whenever it can, towards its own goal too).
 # BasicTeam's rule, kick whenever you can, kicks towards its own goal too (docs/teams.md)
 CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included"}
+#: Teams without opponent avoidance whose players drive on into a standing idle robot in their
+#: way: SoccerBots robots do not slide, so the move is cancelled every step for the rest of the game.
+PINNED = "no opponent avoidance: pinned against an idle robot (robots do not slide)"
+#: AIKHomoG's two chasers, touching at the ball, each block the other's arc of 99 degrees either
+#: side and swing between two headings without moving (docs/teams.md).
+LOCKED = "two chasers locked at the ball, each blocking the other's free directions"
+STANDS_AGAINST_IDLE = {"basic": PINNED, "schema": PINNED, "aikhomog": LOCKED}
+#: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
+LOSES_TO_IDLE = {"basic": "pinned players, and it kicks whenever it can, own goal included"}
 
 
 class Recorder(Team):
@@ -70,8 +79,14 @@ def test_the_teams_are_registered():
     assert set(CLASSIC + ["idle", "chaser", "random"]) <= set(list_teams())
 
 
+def expected_failures(reasons: dict[str, str]) -> list:
+    """CLASSIC, with the teams in ``reasons`` as strict expected failures."""
+    return [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=reasons[t]))
+            if t in reasons else t for t in CLASSIC]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("team", CLASSIC)
+@pytest.mark.parametrize("team", expected_failures(LOSES_TO_IDLE))
 def test_scores_against_idle_in_a_full_game(team):
     _, result = game_against_idle(team)
     assert result.score[0] > 0
@@ -79,16 +94,14 @@ def test_scores_against_idle_in_a_full_game(team):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("team", [
-    pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=CONCEDES_TO_IDLE[t]))
-    if t in CONCEDES_TO_IDLE else t for t in CLASSIC])
+@pytest.mark.parametrize("team", expected_failures(CONCEDES_TO_IDLE))
 def test_concedes_nothing_to_idle(team):
     _, result = game_against_idle(team)
     assert result.score[1] == 0
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("team", CLASSIC)
+@pytest.mark.parametrize("team", expected_failures(STANDS_AGAINST_IDLE))
 def test_keeps_playing(team):
     rec, _ = game_against_idle(team)
     still = longest_still(np.array(rec.positions), 0.05)
@@ -111,12 +124,15 @@ def mirror_rows(rows: np.ndarray) -> np.ndarray:
     return np.concatenate([rows[5:], rows[:5]])
 
 
-@pytest.mark.parametrize("home, away", [("riy", "chaser"), ("aikhomog", "riy")])
+# AIKHomoG is left out: its original orders its obstacle list in absolute terms, so the two ends
+# play a scene differently (tests/test_teams_aikhomog.py)
+@pytest.mark.parametrize("home, away", [("riy", "chaser")])
 def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     """Neither end is favoured: with the kick and push noise off (SoccerBots turns both
     counter-clockwise, which a mirror reverses), a scene and its mirror image (x negated, the
-    teams swapped, the update order swapped with them) play mirror-image games, step for step."""
-    config = FieldConfig(kick_noise=0.0, push_noise=0.0)
+    teams swapped, the update order swapped with them, which the alternate order allows) play
+    mirror-image games, step for step."""
+    config = FieldConfig(kick_noise=0.0, push_noise=0.0, update_order="alternate")
     rng = np.random.default_rng(2)
     a, b = Field(config), Field(config)
     a.reset(np.random.default_rng(0))
