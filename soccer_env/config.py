@@ -184,6 +184,11 @@ class FieldConfig:
         if not problems:
             need("robot_radius", 2 * self.robot_radius < min(self.half_width, self.goal_half_width * 4),
                  "small enough for robots to fit on the field")
+            x_max, y_max = self.half_length - self.robot_radius, self.half_width - self.robot_radius
+            for name in ("kickoff_spots", "receive_spots"):
+                need(name, all(abs(x) <= x_max and abs(y) <= y_max for x, y in getattr(self, name)),
+                     f"spots on the field, within |x| <= {x_max:.3f} and |y| <= {y_max:.4f} "
+                     "(half_length or half_width too small for them?)")
         if problems:
             raise ValueError("FieldConfig: invalid " + "; ".join(problems))
 

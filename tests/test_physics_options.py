@@ -65,3 +65,5 @@ def test_every_bad_config_value_is_refused_with_its_name():
         name = next(iter(bad))
         with pytest.raises(ValueError, match=f"FieldConfig: invalid.*{name}="):
             FieldConfig(**bad)
+    with pytest.raises(ValueError, match="kickoff_spots=.*half_length or half_width too small"):
+        FieldConfig(half_length=1.0)  # the goalie's spot at x = -1.2 would be outside the walls
