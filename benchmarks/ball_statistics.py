@@ -23,16 +23,25 @@ import numpy as np
 
 from soccer_env import FieldConfig, play_match
 
-PAIRINGS = [("kechze", "schema"), ("dteam", "schema"), ("aikhomog", "kechze"), ("dteam", "kechze"),
-            ("brian", "schema")]
+PAIRINGS = [
+    ("kechze", "schema"),
+    ("dteam", "schema"),
+    ("aikhomog", "kechze"),
+    ("dteam", "kechze"),
+    ("brian", "schema"),
+]
 MIRRORS = ["basic", "brian", "dteam", "kechze", "aikhomog", "schema"]
 BINS = 10
 BIN_WIDTH = 0.05
 
 #: SoccerBots' figures (ball-statistics.md): the 20 pairing games, then each pairing and mirror.
 SOCCERBOTS = {
-    "goals_per_game": 10.35, "kicks_per_game": 288, "stall_resets_per_game": 27.1,
-    "clock_resets_per_game": 0.90, "push_share": 0.122, "still_share": 0.082,
+    "goals_per_game": 10.35,
+    "kicks_per_game": 288,
+    "stall_resets_per_game": 27.1,
+    "clock_resets_per_game": 0.90,
+    "push_share": 0.122,
+    "still_share": 0.082,
     "speed_hist": [0.082, 0.038, 0.064, 0.103, 0.179, 0.372, 0.025, 0.030, 0.038, 0.068],
 }
 SOCCERBOTS_PAIRINGS = {  # kicks, stall resets, shot-clock resets, still, push steps
@@ -64,11 +73,16 @@ def game(args: tuple) -> dict:
         speed = float(np.hypot(*field.ball_vel))
         hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
 
-    r = play_match(home, away, seed=seed, home_side=side, config=config, max_cycles=cycles,
-                   on_step=on_step)
-    return {"goals": sum(r.score), "kicks": counts["kicks"], "stall_resets": r.stalled_resets,
-            "clock_resets": r.shot_clock_resets, "push_steps": counts["push_steps"],
-            "steps": r.steps, "hist": hist.tolist()}
+    r = play_match(home, away, seed=seed, home_side=side, config=config, max_cycles=cycles, on_step=on_step)
+    return {
+        "goals": sum(r.score),
+        "kicks": counts["kicks"],
+        "stall_resets": r.stalled_resets,
+        "clock_resets": r.shot_clock_resets,
+        "push_steps": counts["push_steps"],
+        "steps": r.steps,
+        "hist": hist.tolist(),
+    }
 
 
 def summary(games: list[dict]) -> dict:
@@ -103,10 +117,10 @@ def main() -> None:
     args = parser.parse_args()
     cycles = FieldConfig().max_cycles if args.minutes == 10.0 else FieldConfig().cycles(args.minutes)
     seeds = [int(s) for s in args.seeds.split(",")]
-    config = FieldConfig(physics=args.physics, update_order=args.update_order,
-                         west_end_slip=args.west_end_slip)
-    jobs = [(h, a, s, side, config, cycles) for h, a in PAIRINGS for s in seeds
-            for side in ("west", "east")]
+    config = FieldConfig(
+        physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip
+    )
+    jobs = [(h, a, s, side, config, cycles) for h, a in PAIRINGS for s in seeds for side in ("west", "east")]
     if args.mirror:
         jobs += [(t, t, s, "west", config, cycles) for t in MIRRORS for s in seeds]
     start = time.perf_counter()
@@ -114,25 +128,38 @@ def main() -> None:
         results = list(pool.map(game, jobs))
     wall = time.perf_counter() - start
     per_pairing = 2 * len(seeds)
-    pairing_games = results[:per_pairing * len(PAIRINGS)]
+    pairing_games = results[: per_pairing * len(PAIRINGS)]
 
-    print(f"physics={args.physics}, update_order={args.update_order}, west_end_slip={args.west_end_slip}, "
-          f"seeds {seeds}: {len(results)} games of {cycles} steps in {wall:.0f} s")
-    print(f"{'pairing':18s} {'goals':>6s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
-          f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
+    print(
+        f"physics={args.physics}, update_order={args.update_order}, west_end_slip={args.west_end_slip}, "
+        f"seeds {seeds}: {len(results)} games of {cycles} steps in {wall:.0f} s"
+    )
+    print(
+        f"{'pairing':18s} {'goals':>6s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
+        f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)"
+    )
     for k, (h, a) in enumerate(PAIRINGS):
-        s = summary(pairing_games[per_pairing * k:per_pairing * (k + 1)])
+        s = summary(pairing_games[per_pairing * k : per_pairing * (k + 1)])
         ref = SOCCERBOTS_PAIRINGS[f"{h} v {a}"]
-        print(f"{h + ' v ' + a:18s} {s['goals_per_game']:6.1f} {s['kicks_per_game']:5.0f}/{ref[0]:<5.0f}"
-              f" {s['stall_resets_per_game']:5.1f}/{ref[1]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[2]:<4.2f}"
-              f" {s['still_share']:5.1%}/{ref[3]:<5.1%} {s['push_share']:5.1%}/{ref[4]:<5.1%}")
+        print(
+            f"{h + ' v ' + a:18s} {s['goals_per_game']:6.1f} {s['kicks_per_game']:5.0f}/{ref[0]:<5.0f}"
+            f" {s['stall_resets_per_game']:5.1f}/{ref[1]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[2]:<4.2f}"
+            f" {s['still_share']:5.1%}/{ref[3]:<5.1%} {s['push_share']:5.1%}/{ref[4]:<5.1%}"
+        )
     out = summary(pairing_games)
-    out.update(physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip,
-               seeds=seeds)
+    out.update(
+        physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip, seeds=seeds
+    )
     out["speed_hist_tv"] = round(total_variation(out["speed_hist"], SOCCERBOTS["speed_hist"]), 4)
     print("\nall five pairings, a game:        ours    SoccerBots")
-    for key in ("goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
-                "push_share", "still_share"):
+    for key in (
+        "goals_per_game",
+        "kicks_per_game",
+        "stall_resets_per_game",
+        "clock_resets_per_game",
+        "push_share",
+        "still_share",
+    ):
         print(f"  {key:28s} {out[key]:9.3f} {SOCCERBOTS[key]:9.3f}")
     print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
     print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
@@ -141,18 +168,30 @@ def main() -> None:
 
     if args.mirror:
         out["mirror"] = {}
-        print(f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
-              f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)")
+        print(
+            f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
+            f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)"
+        )
         for k, team in enumerate(MIRRORS):
             base = len(pairing_games) + len(seeds) * k
-            s = summary(results[base:base + len(seeds)])
+            s = summary(results[base : base + len(seeds)])
             ref = SOCCERBOTS_MIRRORS[team]
-            out["mirror"][team] = {key: s[key] for key in (
-                "goals_per_game", "kicks_per_game", "stall_resets_per_game", "clock_resets_per_game",
-                "still_share", "push_share")}
-            print(f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
-                  f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
-                  f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}")
+            out["mirror"][team] = {
+                key: s[key]
+                for key in (
+                    "goals_per_game",
+                    "kicks_per_game",
+                    "stall_resets_per_game",
+                    "clock_resets_per_game",
+                    "still_share",
+                    "push_share",
+                )
+            }
+            print(
+                f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
+                f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
+                f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}"
+            )
     out["wall_s"] = round(wall, 1)
     print(json.dumps(out))
 

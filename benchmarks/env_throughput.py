@@ -78,9 +78,20 @@ def main() -> None:
     print(f"env, {args.home} v {args.away} game     {game:9.0f} steps/s  (score {score})")
     print(f"env, random agents v {args.away} {loop:9.0f} steps/s")
     print(f"env / raw                     {game / raw:9.2f}")
-    print(json.dumps({"physics": args.physics, "steps": args.steps, "home": args.home, "away": args.away,
-                      "raw_steps_per_s": round(raw), "env_steps_per_s": round(game),
-                      "agent_loop_steps_per_s": round(loop), "ratio_env_to_raw": round(game / raw, 3)}))
+    print(
+        json.dumps(
+            {
+                "physics": args.physics,
+                "steps": args.steps,
+                "home": args.home,
+                "away": args.away,
+                "raw_steps_per_s": round(raw),
+                "env_steps_per_s": round(game),
+                "agent_loop_steps_per_s": round(loop),
+                "ratio_env_to_raw": round(game / raw, 3),
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

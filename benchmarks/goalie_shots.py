@@ -38,8 +38,13 @@ def shot(bx: float, by: float, aim_y: float, seed: int, screen: bool) -> bool:
     L, R = CONFIG.half_length, CONFIG.robot_radius
     aim = math.atan2(aim_y - by, L - bx)
     back = touching(CONFIG) + 0.001  # the ball on its kicker
-    west = [(-1.3, 0.0), (bx - back * math.cos(aim), by - back * math.sin(aim)),
-            (-0.5, -0.7), (-0.7, -0.7), (-0.9, -0.7)]
+    west = [
+        (-1.3, 0.0),
+        (bx - back * math.cos(aim), by - back * math.sin(aim)),
+        (-0.5, -0.7),
+        (-0.7, -0.7),
+        (-0.9, -0.7),
+    ]
     for k, xy in enumerate(west):
         field.place_robot(k, xy, aim if k == 1 else 0.0)
     keeper = goalie_spot(complex(bx, by), -1.0, R, L, CONFIG.goal_half_width)  # east: attacks -x
@@ -64,7 +69,9 @@ def shot(bx: float, by: float, aim_y: float, seed: int, screen: bool) -> bool:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--seeds", type=int, default=2)
     args = parser.parse_args()
     figures = {"shots_per_spot": len(AIMS) * args.seeds}
@@ -74,8 +81,10 @@ def main() -> None:
         for bx, by in SPOTS:
             goals[f"{bx},{by}"] = sum(shot(bx, by, a, s, screen) for a in AIMS for s in range(args.seeds))
         total = sum(goals.values())
-        print(f"{name:>8}: {total} goals in {len(SPOTS) * len(AIMS) * args.seeds} shots; by spot "
-              + ", ".join(f"({k}) {v}" for k, v in goals.items()))
+        print(
+            f"{name:>8}: {total} goals in {len(SPOTS) * len(AIMS) * args.seeds} shots; by spot "
+            + ", ".join(f"({k}) {v}" for k, v in goals.items())
+        )
         figures[name] = {"goals": total, "by_spot": goals}
     print(json.dumps(figures))
 

@@ -63,8 +63,14 @@ class DictTileCoder:
         for g_id, g in enumerate(self.groups):
             for t in range(g.tilings):
                 coords = [g_id, t]
-                for i, (v, w, lo, hi, wrap) in enumerate(zip(g.variables, g.tile_widths, g.low, g.high, g.wrap)):
-                    n = round((hi - lo) / w) if wrap else math.ceil((hi - lo) / w + (g.tilings - 1) / g.tilings)
+                for i, (v, w, lo, hi, wrap) in enumerate(
+                    zip(g.variables, g.tile_widths, g.low, g.high, g.wrap)
+                ):
+                    n = (
+                        round((hi - lo) / w)
+                        if wrap
+                        else math.ceil((hi - lo) / w + (g.tilings - 1) / g.tilings)
+                    )
                     q = math.floor((x[v] - lo) / w + (t * (2 * i + 1) / g.tilings) % 1.0)
                     coords.append(q % n if wrap else min(max(q, 0), n - 1))
                 out.append(self.index.setdefault(tuple(coords), len(self.index)))
@@ -109,7 +115,11 @@ class DictWatkins:
         if terminated or q[self.action] < max(q):
             self.e = {}
         else:
-            self.e = {k: z * self.gamma * self.lambda_ for k, z in self.e.items() if z * self.gamma * self.lambda_ >= 0.01}
+            self.e = {
+                k: z * self.gamma * self.lambda_
+                for k, z in self.e.items()
+                if z * self.gamma * self.lambda_ >= 0.01
+            }
 
 
 def main() -> None:
@@ -130,13 +140,17 @@ def main() -> None:
     for backend in backends:
         for algorithm in ("watkins", "peng"):
             config = QLambdaConfig(algorithm=algorithm, **CONFIG)
-            agent = QLambdaAgent(TileCoder(paper_tiling("fine"), backend=backend), 4, config, rng=0, backend=backend)
-            run_ours(agent, states[:2 * EPISODE], rewards)  # warm-up: numba compiles here
+            agent = QLambdaAgent(
+                TileCoder(paper_tiling("fine"), backend=backend), 4, config, rng=0, backend=backend
+            )
+            run_ours(agent, states[: 2 * EPISODE], rewards)  # warm-up: numba compiles here
             rates[(backend, algorithm)] = run_ours(agent, states, rewards)
 
     coder = TileCoder(paper_tiling("fine"))
-    print(f"paper's state, fine preset: {coder.n_active} active of {coder.n_features} features x 4 actions, "
-          f"lambda 0.9, {args.decisions} decisions (baseline {baseline_n})")
+    print(
+        f"paper's state, fine preset: {coder.n_active} active of {coder.n_features} features x 4 actions, "
+        f"lambda 0.9, {args.decisions} decisions (baseline {baseline_n})"
+    )
     print(f"{'learner':32s} {'decisions+updates/s':>20s} {'x baseline':>11s}")
     print(f"{'baseline: dict tiles, dict traces':32s} {base_rate:20,.0f} {1.0:11.1f}")
     for (backend, algorithm), rate in rates.items():
@@ -144,11 +158,18 @@ def main() -> None:
     best = backends[0]
     slowest = min(rates[(best, a)] for a in ("watkins", "peng"))
     print(f"bar {BAR:,}/s per agent on one core with {best}: {'met' if slowest >= BAR else 'NOT met'}")
-    print(json.dumps({
-        "updates_per_s": round(slowest), "ratio_to_baseline": round(slowest / base_rate, 1), "backend": best,
-        "baseline_updates_per_s": round(base_rate), "bar": BAR,
-        "by_learner": {f"{a}_{b}": round(r) for (b, a), r in rates.items()},
-    }))
+    print(
+        json.dumps(
+            {
+                "updates_per_s": round(slowest),
+                "ratio_to_baseline": round(slowest / base_rate, 1),
+                "backend": best,
+                "baseline_updates_per_s": round(base_rate),
+                "bar": BAR,
+                "by_learner": {f"{a}_{b}": round(r) for (b, a), r in rates.items()},
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -18,9 +18,10 @@ import time
 
 import numpy as np
 
-import market
 from soccer_env import SoccerEnv
 from soccer_env.teams import make_team
+
+import market
 
 
 def field_step_s(steps: int) -> float:
@@ -69,11 +70,18 @@ def main() -> None:
     field = min(field_step_s(args.steps) for _ in range(3))
     coordinator = min(coordinator_step_s(args.steps) for _ in range(3))
     decision = min(market_step_s(args.steps) for _ in range(3))
-    out = {"market_us": round(decision * 1e6, 1), "field_steps_per_s": round(1 / field),
-           "coordinator_steps_per_s": round(1 / coordinator), "ratio": round(coordinator / field, 3),
-           "bar": 1.5, "within_bar": coordinator / field <= 1.5}
-    print(f"market decision {out['market_us']} us/step; field {out['field_steps_per_s']} steps/s; "
-          f"coordinator {out['coordinator_steps_per_s']} steps/s; ratio {out['ratio']} (bar 1.5)")
+    out = {
+        "market_us": round(decision * 1e6, 1),
+        "field_steps_per_s": round(1 / field),
+        "coordinator_steps_per_s": round(1 / coordinator),
+        "ratio": round(coordinator / field, 3),
+        "bar": 1.5,
+        "within_bar": coordinator / field <= 1.5,
+    }
+    print(
+        f"market decision {out['market_us']} us/step; field {out['field_steps_per_s']} steps/s; "
+        f"coordinator {out['coordinator_steps_per_s']} steps/s; ratio {out['ratio']} (bar 1.5)"
+    )
     print(json.dumps(out))
 
 

@@ -31,8 +31,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--games", type=int, default=3)
     args = parser.parse_args()
-    scores = {opp: [random_game(opp, seed) for seed in range(args.games)]
-              for opp in ("idle", "chaser", "riy")}
+    scores = {
+        opp: [random_game(opp, seed) for seed in range(args.games)] for opp in ("idle", "chaser", "riy")
+    }
     for opp, games in scores.items():
         print(f"random vs {opp}: {games}")
     print(json.dumps(scores))

@@ -23,7 +23,6 @@ from soccer_env.config import FieldConfig
 from soccer_env.field import SIDES
 from soccer_env.match import play_match
 
-
 END = 0.52
 """The opponents' end: the ball within this of their goal line, m."""
 SHOT_RANGE = 1.1
@@ -63,7 +62,9 @@ def restarts(home: str, away: str, seed: int, home_side: str, steps: int) -> tup
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--opponent", default="aikhomog")
     parser.add_argument("--games", type=int, default=8)
     parser.add_argument("--minutes", type=float, default=5.0)
@@ -73,15 +74,20 @@ def main() -> None:
     for home in ("market", "riy", "aikhomog"):
         games = [restarts(home, args.opponent, 100 + i // 2, SIDES[i % 2], steps) for i in range(args.games)]
         total, ours, end, shots = (sum(g[k] for g in games) for k in range(4))
-        figures[home] = {"restarts_per_game": round(total / args.games, 1),
-                         "first_touch_share": round(ours / max(total, 1), 3),
-                         "ball_in_their_end": round(end / (args.games * steps), 3),
-                         "shots_per_game": round(shots / args.games, 2)}
-        print(f"{home:>9} v {args.opponent}: {total / args.games:5.1f} stalled restarts a game, "
-              f"reached first {ours}/{total} ({ours / max(total, 1):.0%}); ball in their end "
-              f"{end / (args.games * steps):.0%} of the time; {shots / args.games:.2f} shots a game")
+        figures[home] = {
+            "restarts_per_game": round(total / args.games, 1),
+            "first_touch_share": round(ours / max(total, 1), 3),
+            "ball_in_their_end": round(end / (args.games * steps), 3),
+            "shots_per_game": round(shots / args.games, 2),
+        }
+        print(
+            f"{home:>9} v {args.opponent}: {total / args.games:5.1f} stalled restarts a game, "
+            f"reached first {ours}/{total} ({ours / max(total, 1):.0%}); ball in their end "
+            f"{end / (args.games * steps):.0%} of the time; {shots / args.games:.2f} shots a game"
+        )
     figures["market_over_riy_first_touch"] = round(
-        figures["market"]["first_touch_share"] / max(figures["riy"]["first_touch_share"], 1e-9), 2)
+        figures["market"]["first_touch_share"] / max(figures["riy"]["first_touch_share"], 1e-9), 2
+    )
     print(json.dumps(figures))
 
 

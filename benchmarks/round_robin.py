@@ -18,15 +18,16 @@ import time
 from soccer_env.teams import list_teams
 from soccer_env.tournament import Standings, round_robin
 
-CLASSIC = ["aikhomog", "riy", "kechze", "brian", "dteam", "schema", "basic", "chaser", "random",
-           "idle"]
+CLASSIC = ["aikhomog", "riy", "kechze", "brian", "dteam", "schema", "basic", "chaser", "random", "idle"]
 
 
 def print_standings(s: Standings) -> None:
     print(f"{'team':10s} {'P':>3s} {'W-T-L':>9s} {'GF':>5s} {'GA':>5s} {'pts':>4s}")
     for r in s.table:
-        print(f"{r.team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>9s} "
-              f"{r.goals_for:5d} {r.goals_against:5d} {r.points:4d}")
+        print(
+            f"{r.team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>9s} "
+            f"{r.goals_for:5d} {r.goals_against:5d} {r.points:4d}"
+        )
 
 
 def print_head_to_head(s: Standings) -> None:
@@ -34,8 +35,10 @@ def print_head_to_head(s: Standings) -> None:
     print("head to head (row's goals for-against the column):")
     print(f"{'':10s}" + "".join(f"{n[:8]:>9s}" for n in names))
     for a in names:
-        cells = ["" if a == b else f"{s.head_to_head[a][b].goals_for}-{s.head_to_head[a][b].goals_against}"
-                 for b in names]
+        cells = [
+            "" if a == b else f"{s.head_to_head[a][b].goals_for}-{s.head_to_head[a][b].goals_against}"
+            for b in names
+        ]
         print(f"{a:10s}" + "".join(f"{c:>9s}" for c in cells))
 
 
@@ -43,14 +46,14 @@ def print_mirror(s: Standings) -> None:
     print("mirror games (each team against itself, once a seed):")
     print(f"{'team':10s} {'P':>3s} {'home W-T-L':>11s} {'goals a game':>13s}")
     for team, r in s.mirror.items():
-        print(f"{team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>11s} "
-              f"{r.goals_per_game:13.2f}")
+        print(f"{team:10s} {r.played:3d} {f'{r.won}-{r.tied}-{r.lost}':>11s} {r.goals_per_game:13.2f}")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--teams", default=",".join(CLASSIC),
-                        help=f"comma-separated, from: {', '.join(list_teams())}")
+    parser.add_argument(
+        "--teams", default=",".join(CLASSIC), help=f"comma-separated, from: {', '.join(list_teams())}"
+    )
     parser.add_argument("--seeds", type=int, default=2, help="seeds 0..N-1 for every pair and end")
     parser.add_argument("--minutes", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
@@ -58,10 +61,11 @@ def main() -> None:
     args = parser.parse_args()
     teams = args.teams.split(",")
     start = time.perf_counter()
-    standings = round_robin(teams, list(range(args.seeds)), args.minutes, args.workers,
-                            mirror=args.mirror)
-    print(f"{len(standings.games)} games of {args.minutes:g} min, seeds 0..{args.seeds - 1}, "
-          f"both ends, {args.workers} workers, {time.perf_counter() - start:.0f} s")
+    standings = round_robin(teams, list(range(args.seeds)), args.minutes, args.workers, mirror=args.mirror)
+    print(
+        f"{len(standings.games)} games of {args.minutes:g} min, seeds 0..{args.seeds - 1}, "
+        f"both ends, {args.workers} workers, {time.perf_counter() - start:.0f} s"
+    )
     print_standings(standings)
     print_head_to_head(standings)
     if args.mirror:

@@ -20,8 +20,7 @@ from soccer_env.teams import Team, make_team
 
 BAR = 3000.0
 HEAVIEST = ("aikhomog", "kechze")
-TEAMS = ["idle", "chaser", "random", "basic", "schema", "dteam", "brian", "kechze", "riy",
-         "aikhomog"]
+TEAMS = ["idle", "chaser", "random", "basic", "schema", "dteam", "brian", "kechze", "riy", "aikhomog"]
 
 
 class Timed(Team):
@@ -68,8 +67,12 @@ def main() -> None:
         report["teams"][team] = {"us_per_act": round(us, 1), "steps_per_s": round(rate)}
         print(f"{team:10s} {us:8.1f} {rate:18.0f}")
     rate = steps_per_second(*HEAVIEST, steps)
-    report["heaviest"] = {"pair": "-".join(HEAVIEST), "steps_per_s": round(rate), "bar": BAR,
-                          "meets_bar": rate >= BAR}
+    report["heaviest"] = {
+        "pair": "-".join(HEAVIEST),
+        "steps_per_s": round(rate),
+        "bar": BAR,
+        "meets_bar": rate >= BAR,
+    }
     print(f"{' vs '.join(HEAVIEST)}: {rate:.0f} steps/s (bar {BAR:.0f})")
     print(json.dumps(report))
 

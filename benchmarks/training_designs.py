@@ -18,10 +18,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from cli.train import TrainConfig, train
 from soccer_env import FieldConfig
 from soccer_env.runner import GameSpec, kwargs_of, run_games
 from soccer_env.stats import summarise
+
+from cli.train import TrainConfig, train
 
 PAPER = {"algorithm": "peng", "heuristic_weight": 0.0}  # the paper's learner: Peng's Q(lambda), no heuristic
 DEFAULT_LEARNER = {"algorithm": TrainConfig.algorithm, "heuristic_weight": TrainConfig.heuristic_weight}
@@ -37,13 +38,26 @@ DESIGNS = {
     "... market heuristic 0.1": {**PAPER, **SHAPED, "heuristic_weight": 0.1},
     "... market heuristic 1": {**PAPER, **SHAPED, "heuristic_weight": 1.0},
     f"... Watkins, market heuristic {H} (the default)": {**SHAPED, **DEFAULT_LEARNER},
-    f"... Watkins, market heuristic {H}, goals only": {**SHAPED, **DEFAULT_LEARNER, "ball_progress_reward": 0.0},
+    f"... Watkins, market heuristic {H}, goals only": {
+        **SHAPED,
+        **DEFAULT_LEARNER,
+        "ball_progress_reward": 0.0,
+    },
 }
 
 
 def evaluate(team: str, kwargs: dict, opponent: str, games: int, minutes: float) -> str:
-    specs = [GameSpec(team, opponent, seed=500 + i // 2, home_side=("west", "east")[i % 2],
-                      max_cycles=FieldConfig().cycles(minutes), home_kwargs=kwargs_of(kwargs)) for i in range(games)]
+    specs = [
+        GameSpec(
+            team,
+            opponent,
+            seed=500 + i // 2,
+            home_side=("west", "east")[i % 2],
+            max_cycles=FieldConfig().cycles(minutes),
+            home_kwargs=kwargs_of(kwargs),
+        )
+        for i in range(games)
+    ]
     s = summarise(run_games(specs, workers=2).results)
     return f"{s.record} {s.goals_for}:{s.goals_against}"
 
@@ -54,16 +68,21 @@ def main() -> None:
     p.add_argument("--minutes", type=float, default=5.0)
     p.add_argument("--evals", type=int, default=32, help="evaluation games per opponent")
     args = p.parse_args()
-    rows = {"MarketTeam (no learning)": {opp: evaluate("market", {}, opp, args.evals, args.minutes)
-                                         for opp in ("riy", "aikhomog")}}
+    rows = {
+        "MarketTeam (no learning)": {
+            opp: evaluate("market", {}, opp, args.evals, args.minutes) for opp in ("riy", "aikhomog")
+        }
+    }
     with tempfile.TemporaryDirectory() as tmp:
         for name, design in DESIGNS.items():
             start = time.perf_counter()
             run = Path(tmp) / str(len(rows))
             records = train(TrainConfig(games=args.games, minutes=args.minutes, workers=2, **design), run)
             checkpoint = str(sorted((run / "checkpoints").glob("*.npz"))[-1])
-            rows[name] = {opp: evaluate("marketql", {"checkpoint": checkpoint}, opp, args.evals, args.minutes)
-                          for opp in ("riy", "aikhomog")}
+            rows[name] = {
+                opp: evaluate("marketql", {"checkpoint": checkpoint}, opp, args.evals, args.minutes)
+                for opp in ("riy", "aikhomog")
+            }
             rows[name]["roles"] = records[-1]["role_share"]
             rows[name]["seconds"] = round(time.perf_counter() - start)
     print(f"{'design':38s} {'v riy':14s} {'v aikhomog':14s} roles (A, S, T, D) in the last training game")

@@ -16,8 +16,9 @@ import time
 
 import numpy as np
 
-import market
 import soccer_env
+
+import market
 from cli.train import TrainConfig, _learner, play_training_game
 
 
@@ -62,9 +63,18 @@ def main() -> None:
     print(f"coordinator, random roles             {roles:7.0f} steps/s")
     print(f"bare field, {config.opponent} v {config.opponent}              {field:7.0f} steps/s")
     print(f"training / bare field                 {learn / field:7.2f}")
-    print(json.dumps({"training_steps_per_s": round(learn), "coordinator_steps_per_s": round(roles),
-                      "field_steps_per_s": round(field), "ratio_training_to_field": round(learn / field, 3),
-                      "tiling": args.tiling, "algorithm": args.algorithm}))
+    print(
+        json.dumps(
+            {
+                "training_steps_per_s": round(learn),
+                "coordinator_steps_per_s": round(roles),
+                "field_steps_per_s": round(field),
+                "ratio_training_to_field": round(learn / field, 3),
+                "tiling": args.tiling,
+                "algorithm": args.algorithm,
+            }
+        )
+    )
 
 
 if __name__ == "__main__":

@@ -45,8 +45,11 @@ def seed_option(help: str):
 
 
 def physics_option():
-    return typer.Option("soccerbots", help=f"The field's physics: {' or '.join(PHYSICS)} "
-                                           "(SoccerBots' rules, or rigid bodies with momentum).")
+    return typer.Option(
+        "soccerbots",
+        help=f"The field's physics: {' or '.join(PHYSICS)} "
+        "(SoccerBots' rules, or rigid bodies with momentum).",
+    )
 
 
 def field_config(physics: str):
@@ -70,8 +73,10 @@ def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
     if name == "marketql" and checkpoint is not None and not sep:
         kwargs = {"checkpoint": str(checkpoint)}
     if name == "marketql" and not kwargs:
-        fail(f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, "
-             f"or name the team marketql:PATH")
+        fail(
+            f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, "
+            f"or name the team marketql:PATH"
+        )
     if name not in list_teams():
         fail(f"unknown team {name!r}: expected one of {', '.join(list_teams())} (marketql as marketql:PATH)")
     try:
@@ -107,17 +112,35 @@ def progress_bar(*columns):
             raise
 
 
-def game_specs(team: str, opponent: str, games: int, seed: int, minutes: float,
-               team_kwargs: dict | None = None, field=None, opponent_kwargs: dict | None = None):
+def game_specs(
+    team: str,
+    opponent: str,
+    games: int,
+    seed: int,
+    minutes: float,
+    team_kwargs: dict | None = None,
+    field=None,
+    opponent_kwargs: dict | None = None,
+):
     """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
     from soccer_env import FieldConfig
     from soccer_env.runner import GameSpec, kwargs_of
 
     field = field or FieldConfig()
     steps = field.cycles(minutes)
-    return [GameSpec(team, opponent, seed=seed + i // 2, home_side=("west", "east")[i % 2], max_cycles=steps,
-                     home_kwargs=kwargs_of(team_kwargs), away_kwargs=kwargs_of(opponent_kwargs), field=field)
-            for i in range(games)]
+    return [
+        GameSpec(
+            team,
+            opponent,
+            seed=seed + i // 2,
+            home_side=("west", "east")[i % 2],
+            max_cycles=steps,
+            home_kwargs=kwargs_of(team_kwargs),
+            away_kwargs=kwargs_of(opponent_kwargs),
+            field=field,
+        )
+        for i in range(games)
+    ]
 
 
 def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
@@ -128,8 +151,13 @@ def play_series(specs, workers: int, results: Path | None, ray_address: str | No
     from soccer_env.runner import run_games
 
     tally = {"W": 0, "T": 0, "L": 0}
-    with progress_bar(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                      TextColumn("W-T-L {task.fields[record]}"), TimeRemainingColumn()) as progress:
+    with progress_bar(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("W-T-L {task.fields[record]}"),
+        TimeRemainingColumn(),
+    ) as progress:
         task = progress.add_task(label, total=len(specs), record="0-0-0")
 
         def on_result(spec, result):
@@ -137,8 +165,9 @@ def play_series(specs, workers: int, results: Path | None, ray_address: str | No
             progress.update(task, advance=1, record=f"{tally['W']}-{tally['T']}-{tally['L']}")
 
         try:
-            report = run_games(specs, workers=workers, results_path=results, ray_address=ray_address,
-                               on_result=on_result)
+            report = run_games(
+                specs, workers=workers, results_path=results, ray_address=ray_address, on_result=on_result
+            )
         except (ValueError, RuntimeError, OSError) as err:  # OSError: a result could not be saved
             fail(str(err))
         progress.update(task, completed=len(specs))

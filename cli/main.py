@@ -45,8 +45,11 @@ from cli.common import (
 )
 from cli.train import TrainConfig
 
-app = typer.Typer(help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
-                  no_args_is_help=True, add_completion=False)
+app = typer.Typer(
+    help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
+    no_args_is_help=True,
+    add_completion=False,
+)
 console = Console()
 WORKERS_HELP = "Games in parallel processes (the same results as serial)."
 CHECKPOINT_HELP = "MarketQL checkpoint for a team named marketql (or name the team marketql:PATH)."
@@ -65,7 +68,9 @@ def teams() -> None:
 
 @app.command()
 def match(
-    home: str = typer.Argument(..., help="Home team: a registered name (`marketsoccer teams`), or marketql:PATH."),
+    home: str = typer.Argument(
+        ..., help="Home team: a registered name (`marketsoccer teams`), or marketql:PATH."
+    ),
     away: str = typer.Argument(..., help="Away team: a registered name, or marketql:PATH."),
     seed: int = seed_option("Seed of the game: the same seed replays the same game."),
     minutes: float = minutes_option(10.0, "Game length in simulated minutes (SoccerBots: 10)."),
@@ -78,10 +83,21 @@ def match(
     from soccer_env import play_match
 
     field = field_config(physics)
-    (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
+    (home_name, home_kwargs), (away_name, away_kwargs) = (
+        team_entry(home, checkpoint),
+        team_entry(away, checkpoint),
+    )
     try:
-        result = play_match(home_name, away_name, seed=seed, max_cycles=field.cycles(minutes), config=field,
-                            home_side=home_side, home_kwargs=home_kwargs, away_kwargs=away_kwargs)
+        result = play_match(
+            home_name,
+            away_name,
+            seed=seed,
+            max_cycles=field.cycles(minutes),
+            config=field,
+            home_side=home_side,
+            home_kwargs=home_kwargs,
+            away_kwargs=away_kwargs,
+        )
     except ValueError as err:
         fail(str(err))
     if as_json:
@@ -93,13 +109,17 @@ def match(
     table.add_row(home, str(result.score[0]), str(result.kicks[0]))
     table.add_row(away, str(result.score[1]), str(result.kicks[1]))
     console.print(table)
-    console.print(f"outcome for {home}: [bold]{result.outcome}[/]  "
-                  f"(shot-clock resets {result.shot_clock_resets}, stalled-ball resets {result.stalled_resets})")
+    console.print(
+        f"outcome for {home}: [bold]{result.outcome}[/]  "
+        f"(shot-clock resets {result.shot_clock_resets}, stalled-ball resets {result.stalled_resets})"
+    )
 
 
 @app.command(name="eval")
 def evaluate(
-    team: str = typer.Option("market", help="The team evaluated: a registered name (market, ...) or marketql:PATH."),
+    team: str = typer.Option(
+        "market", help="The team evaluated: a registered name (market, ...) or marketql:PATH."
+    ),
     opponent: str = typer.Option("riy", help="The opponent: riy (the paper's RIYTeam), aikhomog, ..."),
     checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     games: int = typer.Option(30, min=1, help="Number of games (the paper played 30)."),
@@ -107,7 +127,9 @@ def evaluate(
     minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
     workers: int = typer.Option(TrainConfig.workers, min=1, help=WORKERS_HELP),
     ray_address: str | None = typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
-    results: Path | None = typer.Option(None, help="JSON-lines file of finished games: an interrupted eval resumes from it."),
+    results: Path | None = typer.Option(
+        None, help="JSON-lines file of finished games: an interrupted eval resumes from it."
+    ),
     physics: str = physics_option(),
     as_json: bool = typer.Option(False, "--json", help="Print the table as one JSON object."),
 ) -> None:
@@ -127,23 +149,40 @@ def evaluate(
         fail("no game finished")
     summary = summarise(played)
     if as_json:
-        print(json.dumps({"team": team_name, "opponent": opponent_name, **summary.to_dict(),
-                          "failed": len(report.failed), "resumed": report.resumed}))
+        print(
+            json.dumps(
+                {
+                    "team": team_name,
+                    "opponent": opponent_name,
+                    **summary.to_dict(),
+                    "failed": len(report.failed),
+                    "resumed": report.resumed,
+                }
+            )
+        )
         return
     table = Table(title=f"{team} against {opponent}: {summary.games} games of {minutes:g} min, both ends")
     for col in ("Opponent", "W", "T", "L", "Own scores", "Opponent scores", "mean goal diff [95% CI]"):
         table.add_column(col, justify="left" if col == "Opponent" else "right")
     lo, hi = summary.ci95
-    table.add_row(opponent, str(summary.wins), str(summary.ties), str(summary.losses),
-                  str(summary.goals_for), str(summary.goals_against),
-                  f"{summary.mean_goal_difference:+.2f} [{lo:+.2f}, {hi:+.2f}]")
+    table.add_row(
+        opponent,
+        str(summary.wins),
+        str(summary.ties),
+        str(summary.losses),
+        str(summary.goals_for),
+        str(summary.goals_against),
+        f"{summary.mean_goal_difference:+.2f} [{lo:+.2f}, {hi:+.2f}]",
+    )
     console.print(table)
 
 
 @app.command()
 def tournament(
-    teams: str = typer.Option("aikhomog,riy,market,schema,kechze,dteam,brian,basic,chaser",
-                              help="Comma-separated teams: registered names, or marketql:PATH."),
+    teams: str = typer.Option(
+        "aikhomog,riy,market,schema,kechze,dteam,brian,basic,chaser",
+        help="Comma-separated teams: registered names, or marketql:PATH.",
+    ),
     seeds: int = typer.Option(1, min=1, help="Every pair plays once per seed from each end."),
     minutes: float = minutes_option(10.0, "Length of each game in simulated minutes."),
     checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
@@ -167,33 +206,59 @@ def tournament(
     if results is not None:
         check_output(results, "--results")
     total = len(names) * (len(names) - 1) * seeds + (len(names) * seeds if mirror else 0)
-    with progress_bar(TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(),
-                      TimeRemainingColumn()) as progress:
+    with progress_bar(
+        TextColumn("[bold]round robin"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn()
+    ) as progress:
         task = progress.add_task("games", total=total)
         try:
-            standings = round_robin(names, list(range(seeds)), minutes, workers, results_path=results,
-                                    ray_address=ray_address, on_result=lambda spec, r: progress.advance(task),
-                                    entries=entries, field=field, mirror=mirror)
+            standings = round_robin(
+                names,
+                list(range(seeds)),
+                minutes,
+                workers,
+                results_path=results,
+                ray_address=ray_address,
+                on_result=lambda spec, r: progress.advance(task),
+                entries=entries,
+                field=field,
+                mirror=mirror,
+            )
         except (RuntimeError, ValueError) as err:
             fail(str(err))
     if as_json:
         print(json.dumps(standings.to_dict()))
         return
-    table = Table("team", "P", "W", "T", "L", "GF", "GA", "pts", title=f"round robin: {total} games of {minutes:g} min")
+    table = Table(
+        "team", "P", "W", "T", "L", "GF", "GA", "pts", title=f"round robin: {total} games of {minutes:g} min"
+    )
     for r in standings.table:
-        table.add_row(r.team, str(r.played), str(r.won), str(r.tied), str(r.lost),
-                      str(r.goals_for), str(r.goals_against), str(r.points))
+        table.add_row(
+            r.team,
+            str(r.played),
+            str(r.won),
+            str(r.tied),
+            str(r.lost),
+            str(r.goals_for),
+            str(r.goals_against),
+            str(r.points),
+        )
     console.print(table)
     h2h = Table("", *names, title="head to head: row's goals for-against column")
     for a in names:
-        h2h.add_row(a, *("" if a == b else f"{standings.head_to_head[a][b].goals_for}-"
-                         f"{standings.head_to_head[a][b].goals_against}" for b in names))
+        h2h.add_row(
+            a,
+            *(
+                ""
+                if a == b
+                else f"{standings.head_to_head[a][b].goals_for}-{standings.head_to_head[a][b].goals_against}"
+                for b in names
+            ),
+        )
     console.print(h2h)
     if mirror:
         own = Table("team", "P", "home W-T-L", "goals a game", title="mirror games (against itself)")
         for team, r in standings.mirror.items():
-            own.add_row(team, str(r.played), f"{r.won}-{r.tied}-{r.lost}",
-                        f"{r.goals_per_game:.2f}")
+            own.add_row(team, str(r.played), f"{r.won}-{r.tied}-{r.lost}", f"{r.goals_per_game:.2f}")
         console.print(own)
 
 
@@ -236,9 +301,11 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
             fail(str(err))
         differ = contradictions(stored, config)
         if differ:
-            fail(f"{out} was trained with other options ("
-                 + "; ".join(f"{option_name(name)} {was} (not {now})" for name, was, now in differ)
-                 + "): resume without those options, or train into another --out")
+            fail(
+                f"{out} was trained with other options ("
+                + "; ".join(f"{option_name(name)} {was} (not {now})" for name, was, now in differ)
+                + "): resume without those options, or train into another --out"
+            )
     else:
         try:
             config = TrainConfig(**given)
@@ -250,9 +317,13 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
     team_entry(config.opponent)
     tally = {"W": 0, "T": 0, "L": 0}
     recent: list[str] = []
-    with progress_bar(TextColumn("[bold]training"), BarColumn(), MofNCompleteColumn(),
-                      TextColumn("W-T-L {task.fields[record]}  last {task.fields[recent]}"),
-                      TimeRemainingColumn()) as progress:
+    with progress_bar(
+        TextColumn("[bold]training"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("W-T-L {task.fields[record]}  last {task.fields[recent]}"),
+        TimeRemainingColumn(),
+    ) as progress:
         task = progress.add_task("train", total=config.games, record="0-0-0", recent="")
 
         def on_game(record: dict) -> None:
@@ -260,33 +331,61 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
             outcome = "W" if gd > 0 else "L" if gd < 0 else "T"
             tally[outcome] += 1
             recent[:] = (recent + [outcome])[-10:]
-            progress.update(task, completed=record["game"] + 1, record=f"{tally['W']}-{tally['T']}-{tally['L']}",
-                            recent="".join(recent))
+            progress.update(
+                task,
+                completed=record["game"] + 1,
+                record=f"{tally['W']}-{tally['T']}-{tally['L']}",
+                recent="".join(recent),
+            )
 
         try:
             records = run_training(config, out, resume=resume, on_game=on_game, on_warning=warn)
         except (OSError, ValueError) as err:
             fail(str(err))
-    summary = {"run": str(out), "games": len(records),
-               "goals_for": sum(r["goals_for"] for r in records),
-               "goals_against": sum(r["goals_against"] for r in records),
-               "last_10_mean_goal_difference": float(np.mean([r["goal_difference"] for r in records[-10:]])),
-               "steps_per_s": float(np.mean([r["steps_per_s"] for r in records]))}
+    summary = {
+        "run": str(out),
+        "games": len(records),
+        "goals_for": sum(r["goals_for"] for r in records),
+        "goals_against": sum(r["goals_against"] for r in records),
+        "last_10_mean_goal_difference": float(np.mean([r["goal_difference"] for r in records[-10:]])),
+        "steps_per_s": float(np.mean([r["steps_per_s"] for r in records])),
+    }
     if as_json:
         print(json.dumps(summary))
     else:
-        table = Table("run", "games", "goals for", "goals against", "mean GD, last 10", "steps/s",
-                      title="MarketQL training")
-        table.add_row(summary["run"], str(summary["games"]), str(summary["goals_for"]),
-                      str(summary["goals_against"]), f"{summary['last_10_mean_goal_difference']:+.2f}",
-                      f"{summary['steps_per_s']:.0f}")
+        table = Table(
+            "run",
+            "games",
+            "goals for",
+            "goals against",
+            "mean GD, last 10",
+            "steps/s",
+            title="MarketQL training",
+        )
+        table.add_row(
+            summary["run"],
+            str(summary["games"]),
+            str(summary["goals_for"]),
+            str(summary["goals_against"]),
+            f"{summary['last_10_mean_goal_difference']:+.2f}",
+            f"{summary['steps_per_s']:.0f}",
+        )
         console.print(table)
         console.print(f"learning curve: {out / 'learning_curve.png'}")
     if eval_games:
-        evaluate(team="marketql", opponent=config.opponent, checkpoint=latest_checkpoint(out),
-                 games=eval_games, seed=10_000 + config.seed, minutes=config.minutes, workers=config.workers,
-                 ray_address=None, results=out / f"eval_{config.opponent}.jsonl", physics=config.physics,
-                 as_json=as_json)
+        evaluate(
+            team="marketql",
+            opponent=config.opponent,
+            checkpoint=latest_checkpoint(out),
+            games=eval_games,
+            seed=10_000 + config.seed,
+            minutes=config.minutes,
+            workers=config.workers,
+            ray_address=None,
+            results=out / f"eval_{config.opponent}.jsonl",
+            physics=config.physics,
+            as_json=as_json,
+        )
 
 
 def _train_signature() -> inspect.Signature:
@@ -294,19 +393,50 @@ def _train_signature() -> inspect.Signature:
     given), each with the field's type, docstring and default, written once in TrainConfig."""
     keyword = inspect.Parameter.KEYWORD_ONLY
     own = [
-        inspect.Parameter("out", keyword, annotation=Path, default=typer.Option(
-            Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot.")),
-        inspect.Parameter("resume", keyword, annotation=bool, default=typer.Option(
-            False, help="Continue the run in --out from its last checkpoint, with its stored options.")),
-        inspect.Parameter("eval_games", keyword, annotation=int, default=typer.Option(
-            10, min=0, help="Games against the opponent after training (0: none).")),
-        inspect.Parameter("as_json", keyword, annotation=bool, default=typer.Option(
-            False, "--json", help="Print the final summary as one JSON object.")),
+        inspect.Parameter(
+            "out",
+            keyword,
+            annotation=Path,
+            default=typer.Option(
+                Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."
+            ),
+        ),
+        inspect.Parameter(
+            "resume",
+            keyword,
+            annotation=bool,
+            default=typer.Option(
+                False, help="Continue the run in --out from its last checkpoint, with its stored options."
+            ),
+        ),
+        inspect.Parameter(
+            "eval_games",
+            keyword,
+            annotation=int,
+            default=typer.Option(10, min=0, help="Games against the opponent after training (0: none)."),
+        ),
+        inspect.Parameter(
+            "as_json",
+            keyword,
+            annotation=bool,
+            default=typer.Option(False, "--json", help="Print the final summary as one JSON object."),
+        ),
     ]
     docs, types = field_docs(TrainConfig), typing.get_type_hints(TrainConfig)
-    generated = [inspect.Parameter(f.name, keyword, annotation=types[f.name] | None, default=typer.Option(
-        None, option_name(f.name), show_default=False,
-        help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"))) for f in dataclasses.fields(TrainConfig)]
+    generated = [
+        inspect.Parameter(
+            f.name,
+            keyword,
+            annotation=types[f.name] | None,
+            default=typer.Option(
+                None,
+                option_name(f.name),
+                show_default=False,
+                help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"),
+            ),
+        )
+        for f in dataclasses.fields(TrainConfig)
+    ]
     return inspect.Signature(own + generated)
 
 
@@ -319,8 +449,12 @@ def reproduce(
     games: int = typer.Option(30, min=1, help="Games per opponent in each table (the paper: 30)."),
     train_games: int = typer.Option(60, min=1, help="MarketQL's training games against riy."),
     minutes: float = minutes_option(10.0, "Length of every game in simulated minutes."),
-    workers: int = typer.Option(2, min=1, help="Games in parallel; training rounds too, so it is part of the experiment."),
-    out: Path = typer.Option(Path("runs/reproduce"), help="Run folder: every game and the training run; rerun to resume."),
+    workers: int = typer.Option(
+        2, min=1, help="Games in parallel; training rounds too, so it is part of the experiment."
+    ),
+    out: Path = typer.Option(
+        Path("runs/reproduce"), help="Run folder: every game and the training run; rerun to resume."
+    ),
     seed: int = seed_option("First seed of the tables and the training run's seed."),
     docs: Path = typer.Option(Path("docs/results.md"), help="The results page to write."),
     physics: str = physics_option(),
@@ -330,30 +464,52 @@ def reproduce(
     against riy, Table 2 (MarketQL v both), significance and role statistics, all on one page."""
     from cli.reproduce import ReproduceConfig, run
 
-    command = (f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
-               f"--workers {workers} --out {out} --seed {seed} --docs {docs} --physics {physics}")
+    command = (
+        f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
+        f"--workers {workers} --out {out} --seed {seed} --docs {docs} --physics {physics}"
+    )
     field_config(physics)
     check_output(docs, "--docs")
     check_output(out, "--out", folder=True)
     try:
-        report = run(ReproduceConfig(games=games, train_games=train_games, minutes=minutes, seed=seed,
-                                     workers=workers, physics=physics), out, docs, command)
+        report = run(
+            ReproduceConfig(
+                games=games,
+                train_games=train_games,
+                minutes=minutes,
+                seed=seed,
+                workers=workers,
+                physics=physics,
+            ),
+            out,
+            docs,
+            command,
+        )
     except (ValueError, RuntimeError) as err:
         fail(str(err))
     if as_json:
         print(json.dumps(report))
         return
-    table = Table("", "Opponent", "W-T-L", "goals", "paper W-T-L", "paper goals", title="the paper's tables, reproduced")
+    table = Table(
+        "", "Opponent", "W-T-L", "goals", "paper W-T-L", "paper goals", title="the paper's tables, reproduced"
+    )
     for name, label in (("table1", "MarketTeam"), ("table2", "MarketQL")):
         for opponent, s in report["tables"][name].items():
             p = s["paper"]
-            table.add_row(label, opponent, f"{s['wins']}-{s['ties']}-{s['losses']}",
-                          f"{s['goals_for']}:{s['goals_against']}", f"{p['wins']}-{p['ties']}-{p['losses']}",
-                          f"{p['goals_for']}:{p['goals_against']}")
+            table.add_row(
+                label,
+                opponent,
+                f"{s['wins']}-{s['ties']}-{s['losses']}",
+                f"{s['goals_for']}:{s['goals_against']}",
+                f"{p['wins']}-{p['ties']}-{p['losses']}",
+                f"{p['goals_for']}:{p['goals_against']}",
+            )
     console.print(table)
     for opponent, sig in report["significance"].items():
-        console.print(f"MarketQL - MarketTeam v {opponent}: mean goal difference {sig['difference']:+.2f}, "
-                      f"one-sided permutation p = {sig['p']:.4f}")
+        console.print(
+            f"MarketQL - MarketTeam v {opponent}: mean goal difference {sig['difference']:+.2f}, "
+            f"one-sided permutation p = {sig['p']:.4f}"
+        )
     console.print(f"wrote {docs}")
 
 
@@ -382,7 +538,9 @@ def watch(
     away: str = typer.Argument(..., help="Away team (red): a registered name, or marketql:PATH."),
     seed: int = seed_option("Seed of the game."),
     minutes: float = minutes_option(1.0, "How much of the game to show."),
-    record: Path | None = typer.Option(None, help="Write a .gif or .mp4 instead of opening a window (headless)."),
+    record: Path | None = typer.Option(
+        None, help="Write a .gif or .mp4 instead of opening a window (headless)."
+    ),
     every: int = typer.Option(2, min=1, help="With --record: keep one frame in this many steps."),
     checkpoint: Path | None = typer.Option(None, help=CHECKPOINT_HELP),
     physics: str = physics_option(),
@@ -397,9 +555,17 @@ def watch(
             fail(f"--record must name a .gif or .mp4 file, got {record}")
         check_output(record, "--record")
     field = field_config(physics)
-    (home_name, home_kwargs), (away_name, away_kwargs) = team_entry(home, checkpoint), team_entry(away, checkpoint)
-    env = soccer_env.parallel_env(opponent=away_name, opponent_kwargs=away_kwargs, config=field,
-                                  max_cycles=field.cycles(minutes), render_mode="rgb_array" if record else "human")
+    (home_name, home_kwargs), (away_name, away_kwargs) = (
+        team_entry(home, checkpoint),
+        team_entry(away, checkpoint),
+    )
+    env = soccer_env.parallel_env(
+        opponent=away_name,
+        opponent_kwargs=away_kwargs,
+        config=field,
+        max_cycles=field.cycles(minutes),
+        render_mode="rgb_array" if record else "human",
+    )
     env.reset(seed=seed)
     team = soccer_env.make_team(home_name, **home_kwargs)
     team.reset(env.config, env.home_rng)

@@ -19,16 +19,16 @@ from pathlib import Path
 
 import numpy as np
 
-from learners import QLambdaAgent, checkpoint
-from market.config import MarketConfig
-from market.coordinator import MARKET_ROLES, cost_high, market_state, played_roles
-from market.engine import Market
-from market.roles import N_ACTIONS, Role, as_action
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams import Team, register_team
 
 from cli.train import TrainConfig
+from learners import QLambdaAgent, checkpoint
+from market.config import MarketConfig
+from market.coordinator import MARKET_ROLES, cost_high, market_state, played_roles
+from market.engine import Market
+from market.roles import N_ACTIONS, Role, as_action
 
 SITUATIONS = ("attack", "defence")
 """The ball in the opponents' half, and in the own half."""
@@ -42,12 +42,16 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
     FileNotFoundError or ValueError (naming the path and the field) for anything else."""
     path = Path(path)
     if not path.is_file():
-        raise FileNotFoundError(f"MarketQL checkpoint {path} not found (`marketsoccer train` writes "
-                                f"them to RUN/checkpoints/games_NNNNN.npz)")
+        raise FileNotFoundError(
+            f"MarketQL checkpoint {path} not found (`marketsoccer train` writes "
+            f"them to RUN/checkpoints/games_NNNNN.npz)"
+        )
     _, meta = checkpoint.read(path)  # its errors name the file
     stored = meta.get("extra", {}).get("train_config")
     if stored is None:
-        raise ValueError(f"checkpoint {path}: extra.train_config is missing: not a MarketQL training checkpoint")
+        raise ValueError(
+            f"checkpoint {path}: extra.train_config is missing: not a MarketQL training checkpoint"
+        )
     known = {f.name for f in dataclasses.fields(TrainConfig)}
     unknown = sorted(set(stored) - known)
     if unknown:
@@ -56,12 +60,15 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
         train_config = TrainConfig(**stored)
     except ValueError as err:
         raise ValueError(f"checkpoint {path}: extra.train_config: {err}") from err
-    expected = json.loads(json.dumps({"tile_coder": train_config.tile_coder().to_dict(),
-                                      "n_actions": N_ACTIONS}))
+    expected = json.loads(
+        json.dumps({"tile_coder": train_config.tile_coder().to_dict(), "n_actions": N_ACTIONS})
+    )
     found = checkpoint.first_difference(expected, {key: meta.get(key) for key in expected})
     if found:
         raise ValueError(f"checkpoint {path} does not match MarketQL's state and roles: {found}")
-    agent = QLambdaAgent.from_checkpoint(path, rng=0, config=dataclasses.replace(train_config.qlambda(), epsilon=0.0))
+    agent = QLambdaAgent.from_checkpoint(
+        path, rng=0, config=dataclasses.replace(train_config.qlambda(), epsilon=0.0)
+    )
     return agent, train_config
 
 
@@ -103,8 +110,9 @@ class MarketQLTeam(Team):
         passive = []
         for k, (agent, state) in enumerate(zip(self.agents, states), start=1):
             primary = market_roles[k] == Role.ATTACKER
-            self.chosen[k] = Role(agent.greedy_action(state, ATTACKER_ONLY if primary else None,
-                                                      as_action(market_roles[k])))
+            self.chosen[k] = Role(
+                agent.greedy_action(state, ATTACKER_ONLY if primary else None, as_action(market_roles[k]))
+            )
             if market_roles[k] not in MARKET_ROLES:
                 passive.append(self.chosen[k].name)
         situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]
@@ -119,15 +127,19 @@ class MarketQLTeam(Team):
         """Counts over this game's decisions, by situation: ``decisions``; ``shared_role``, those in
         which two or more passive players took one role; ``doubled``, those in which a given role
         was taken by two or more; ``roles``, the passive players' choices of each role."""
-        return {"decisions": dict(self.decisions), "shared_role": dict(self.shared_role),
-                "doubled": {s: dict(v) for s, v in self.doubled.items()},
-                "roles": {s: dict(v) for s, v in self.roles.items()}}
+        return {
+            "decisions": dict(self.decisions),
+            "shared_role": dict(self.shared_role),
+            "doubled": {s: dict(v) for s, v in self.doubled.items()},
+            "roles": {s: dict(v) for s, v in self.roles.items()},
+        }
 
 
 def role_summary(stats: list[dict]) -> dict:
     """Several games' ``stats()`` pooled, as rates: the share of decisions with a shared role and
     with each role doubled, and each role's share of the passive players' choices, by situation
     and overall ("all")."""
+
     def total(key, situation):
         return sum(s[key][situation] for s in stats)
 
@@ -142,13 +154,19 @@ def role_summary(stats: list[dict]) -> dict:
         doubled = add([g["doubled"][s] for g in stats for s in which])
         roles = add([g["roles"][s] for g in stats for s in which])
         chosen = sum(roles.values())
-        out[situation] = {"decisions": decisions, "shared_role": shared / max(decisions, 1),
-                          "doubled": {r: c / max(decisions, 1) for r, c in doubled.items()},
-                          "role_share": {r: c / max(chosen, 1) for r, c in roles.items()}}
+        out[situation] = {
+            "decisions": decisions,
+            "shared_role": shared / max(decisions, 1),
+            "doubled": {r: c / max(decisions, 1) for r, c in doubled.items()},
+            "role_share": {r: c / max(chosen, 1) for r, c in roles.items()},
+        }
     return out
 
 
-register_team("marketql", MarketQLTeam,
-              "MarketQL: the market team with its passive players' roles learned by Q(lambda) (needs checkpoint=)")
+register_team(
+    "marketql",
+    MarketQLTeam,
+    "MarketQL: the market team with its passive players' roles learned by Q(lambda) (needs checkpoint=)",
+)
 
 __all__ = ["MarketQLTeam", "load_policy", "role_summary"]

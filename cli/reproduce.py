@@ -27,10 +27,11 @@ from pathlib import Path
 import numpy as np
 from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
+from soccer_env.stats import permutation_test, summarise, t_quantile
+
 from cli.common import game_specs, play_series, progress_bar, warn
 from cli.marketql import ROLE_NAMES, role_summary
 from cli.train import TrainConfig, checkpoint_path, read_run, train
-from soccer_env.stats import permutation_test, summarise, t_quantile
 
 OPPONENTS = {"aikhomog": "AIKHomoG", "riy": "RIYTeam"}
 """Our scripted opponents by the paper's names."""
@@ -61,14 +62,22 @@ class ReproduceConfig:
 
     def __post_init__(self) -> None:
         if self.games < 1 or self.train_games < 1 or self.workers < 1:
-            raise ValueError(f"games, train_games and workers must be at least 1, got "
-                             f"{self.games}, {self.train_games}, {self.workers}")
+            raise ValueError(
+                f"games, train_games and workers must be at least 1, got "
+                f"{self.games}, {self.train_games}, {self.workers}"
+            )
         if not self.minutes > 0:
             raise ValueError(f"minutes must be positive, got {self.minutes}")
 
     def train_config(self) -> TrainConfig:
-        return TrainConfig(opponent="riy", games=self.train_games, minutes=self.minutes, seed=self.seed,
-                           physics=self.physics, workers=self.workers)
+        return TrainConfig(
+            opponent="riy",
+            games=self.train_games,
+            minutes=self.minutes,
+            seed=self.seed,
+            physics=self.physics,
+            workers=self.workers,
+        )
 
 
 def claim_folder(out: Path, config: ReproduceConfig) -> None:
@@ -81,8 +90,10 @@ def claim_folder(out: Path, config: ReproduceConfig) -> None:
             if stored.get(name) != value:
                 option = "--" + name.replace("_", "-")
                 was = stored[name] if name in stored else "unset (written before the option existed)"
-                raise ValueError(f"{out} holds a reproduce with {option} {was} (not {value}): "
-                                 f"rerun with its options to resume it, or use another --out")
+                raise ValueError(
+                    f"{out} holds a reproduce with {option} {was} (not {value}): "
+                    f"rerun with its options to resume it, or use another --out"
+                )
         return
     out.mkdir(parents=True, exist_ok=True)
     stored_path.write_text(json.dumps(mine, indent=2) + "\n")
@@ -98,16 +109,23 @@ def difference_ci(a, b, level: float = 0.95) -> tuple[float, tuple[float, float]
     va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
     if va + vb == 0:
         return diff, (diff, diff)
-    df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1))
+    df = (va + vb) ** 2 / (va**2 / (a.size - 1) + vb**2 / (b.size - 1))
     half = t_quantile(0.5 + level / 2, max(1, math.floor(df))) * math.sqrt(va + vb)
     return diff, (diff - half, diff + half)
 
 
-def series(team: str, opponent: str, config: ReproduceConfig, results: Path, label: str,
-           team_kwargs: dict | None = None) -> tuple[list, int, int]:
+def series(
+    team: str,
+    opponent: str,
+    config: ReproduceConfig,
+    results: Path,
+    label: str,
+    team_kwargs: dict | None = None,
+) -> tuple[list, int, int]:
     """One table row's games: (results of the finished games, games resumed, games failed)."""
-    specs = game_specs(team, opponent, config.games, config.seed, config.minutes, team_kwargs,
-                       config.train_config().field)
+    specs = game_specs(
+        team, opponent, config.games, config.seed, config.minutes, team_kwargs, config.train_config().field
+    )
     report = play_series(specs, config.workers, results, None, label)
     played = [r for r in report.results if r is not None]
     if not played:
@@ -119,11 +137,17 @@ def train_marketql(config: ReproduceConfig, run: Path) -> tuple[list[dict], int]
     """Train (or continue training) MarketQL in ``run``; its records and the games resumed."""
     resume = (run / "config.json").exists()
     done = read_run(run)[2] if resume else 0
-    with progress_bar(TextColumn("[bold]training MarketQL v riy"), BarColumn(), MofNCompleteColumn(),
-                      TimeRemainingColumn()) as progress:
+    with progress_bar(
+        TextColumn("[bold]training MarketQL v riy"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn()
+    ) as progress:
         task = progress.add_task("train", total=config.train_games, completed=done)
-        records = train(config.train_config(), run, resume=resume, on_warning=warn,
-                        on_game=lambda record: progress.update(task, completed=record["game"] + 1))
+        records = train(
+            config.train_config(),
+            run,
+            resume=resume,
+            on_warning=warn,
+            on_game=lambda record: progress.update(task, completed=record["game"] + 1),
+        )
     return records, done
 
 
@@ -131,13 +155,21 @@ def code_version() -> str:
     """The package version and, in a git checkout, the commit (and whether it had local changes)."""
     here = Path(__file__).resolve().parent.parent
     try:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True,
-                                text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, check=True).stdout.strip()
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=here,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return f"marketsoccer {version('marketsoccer')}"
-    return f"marketsoccer {version('marketsoccer')}, commit {commit}" + (" with uncommitted changes" if dirty else "")
+    return f"marketsoccer {version('marketsoccer')}, commit {commit}" + (
+        " with uncommitted changes" if dirty else ""
+    )
 
 
 def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
@@ -150,8 +182,13 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
     failed = 0
     tables: dict[str, dict[str, list]] = {"table1": {}, "table2": {}}
     for opponent, paper_name in OPPONENTS.items():
-        played, r, f = series("market", opponent, config, out / f"table1_{opponent}.jsonl",
-                              f"Table 1: MarketTeam v {paper_name}")
+        played, r, f = series(
+            "market",
+            opponent,
+            config,
+            out / f"table1_{opponent}.jsonl",
+            f"Table 1: MarketTeam v {paper_name}",
+        )
         tables["table1"][opponent] = played
         resumed["games"] += r
         failed += f
@@ -160,25 +197,47 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
     records, resumed["training_games"] = train_marketql(config, train_run)
     checkpoint = checkpoint_path(train_run, config.train_games)
     for opponent, paper_name in OPPONENTS.items():
-        played, r, f = series("marketql", opponent, config, out / f"table2_{opponent}.jsonl",
-                              f"Table 2: MarketQL v {paper_name}", {"checkpoint": str(checkpoint)})
+        played, r, f = series(
+            "marketql",
+            opponent,
+            config,
+            out / f"table2_{opponent}.jsonl",
+            f"Table 2: MarketQL v {paper_name}",
+            {"checkpoint": str(checkpoint)},
+        )
         tables["table2"][opponent] = played
         resumed["games"] += r
         failed += f
 
     report = {
-        "command": command, "code": code_version(), "config": asdict(config), "run_folder": str(out),
-        "train_config": asdict(config.train_config()), "checkpoint": str(checkpoint),
-        "resumed": resumed, "failed_games": failed,
-        "tables": {name: {opp: {**summarise(rows).to_dict(), "paper": dict(zip(("wins", "ties", "losses",
-                                "goals_for", "goals_against"), PAPER[name][opp]))}
-                          for opp, rows in by_opponent.items()}
-                   for name, by_opponent in tables.items()},
+        "command": command,
+        "code": code_version(),
+        "config": asdict(config),
+        "run_folder": str(out),
+        "train_config": asdict(config.train_config()),
+        "checkpoint": str(checkpoint),
+        "resumed": resumed,
+        "failed_games": failed,
+        "tables": {
+            name: {
+                opp: {
+                    **summarise(rows).to_dict(),
+                    "paper": dict(
+                        zip(("wins", "ties", "losses", "goals_for", "goals_against"), PAPER[name][opp])
+                    ),
+                }
+                for opp, rows in by_opponent.items()
+            }
+            for name, by_opponent in tables.items()
+        },
         "significance": {},
         "roles": {opp: role_summary([r.home_stats for r in rows]) for opp, rows in tables["table2"].items()},
-        "training": {"games": len(records), "goals_for": sum(r["goals_for"] for r in records),
-                     "goals_against": sum(r["goals_against"] for r in records),
-                     "last_10_mean_goal_difference": float(np.mean([r["goal_difference"] for r in records[-10:]]))},
+        "training": {
+            "games": len(records),
+            "goals_for": sum(r["goals_for"] for r in records),
+            "goals_against": sum(r["goals_against"] for r in records),
+            "last_10_mean_goal_difference": float(np.mean([r["goal_difference"] for r in records[-10:]])),
+        },
     }
     report["roles"]["both"] = role_summary([r.home_stats for rows in tables["table2"].values() for r in rows])
     for opponent in OPPONENTS:
@@ -186,8 +245,10 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
         mt = [r.goal_difference for r in tables["table1"][opponent]]
         diff, ci = difference_ci(ql, mt)
         report["significance"][opponent] = {
-            "difference": diff, "ci95": ci,
-            "p": permutation_test(ql, mt, resamples=RESAMPLES, seed=config.seed)}
+            "difference": diff,
+            "ci95": ci,
+            "p": permutation_test(ql, mt, resamples=RESAMPLES, seed=config.seed),
+        }
     report["wall_seconds"] = time.perf_counter() - start
     write_page(docs, report, train_run / "learning_curve.png")
     return report
@@ -205,13 +266,18 @@ def _duration(seconds: float) -> str:
 
 
 def _table(rows: dict) -> list[str]:
-    lines = ["| Opponent | W | T | L | Own scores | Opponent scores | mean goal difference [95% CI] "
-             "| paper: W-T-L | paper: scores |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    lines = [
+        "| Opponent | W | T | L | Own scores | Opponent scores | mean goal difference [95% CI] "
+        "| paper: W-T-L | paper: scores |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
     for opponent, s in rows.items():
         p = s["paper"]
-        lines.append(f"| {OPPONENTS[opponent]} | {s['wins']} | {s['ties']} | {s['losses']} | {s['goals_for']} "
-                     f"| {s['goals_against']} | {s['mean_goal_difference']:+.2f} {_ci(*s['ci95'])} "
-                     f"| {p['wins']}-{p['ties']}-{p['losses']} | {p['goals_for']}:{p['goals_against']} |")
+        lines.append(
+            f"| {OPPONENTS[opponent]} | {s['wins']} | {s['ties']} | {s['losses']} | {s['goals_for']} "
+            f"| {s['goals_against']} | {s['mean_goal_difference']:+.2f} {_ci(*s['ci95'])} "
+            f"| {p['wins']}-{p['ties']}-{p['losses']} | {p['goals_for']}:{p['goals_against']} |"
+        )
     return lines
 
 
@@ -233,8 +299,10 @@ def write_page(path: Path, report: dict, curve: Path) -> None:
     resumed = report["resumed"]
     timing = f"{_duration(report['wall_seconds'])} with {c['workers']} workers"
     if resumed["games"] or resumed["training_games"]:
-        timing += (f" (this invocation only: {resumed['games']} games and {resumed['training_games']} "
-                   f"training games were resumed from an earlier, interrupted one)")
+        timing += (
+            f" (this invocation only: {resumed['games']} games and {resumed['training_games']} "
+            f"training games were resumed from an earlier, interrupted one)"
+        )
     lines = [
         "# Reproducing the paper: MarketTeam and MarketQL",
         "",
@@ -250,46 +318,78 @@ def write_page(path: Path, report: dict, curve: Path) -> None:
         f"- Run folder: `{report['run_folder']}` (every game's result, the training run, its checkpoints)",
     ]
     if report["failed_games"]:
-        lines.append(f"- **{report['failed_games']} games failed** after retries and are missing from the tables.")
-    lines += ["", "## Table 1: MarketTeam (`market`)", "", *_table(report["tables"]["table1"]), "",
-              "## Table 2: MarketQL (`marketql`, trained below)", "", *_table(report["tables"]["table2"]), "",
-              "The paper's Table 2 RIYTeam row, 24-4-3, adds up to 31 games, not 30.", "",
-              "## Does MarketQL win by more than MarketTeam?", "",
-              "Per opponent, the goal differences of MarketQL's games (Table 2) against MarketTeam's "
-              f"(Table 1): the difference of the means with Welch's 95% interval, and the one-sided p-value "
-              f"of a permutation test ({RESAMPLES:,} relabellings) that MarketQL's mean is the larger by chance.",
-              "", "| Opponent | MarketQL mean GD | MarketTeam mean GD | difference [95% CI] | p | reading |",
-              "| --- | ---: | ---: | ---: | ---: | --- |"]
+        lines.append(
+            f"- **{report['failed_games']} games failed** after retries and are missing from the tables."
+        )
+    lines += [
+        "",
+        "## Table 1: MarketTeam (`market`)",
+        "",
+        *_table(report["tables"]["table1"]),
+        "",
+        "## Table 2: MarketQL (`marketql`, trained below)",
+        "",
+        *_table(report["tables"]["table2"]),
+        "",
+        "The paper's Table 2 RIYTeam row, 24-4-3, adds up to 31 games, not 30.",
+        "",
+        "## Does MarketQL win by more than MarketTeam?",
+        "",
+        "Per opponent, the goal differences of MarketQL's games (Table 2) against MarketTeam's "
+        f"(Table 1): the difference of the means with Welch's 95% interval, and the one-sided p-value "
+        f"of a permutation test ({RESAMPLES:,} relabellings) that MarketQL's mean is the larger by chance.",
+        "",
+        "| Opponent | MarketQL mean GD | MarketTeam mean GD | difference [95% CI] | p | reading |",
+        "| --- | ---: | ---: | ---: | ---: | --- |",
+    ]
     for opponent, sig in report["significance"].items():
         ql, mt = report["tables"]["table2"][opponent], report["tables"]["table1"][opponent]
-        lines.append(f"| {OPPONENTS[opponent]} | {ql['mean_goal_difference']:+.2f} {_ci(*ql['ci95'])} "
-                     f"| {mt['mean_goal_difference']:+.2f} {_ci(*mt['ci95'])} | {sig['difference']:+.2f} "
-                     f"{_ci(*sig['ci95'])} | {sig['p']:.4f} | {_verdict(sig)} |")
+        lines.append(
+            f"| {OPPONENTS[opponent]} | {ql['mean_goal_difference']:+.2f} {_ci(*ql['ci95'])} "
+            f"| {mt['mean_goal_difference']:+.2f} {_ci(*mt['ci95'])} | {sig['difference']:+.2f} "
+            f"{_ci(*sig['ci95'])} | {sig['p']:.4f} | {_verdict(sig)} |"
+        )
     tr = report["training"]
-    lines += ["", "## Training MarketQL", "",
-              f"Training games against RIYTeam: {tr['games']}, with {tr['goals_for']} goals for and "
-              f"{tr['goals_against']} against; mean goal difference over the last {min(10, tr['games'])}: "
-              f"{tr['last_10_mean_goal_difference']:+.2f}. "
-              f"Table 2 plays the final checkpoint, `{report['checkpoint']}`, greedily.", "",
-              f"![MarketQL learning curve](img/{CURVE})", "",
-              "| TrainConfig | value |", "| --- | --- |",
-              *(f"| {name} | {value} |" for name, value in t.items()), "",
-              "## How MarketQL used its roles (Table-2 games)", "",
-              "Per decision, the roles the learner gave the passive players (the market's goalie and primary "
-              "attacker excluded). MarketTeam never gives one role to two players: its assignment is a "
-              "permutation. The paper: \"While our team is attacking, RL decides to assign two players as "
-              "secondary attackers\", and it \"learned to assign a second defender ... when the team needs a "
-              "more defensive behavior\". Attack: the ball in the opponents' half; defence: in the own half.", "",
-              "| Opponent | situation | decisions | two passive players share a role | "
-              + " | ".join(f"two or more {r}" for r in ROLE_NAMES) + " | "
-              + " | ".join(f"share {r}" for r in ROLE_NAMES) + " |",
-              "| --- | --- | ---: | ---: | " + " | ".join(["---:"] * 2 * len(ROLE_NAMES)) + " |"]
+    lines += [
+        "",
+        "## Training MarketQL",
+        "",
+        f"Training games against RIYTeam: {tr['games']}, with {tr['goals_for']} goals for and "
+        f"{tr['goals_against']} against; mean goal difference over the last {min(10, tr['games'])}: "
+        f"{tr['last_10_mean_goal_difference']:+.2f}. "
+        f"Table 2 plays the final checkpoint, `{report['checkpoint']}`, greedily.",
+        "",
+        f"![MarketQL learning curve](img/{CURVE})",
+        "",
+        "| TrainConfig | value |",
+        "| --- | --- |",
+        *(f"| {name} | {value} |" for name, value in t.items()),
+        "",
+        "## How MarketQL used its roles (Table-2 games)",
+        "",
+        "Per decision, the roles the learner gave the passive players (the market's goalie and primary "
+        "attacker excluded). MarketTeam never gives one role to two players: its assignment is a "
+        'permutation. The paper: "While our team is attacking, RL decides to assign two players as '
+        'secondary attackers", and it "learned to assign a second defender ... when the team needs a '
+        "more defensive behavior\". Attack: the ball in the opponents' half; defence: in the own half.",
+        "",
+        "| Opponent | situation | decisions | two passive players share a role | "
+        + " | ".join(f"two or more {r}" for r in ROLE_NAMES)
+        + " | "
+        + " | ".join(f"share {r}" for r in ROLE_NAMES)
+        + " |",
+        "| --- | --- | ---: | ---: | " + " | ".join(["---:"] * 2 * len(ROLE_NAMES)) + " |",
+    ]
     for opponent, by_situation in report["roles"].items():
         name = OPPONENTS.get(opponent, "both")
         for situation, s in by_situation.items():
-            lines.append(f"| {name} | {situation} | {s['decisions']} | {s['shared_role']:.1%} | "
-                         + " | ".join(f"{s['doubled'][r]:.1%}" for r in ROLE_NAMES) + " | "
-                         + " | ".join(f"{s['role_share'][r]:.1%}" for r in ROLE_NAMES) + " |")
+            lines.append(
+                f"| {name} | {situation} | {s['decisions']} | {s['shared_role']:.1%} | "
+                + " | ".join(f"{s['doubled'][r]:.1%}" for r in ROLE_NAMES)
+                + " | "
+                + " | ".join(f"{s['role_share'][r]:.1%}" for r in ROLE_NAMES)
+                + " |"
+            )
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n")
 

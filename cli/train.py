@@ -28,10 +28,10 @@ import json
 import math
 import os
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from importlib.metadata import version
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -99,15 +99,19 @@ class TrainConfig:
         except ValueError as err:
             problems.append(str(err))
         if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
-            problems.append(f"ball_progress_reward and heuristic_weight must be finite, got "
-                            f"{self.ball_progress_reward} and {self.heuristic_weight}")
+            problems.append(
+                f"ball_progress_reward and heuristic_weight must be finite, got "
+                f"{self.ball_progress_reward} and {self.heuristic_weight}"
+            )
         if self.tiling not in ("fine", "paper"):
             problems.append(f"tiling must be 'fine' or 'paper', got {self.tiling!r}")
         if self.decision_interval < 1:
             problems.append(f"decision_interval must be at least 1, got {self.decision_interval}")
         if not 0 <= self.epsilon_final <= self.epsilon <= 1:
-            problems.append(f"epsilon schedule must satisfy 0 <= epsilon_final <= epsilon <= 1, "
-                            f"got {self.epsilon} -> {self.epsilon_final}")
+            problems.append(
+                f"epsilon schedule must satisfy 0 <= epsilon_final <= epsilon <= 1, "
+                f"got {self.epsilon} -> {self.epsilon_final}"
+            )
         if problems:
             raise ValueError("; ".join(problems))
         self.qlambda()  # the learner checks its own values (algorithm, alpha, gamma, lambda)
@@ -136,15 +140,25 @@ class TrainConfig:
 
         frac = game / max(self.games - 1, 1)
         epsilon = self.epsilon + frac * (self.epsilon_final - self.epsilon)
-        return QLambdaConfig(algorithm=self.algorithm, alpha=self.alpha, gamma=self.gamma,
-                             lambda_=self.lambda_, epsilon=epsilon, heuristic_weight=self.heuristic_weight)
+        return QLambdaConfig(
+            algorithm=self.algorithm,
+            alpha=self.alpha,
+            gamma=self.gamma,
+            lambda_=self.lambda_,
+            epsilon=epsilon,
+            heuristic_weight=self.heuristic_weight,
+        )
 
     def env_kwargs(self, game: int) -> dict:
         """Games alternate ends, so the learner meets the field from both."""
-        return {"opponent": self.opponent, "home_side": ("west", "east")[game % 2],
-                "max_cycles": max(1, self.steps // self.decision_interval),
-                "decision_interval": self.decision_interval, "config": self.field,
-                "ball_progress_reward": self.ball_progress_reward}
+        return {
+            "opponent": self.opponent,
+            "home_side": ("west", "east")[game % 2],
+            "max_cycles": max(1, self.steps // self.decision_interval),
+            "decision_interval": self.decision_interval,
+            "config": self.field,
+            "ball_progress_reward": self.ball_progress_reward,
+        }
 
     def game_seed(self, game: int) -> int:
         return self.seed * 100_003 + game
@@ -202,8 +216,10 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
     names = env.possible_agents
     start = time.perf_counter()
     obs, infos = env.reset(seed=config.game_seed(game))
-    actions = {a: agent.begin_episode(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
-               for a, agent in zip(names, agents)}
+    actions = {
+        a: agent.begin_episode(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
+        for a, agent in zip(names, agents)
+    }
     shared = {"attack": [0, 0], "defence": [0, 0]}  # [decisions with two players in one role, decisions]
     roles_taken = np.zeros(4, dtype=np.int64)
     while env.agents:
@@ -215,8 +231,15 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
         obs, rewards, terms, truncs, infos = env.step(actions)
         actions = {}
         for a, agent in zip(names, agents):
-            nxt = agent.step(rewards[a], obs[a], terms[a], truncs[a], infos[a]["action_mask"],
-                             duration=max(infos[a]["steps"], 1), heuristic=as_action(infos[a]["role"]))
+            nxt = agent.step(
+                rewards[a],
+                obs[a],
+                terms[a],
+                truncs[a],
+                infos[a]["action_mask"],
+                duration=max(infos[a]["steps"], 1),
+                heuristic=as_action(infos[a]["role"]),
+            )
             if nxt is not None:
                 actions[a] = nxt
     seconds = time.perf_counter() - start
@@ -224,13 +247,20 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
     return {
         "delta": agents[0].weights - weights,
         "decisions": sum(agent.decisions for agent in agents) // len(agents),
-        "record": {"game": game, "seed": config.game_seed(game), "home_side": config.env_kwargs(game)["home_side"],
-                   "goals_for": score["blue"], "goals_against": score["red"],
-                   "goal_difference": score["blue"] - score["red"], "epsilon": agents[0].epsilon,
-                   "shared_role_attack": shared["attack"][0] / max(shared["attack"][1], 1),
-                   "shared_role_defence": shared["defence"][0] / max(shared["defence"][1], 1),
-                   "role_share": (roles_taken / max(roles_taken.sum(), 1)).round(4).tolist(),
-                   "steps_per_s": config.steps / seconds, "seconds": seconds},
+        "record": {
+            "game": game,
+            "seed": config.game_seed(game),
+            "home_side": config.env_kwargs(game)["home_side"],
+            "goals_for": score["blue"],
+            "goals_against": score["red"],
+            "goal_difference": score["blue"] - score["red"],
+            "epsilon": agents[0].epsilon,
+            "shared_role_attack": shared["attack"][0] / max(shared["attack"][1], 1),
+            "shared_role_defence": shared["defence"][0] / max(shared["defence"][1], 1),
+            "role_share": (roles_taken / max(roles_taken.sum(), 1)).round(4).tolist(),
+            "steps_per_s": config.steps / seconds,
+            "seconds": seconds,
+        },
     }
 
 
@@ -244,14 +274,21 @@ def checkpoints(run: Path) -> list[Path]:
     return sorted((run / "checkpoints").glob("games_*.npz"))
 
 
-def save_checkpoint(run: Path, config: TrainConfig, weights: np.ndarray, games_done: int,
-                    decisions: int) -> Path:
+def save_checkpoint(
+    run: Path, config: TrainConfig, weights: np.ndarray, games_done: int, decisions: int
+) -> Path:
     """Atomic, and carrying the run's config and the package version (learners' checkpoint format)."""
     agent = agents_for(config, weights, max(games_done - 1, 0), decisions)[0]
     path = checkpoint_path(run, games_done)
     path.parent.mkdir(parents=True, exist_ok=True)
-    agent.save(path, extra={"train_config": asdict(config), "games_done": games_done,
-                            "package_version": version("marketsoccer")})
+    agent.save(
+        path,
+        extra={
+            "train_config": asdict(config),
+            "games_done": games_done,
+            "package_version": version("marketsoccer"),
+        },
+    )
     return path
 
 
@@ -299,9 +336,13 @@ def contradictions(stored: TrainConfig, config: TrainConfig) -> list[tuple[str, 
     return [(n, was, now) for n, was, now in pairs if was != now]
 
 
-def train(config: TrainConfig | None, run: Path, resume: bool = False,
-          on_game: Callable[[dict], None] | None = None,
-          on_warning: Callable[[str], None] | None = None) -> list[dict]:
+def train(
+    config: TrainConfig | None,
+    run: Path,
+    resume: bool = False,
+    on_game: Callable[[dict], None] | None = None,
+    on_warning: Callable[[str], None] | None = None,
+) -> list[dict]:
     """Train (or, with ``resume``, continue) the run in folder ``run``; return every game's record.
 
     Resuming uses the configuration stored in ``run`` (``config`` may be None); a ``config`` that
@@ -313,10 +354,13 @@ def train(config: TrainConfig | None, run: Path, resume: bool = False,
     if resume:
         stored = stored_config(run)
         if config is not None and contradictions(stored, config):
-            raise ValueError(f"{run} holds a run with another configuration ("
-                             + "; ".join(f"{name} {was!r}, not {now!r}" for name, was, now in
-                                         contradictions(stored, config))
-                             + "): resume it with its own, or train into another folder")
+            raise ValueError(
+                f"{run} holds a run with another configuration ("
+                + "; ".join(
+                    f"{name} {was!r}, not {now!r}" for name, was, now in contradictions(stored, config)
+                )
+                + "): resume it with its own, or train into another folder"
+            )
         config = stored
         weights, done, decisions = last_good_checkpoint(run, config, warn)
         lines = metrics.read_text().splitlines() if metrics.exists() else []
@@ -386,12 +430,16 @@ def plot_learning_curve(records: list[dict], path: Path, config: TrainConfig) ->
     running = np.convolve(gd, np.ones(window) / window, mode="valid")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
     top.bar(games, gd, color="#9bb7d4", label="goal difference")
-    top.plot(games[window - 1:], running, color="#1f4e79", lw=2, label=f"running mean ({window} games)")
+    top.plot(games[window - 1 :], running, color="#1f4e79", lw=2, label=f"running mean ({window} games)")
     top.axhline(0, color="grey", lw=0.8)
     top.set_ylabel("goals for - against")
-    top.set_title(f"MarketQL training against {config.opponent} ({config.algorithm}, lambda {config.lambda_})")
+    top.set_title(
+        f"MarketQL training against {config.opponent} ({config.algorithm}, lambda {config.lambda_})"
+    )
     top.legend(loc="upper left")
-    bottom.plot(games, [r["shared_role_attack"] for r in records], label="two players share a role, ball in attack")
+    bottom.plot(
+        games, [r["shared_role_attack"] for r in records], label="two players share a role, ball in attack"
+    )
     bottom.plot(games, [r["shared_role_defence"] for r in records], label="... ball in defence")
     bottom.set_xlabel("training game")
     bottom.set_ylabel("share of decisions")

@@ -6,6 +6,16 @@ from learners.qlambda import QLambdaAgent, QLambdaConfig
 from learners.tiles import TileCoder, TileCoderConfig, TilingGroup
 
 __all__ = [
-    "QLambdaAgent", "QLambdaConfig", "StateLayout", "TileCoder", "TileCoderConfig", "TilingGroup",
-    "action_mask", "flat", "make_agents", "paper_tiling", "per_variable_tiling", "run_episode",
+    "QLambdaAgent",
+    "QLambdaConfig",
+    "StateLayout",
+    "TileCoder",
+    "TileCoderConfig",
+    "TilingGroup",
+    "action_mask",
+    "flat",
+    "make_agents",
+    "paper_tiling",
+    "per_variable_tiling",
+    "run_episode",
 ]

@@ -52,14 +52,17 @@ def read(path) -> tuple[dict[str, np.ndarray], dict]:
             raise zipfile.BadZipFile("no zip directory at its end")
         with np.load(path, allow_pickle=False) as data:
             if "meta" not in data.files:
-                raise ValueError(f"checkpoint {path}: expected a 'meta' entry written by learners, "
-                                 f"found {data.files}")
+                raise ValueError(
+                    f"checkpoint {path}: expected a 'meta' entry written by learners, found {data.files}"
+                )
             meta = json.loads(str(data["meta"]))
             arrays = {k: data[k] for k in data.files if k != "meta"}
     except (OSError, EOFError, zipfile.BadZipFile, json.JSONDecodeError, UnicodeDecodeError) as err:
         size = path.stat().st_size
-        raise ValueError(f"checkpoint {path}: unreadable: cut short, or not a learners checkpoint "
-                         f"({size} bytes; {type(err).__name__}: {err})") from None
+        raise ValueError(
+            f"checkpoint {path}: unreadable: cut short, or not a learners checkpoint "
+            f"({size} bytes; {type(err).__name__}: {err})"
+        ) from None
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         found = meta.get("format") if isinstance(meta, dict) else meta
         raise ValueError(f"checkpoint {path}: format: expected {FORMAT!r}, got {found!r}")
@@ -72,8 +75,10 @@ def weights(path, arrays: dict[str, np.ndarray], shape: tuple[int, ...]) -> np.n
     if found is None:
         raise ValueError(f"checkpoint {path}: no 'weights' array (found {sorted(arrays)})")
     if found.shape != tuple(shape) or found.dtype.kind != "f":
-        raise ValueError(f"checkpoint {path}: weights: expected floats of shape {tuple(shape)}, "
-                         f"got {found.dtype} {found.shape}")
+        raise ValueError(
+            f"checkpoint {path}: weights: expected floats of shape {tuple(shape)}, "
+            f"got {found.dtype} {found.shape}"
+        )
     bad = np.count_nonzero(~np.isfinite(found))
     if bad:
         raise ValueError(f"checkpoint {path}: weights: {bad} values are NaN or infinite")

@@ -20,9 +20,19 @@ except ImportError:  # numba is optional: the numpy kernels are complete on thei
 
 # splitmix64's constants: a fixed hash, the same in every process (unlike Python's salted hash)
 MIX = (np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB))
-DIM_MULTIPLIERS = np.array([0x9E3779B97F4A7C15, 0xC2B2AE3D27D4EB4F, 0x165667B19E3779F9, 0xD6E8FEB86659FD93,
-                            0xFF51AFD7ED558CCD, 0xC4CEB9FE1A85EC53, 0x27D4EB2F165667C5, 0x85EBCA77C2B2AE63],
-                           dtype=np.uint64)
+DIM_MULTIPLIERS = np.array(
+    [
+        0x9E3779B97F4A7C15,
+        0xC2B2AE3D27D4EB4F,
+        0x165667B19E3779F9,
+        0xD6E8FEB86659FD93,
+        0xFF51AFD7ED558CCD,
+        0xC4CEB9FE1A85EC53,
+        0x27D4EB2F165667C5,
+        0x85EBCA77C2B2AE63,
+    ],
+    dtype=np.uint64,
+)
 
 
 def q_numpy(w2, idx):
@@ -40,7 +50,7 @@ def replace_numpy(e, live, n, idx, action, n_actions, repeats_possible):
         np.add.at(e, taken, 1.0)
     else:
         e[taken] = 1.0
-    live[n:n + len(new)] = new
+    live[n : n + len(new)] = new
     return n + len(new)
 
 
@@ -57,7 +67,7 @@ def decay_numpy(e, live, n, factor, cutoff):
     keep = v >= cutoff
     e[on] = np.where(keep, v, 0.0)
     kept = on[keep]
-    live[:len(kept)] = kept
+    live[: len(kept)] = kept
     return len(kept)
 
 
@@ -151,11 +161,27 @@ def _indices_loop(x, real, ints, rows):
     return out
 
 
-_LOOPS = dict(q=_q_loop, replace=_replace_loop, apply=_apply_loop, decay=_decay_loop, clear=_clear_loop,
-              add=_add_loop, indices=_indices_loop)
-NUMPY = dict(q=q_numpy, replace=replace_numpy, apply=apply_numpy, decay=decay_numpy, clear=clear_numpy,
-             add=add_numpy, indices=None)  # the tile coder's own numpy code computes indices
-NUMBA = None if numba is None else {name: numba.njit(cache=True, nogil=True)(fn) for name, fn in _LOOPS.items()}
+_LOOPS = dict(
+    q=_q_loop,
+    replace=_replace_loop,
+    apply=_apply_loop,
+    decay=_decay_loop,
+    clear=_clear_loop,
+    add=_add_loop,
+    indices=_indices_loop,
+)
+NUMPY = dict(
+    q=q_numpy,
+    replace=replace_numpy,
+    apply=apply_numpy,
+    decay=decay_numpy,
+    clear=clear_numpy,
+    add=add_numpy,
+    indices=None,
+)  # the tile coder's own numpy code computes indices
+NUMBA = (
+    None if numba is None else {name: numba.njit(cache=True, nogil=True)(fn) for name, fn in _LOOPS.items()}
+)
 
 
 def kernels(backend: str = "auto") -> dict:

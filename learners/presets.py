@@ -28,7 +28,9 @@ class StateLayout:
 
     def __post_init__(self):
         if len(self.distances) != len(self.angles):
-            raise ValueError(f"angles: expected one per distance ({len(self.distances)}), got {len(self.angles)}")
+            raise ValueError(
+                f"angles: expected one per distance ({len(self.distances)}), got {len(self.angles)}"
+            )
         used = [*self.distances, *self.angles, *self.costs, *self.categories]
         if len(set(used)) != len(used) or min(used) < 0 or max(used) >= self.n_inputs:
             raise ValueError(f"layout: expected distinct indices in [0, {self.n_inputs}), got {sorted(used)}")
@@ -54,23 +56,48 @@ def paper_tiling(kind: str = "fine", layout: StateLayout = StateLayout()) -> Til
     if kind not in _KINDS:
         raise ValueError(f"kind: expected one of {sorted(_KINDS)}, got {kind!r}")
     pair_tilings, bands, turn_tiles, cost_tilings, cost_bands = _KINDS[kind]
-    groups = [TilingGroup(variables=(r, a), tile_widths=(layout.max_distance / bands, 2 * np.pi / turn_tiles),
-                          low=(0.0, -np.pi), high=(layout.max_distance, np.pi), wrap=(False, True),
-                          tilings=pair_tilings)
-              for r, a in zip(layout.distances, layout.angles)]
-    groups += [TilingGroup(variables=(c,), tile_widths=(layout.max_cost / cost_bands,), low=(0.0,),
-                           high=(layout.max_cost,), tilings=cost_tilings) for c in layout.costs]
+    groups = [
+        TilingGroup(
+            variables=(r, a),
+            tile_widths=(layout.max_distance / bands, 2 * np.pi / turn_tiles),
+            low=(0.0, -np.pi),
+            high=(layout.max_distance, np.pi),
+            wrap=(False, True),
+            tilings=pair_tilings,
+        )
+        for r, a in zip(layout.distances, layout.angles)
+    ]
+    groups += [
+        TilingGroup(
+            variables=(c,),
+            tile_widths=(layout.max_cost / cost_bands,),
+            low=(0.0,),
+            high=(layout.max_cost,),
+            tilings=cost_tilings,
+        )
+        for c in layout.costs
+    ]
     # integers sit mid-tile, and one tiling suffices: offsets below one tile never change a category
-    groups += [TilingGroup(variables=(c,), tile_widths=(1.0,), low=(-0.5,), high=(layout.n_categories - 0.5,),
-                           tilings=1) for c in layout.categories]
+    groups += [
+        TilingGroup(
+            variables=(c,), tile_widths=(1.0,), low=(-0.5,), high=(layout.n_categories - 0.5,), tilings=1
+        )
+        for c in layout.categories
+    ]
     return TileCoderConfig(n_inputs=layout.n_inputs, groups=tuple(groups))
 
 
 def per_variable_tiling(low, high, tiles: int = 8, tilings: int = 8) -> TileCoderConfig:
     """Each variable tiled on its own over [low, high] with `tiles` tiles across (keepaway's layout)."""
     low, high = np.asarray(low, dtype=np.float64).ravel(), np.asarray(high, dtype=np.float64).ravel()
-    if low.shape != high.shape or not (np.isfinite(low).all() and np.isfinite(high).all() and (high > low).all()):
-        raise ValueError(f"low/high: expected finite bounds of equal shape with low < high, got {low} and {high}")
-    groups = tuple(TilingGroup(variables=(i,), tile_widths=((hi - lo) / tiles,), low=(lo,), high=(hi,),
-                               tilings=tilings) for i, (lo, hi) in enumerate(zip(low.tolist(), high.tolist())))
+    if low.shape != high.shape or not (
+        np.isfinite(low).all() and np.isfinite(high).all() and (high > low).all()
+    ):
+        raise ValueError(
+            f"low/high: expected finite bounds of equal shape with low < high, got {low} and {high}"
+        )
+    groups = tuple(
+        TilingGroup(variables=(i,), tile_widths=((hi - lo) / tiles,), low=(lo,), high=(hi,), tilings=tilings)
+        for i, (lo, hi) in enumerate(zip(low.tolist(), high.tolist()))
+    )
     return TileCoderConfig(n_inputs=len(low), groups=groups)

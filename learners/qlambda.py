@@ -39,9 +39,13 @@ class QLambdaConfig:
             raise ValueError(f"heuristic_weight: expected a number >= 0, got {self.heuristic_weight}")
         if not 0.0 < self.trace_cutoff < 1.0:
             raise ValueError(f"trace_cutoff: expected a number in (0, 1), got {self.trace_cutoff}")
-        if self.epsilon_final is not None and not (0.0 <= self.epsilon_final <= 1.0 and self.epsilon_decay_decisions > 0):
-            raise ValueError("epsilon_final: expected a number in [0, 1] with epsilon_decay_decisions > 0, "
-                             f"got {self.epsilon_final} over {self.epsilon_decay_decisions} decisions")
+        if self.epsilon_final is not None and not (
+            0.0 <= self.epsilon_final <= 1.0 and self.epsilon_decay_decisions > 0
+        ):
+            raise ValueError(
+                "epsilon_final: expected a number in [0, 1] with epsilon_decay_decisions > 0, "
+                f"got {self.epsilon_final} over {self.epsilon_decay_decisions} decisions"
+            )
 
 
 class QLambdaAgent:
@@ -59,16 +63,26 @@ class QLambdaAgent:
     bootstrap on max Q); for Watkins's version, following the heuristic against Q is exploring.
     """
 
-    def __init__(self, coder: TileCoder, n_actions: int, config: QLambdaConfig = QLambdaConfig(), *,
-                 rng: np.random.Generator | int, weights: np.ndarray | None = None, backend: str = "auto"):
+    def __init__(
+        self,
+        coder: TileCoder,
+        n_actions: int,
+        config: QLambdaConfig = QLambdaConfig(),
+        *,
+        rng: np.random.Generator | int,
+        weights: np.ndarray | None = None,
+        backend: str = "auto",
+    ):
         self.coder, self.n_actions, self.config, self.backend = coder, int(n_actions), config, backend
         self.rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
         shape = (coder.n_features, self.n_actions)
         if weights is None:
             weights = np.zeros(shape)
         elif weights.shape != shape or weights.dtype != np.float64 or not weights.flags.c_contiguous:
-            raise ValueError(f"weights: expected a C-contiguous float64 array of shape {shape}, "
-                             f"got {weights.dtype} {weights.shape}")
+            raise ValueError(
+                f"weights: expected a C-contiguous float64 array of shape {shape}, "
+                f"got {weights.dtype} {weights.shape}"
+            )
         self.weights = weights
         self._w = weights.reshape(-1)  # a view: updates reach every agent sharing the table
         self._k = kernels.kernels(backend)
@@ -82,20 +96,23 @@ class QLambdaAgent:
 
     def teammate(self, rng: np.random.Generator | int) -> QLambdaAgent:
         """A new agent learning into this agent's weight table, with its own traces."""
-        return QLambdaAgent(self.coder, self.n_actions, self.config, rng=rng, weights=self.weights,
-                            backend=self.backend)
+        return QLambdaAgent(
+            self.coder, self.n_actions, self.config, rng=rng, weights=self.weights, backend=self.backend
+        )
 
     @property
     def epsilon(self) -> float:
         c = self.config
         if c.epsilon_final is None:
             return c.epsilon
-        return c.epsilon + min(self.decisions / c.epsilon_decay_decisions, 1.0) * (c.epsilon_final - c.epsilon)
+        return c.epsilon + min(self.decisions / c.epsilon_decay_decisions, 1.0) * (
+            c.epsilon_final - c.epsilon
+        )
 
     @property
     def traces(self) -> dict[int, float]:
         """The live eligibility traces, {flat weight index (feature * n_actions + action): trace}."""
-        on = self._live[:self._n_live]
+        on = self._live[: self._n_live]
         return dict(zip(on.tolist(), self._e[on].tolist()))
 
     def features(self, obs) -> np.ndarray:
@@ -117,8 +134,16 @@ class QLambdaAgent:
         self._action = self._choose(self._k["q"](self.weights, self._idx).tolist(), self._allowed, heuristic)
         return self._action
 
-    def step(self, reward: float, next_obs, terminated: bool = False, truncated: bool = False,
-             mask=None, duration: float = 1, heuristic: int | None = None) -> int | None:
+    def step(
+        self,
+        reward: float,
+        next_obs,
+        terminated: bool = False,
+        truncated: bool = False,
+        mask=None,
+        duration: float = 1,
+        heuristic: int | None = None,
+    ) -> int | None:
         """Learn from the last decision's outcome and return the next action (None when the episode ends).
 
         For a semi-MDP step, `reward` is the discounted sum over the decision's `duration` steps, and the
@@ -131,7 +156,7 @@ class QLambdaAgent:
             raise ValueError(f"duration: expected a positive number of steps, got {duration}")
         c, k, idx, a = self.config, self._k, self._idx, self._action
         q = k["q"](self.weights, idx).tolist()
-        discount = c.gamma ** duration
+        discount = c.gamma**duration
         if terminated:
             next_idx = next_allowed = next_action = None
             next_value = 0.0
@@ -143,8 +168,9 @@ class QLambdaAgent:
         target = reward + discount * next_value
         over = terminated or truncated
         if c.algorithm == "watkins":
-            self._n_live = k["replace"](self._e, self._live, self._n_live, idx, a, self.n_actions,
-                                        self.coder.repeats_possible)
+            self._n_live = k["replace"](
+                self._e, self._live, self._n_live, idx, a, self.n_actions, self.coder.repeats_possible
+            )
             k["apply"](self._w, self._e, self._live, self._n_live, self._step_size * (target - q[a]))
             # cut the traces after an exploratory action, by value: a random pick that is greedy keeps them
             if over or next_q[next_action] < next_value:
@@ -156,11 +182,14 @@ class QLambdaAgent:
             if over:
                 self._n_live = k["clear"](self._e, self._live, self._n_live)
             else:
-                self._n_live = k["replace"](self._e, self._live, self._n_live, idx, a, self.n_actions,
-                                            self.coder.repeats_possible)
+                self._n_live = k["replace"](
+                    self._e, self._live, self._n_live, idx, a, self.n_actions, self.coder.repeats_possible
+                )
         if not over:
             self._n_live = k["decay"](self._e, self._live, self._n_live, discount * c.lambda_, c.trace_cutoff)
-        self._idx, self._action, self._allowed = (None, None, None) if over else (next_idx, next_action, next_allowed)
+        self._idx, self._action, self._allowed = (
+            (None, None, None) if over else (next_idx, next_action, next_allowed)
+        )
         return next_action
 
     def _allowed_actions(self, mask) -> list[int]:
@@ -168,13 +197,17 @@ class QLambdaAgent:
             return self._all_actions
         m = np.asarray(mask)
         if m.shape != (self.n_actions,) or not ((m == 0) | (m == 1)).all() or not m.any():
-            raise ValueError(f"action_mask: expected {self.n_actions} values of 0 or 1 with at least one 1, got {m!r}")
+            raise ValueError(
+                f"action_mask: expected {self.n_actions} values of 0 or 1 with at least one 1, got {m!r}"
+            )
         return np.flatnonzero(m).tolist()
 
     def _greedy(self, q: list[float], allowed: list[int], heuristic: int | None = None) -> int:
         if heuristic is not None:
             if not 0 <= heuristic < self.n_actions:
-                raise ValueError(f"heuristic: expected an action 0..{self.n_actions - 1} or None, got {heuristic!r}")
+                raise ValueError(
+                    f"heuristic: expected an action 0..{self.n_actions - 1} or None, got {heuristic!r}"
+                )
             q = list(q)
             q[heuristic] += self.config.heuristic_weight
         best = max(q[b] for b in allowed)
@@ -190,15 +223,22 @@ class QLambdaAgent:
         return self._greedy(q, allowed, heuristic)
 
     def _meta(self) -> dict:
-        return {"tile_coder": self.coder.config.to_dict(), "qlambda": asdict(self.config), "n_actions": self.n_actions}
+        return {
+            "tile_coder": self.coder.config.to_dict(),
+            "qlambda": asdict(self.config),
+            "n_actions": self.n_actions,
+        }
 
     def save(self, path, extra: dict | None = None) -> None:
         """Write weights, tile-coder layout and hyperparameters to `path` (.npz).
 
         `extra` (JSON-able) is stored beside them, e.g. the configuration of the run that trained
         the agent; `checkpoint.read(path)[1]["extra"]` gives it back."""
-        checkpoint.write(path, {"weights": self.weights},
-                         {**self._meta(), "decisions": self.decisions, "extra": extra or {}})
+        checkpoint.write(
+            path,
+            {"weights": self.weights},
+            {**self._meta(), "decisions": self.decisions, "extra": extra or {}},
+        )
 
     def load(self, path) -> None:
         """Load weights saved by `save` into this agent (and every agent sharing its table).
@@ -216,14 +256,21 @@ class QLambdaAgent:
             raise ValueError(f"checkpoint {path} does not match this agent: {found}")
         weights = checkpoint.weights(path, arrays, self.weights.shape)
         if not isinstance(meta.get("decisions"), int):
-            raise ValueError(f"checkpoint {path}: decisions: expected a whole number, "
-                             f"got {meta.get('decisions')!r}")
+            raise ValueError(
+                f"checkpoint {path}: decisions: expected a whole number, got {meta.get('decisions')!r}"
+            )
         np.copyto(self.weights, weights)
         self.decisions = meta["decisions"]
 
     @classmethod
-    def from_checkpoint(cls, path, *, rng: np.random.Generator | int, config: QLambdaConfig | None = None,
-                        backend: str = "auto") -> QLambdaAgent:
+    def from_checkpoint(
+        cls,
+        path,
+        *,
+        rng: np.random.Generator | int,
+        config: QLambdaConfig | None = None,
+        backend: str = "auto",
+    ) -> QLambdaAgent:
         """A new agent with the checkpoint's tile coder and weights, and its hyperparameters unless `config`."""
         arrays, meta = checkpoint.read(path)
         try:
@@ -231,10 +278,10 @@ class QLambdaAgent:
             coder = TileCoder(TileCoderConfig(**meta["tile_coder"]))
             n_actions, decisions = int(meta["n_actions"]), int(meta["decisions"])
         except (KeyError, TypeError, ValueError) as err:
-            raise ValueError(f"checkpoint {path}: its metadata does not describe an agent: "
-                             f"{type(err).__name__}: {err}") from None
+            raise ValueError(
+                f"checkpoint {path}: its metadata does not describe an agent: {type(err).__name__}: {err}"
+            ) from None
         agent = cls(coder, n_actions, config or stored, rng=rng, backend=backend)
         np.copyto(agent.weights, checkpoint.weights(path, arrays, agent.weights.shape))
         agent.decisions = decisions
         return agent
-

@@ -38,17 +38,23 @@ class TilingGroup:
             raise ValueError(f"variables: expected 1 to {len(DIM_MULTIPLIERS)} input indices, got {k}")
         for name in ("tile_widths", "low", "high", "wrap"):
             if len(getattr(self, name)) != k:
-                raise ValueError(f"{name}: expected {k} values (one per variable), got {len(getattr(self, name))}")
+                raise ValueError(
+                    f"{name}: expected {k} values (one per variable), got {len(getattr(self, name))}"
+                )
         if self.tilings < 1:
             raise ValueError(f"tilings: expected a positive integer, got {self.tilings}")
         if self.memory is not None and self.memory < 1:
             raise ValueError(f"memory: expected a positive integer or None, got {self.memory}")
         for w, lo, hi, wr in zip(self.tile_widths, self.low, self.high, self.wrap):
             if not (w > 0 and np.isfinite(lo) and np.isfinite(hi) and hi > lo):
-                raise ValueError(f"tile_widths/low/high: expected width > 0 and finite low < high, got {w}, {lo}, {hi}")
+                raise ValueError(
+                    f"tile_widths/low/high: expected width > 0 and finite low < high, got {w}, {lo}, {hi}"
+                )
             if wr and abs((hi - lo) / w - round((hi - lo) / w)) > 1e-9:
-                raise ValueError(f"tile_widths: a wrapped variable's period {hi - lo} must be a whole number "
-                                 f"of tiles, got width {w}")
+                raise ValueError(
+                    f"tile_widths: a wrapped variable's period {hi - lo} must be a whole number "
+                    f"of tiles, got width {w}"
+                )
 
     def tiles_per_variable(self) -> np.ndarray:
         span = (np.array(self.high) - np.array(self.low)) / np.array(self.tile_widths)
@@ -61,7 +67,9 @@ class TilingGroup:
         return (t * (2 * np.arange(len(self.variables)) + 1) / self.tilings) % 1.0
 
     def features(self) -> int:
-        return self.memory if self.memory is not None else self.tilings * int(np.prod(self.tiles_per_variable()))
+        return (
+            self.memory if self.memory is not None else self.tilings * int(np.prod(self.tiles_per_variable()))
+        )
 
 
 @dataclass(frozen=True)
@@ -72,7 +80,9 @@ class TileCoderConfig:
     groups: tuple[TilingGroup, ...]
 
     def __post_init__(self):
-        object.__setattr__(self, "groups", tuple(TilingGroup(**g) if isinstance(g, dict) else g for g in self.groups))
+        object.__setattr__(
+            self, "groups", tuple(TilingGroup(**g) if isinstance(g, dict) else g for g in self.groups)
+        )
         if not self.groups:
             raise ValueError("groups: expected at least one TilingGroup")
         for g in self.groups:
@@ -130,12 +140,14 @@ class TileCoder:
         q = np.where(wrap, np.mod(q, n), np.clip(q, 0, n - 1)).astype(np.int64)
         idx = base + (q * stride).sum(axis=-1)
         if self.repeats_possible:  # tilings of a hashed group hash apart through the tiling's salt
-            h = (q.astype(np.uint64) * DIM_MULTIPLIERS[:q.shape[-1]]).sum(axis=-1, dtype=np.uint64)
+            h = (q.astype(np.uint64) * DIM_MULTIPLIERS[: q.shape[-1]]).sum(axis=-1, dtype=np.uint64)
             h += tiling.astype(np.uint64) * DIM_MULTIPLIERS[-1]
             h ^= h >> np.uint64(30)
             h *= MIX[0]
             h ^= h >> np.uint64(27)
             h *= MIX[1]
             h ^= h >> np.uint64(31)
-            idx = np.where(memory > 0, base + (h % np.maximum(memory, 1).astype(np.uint64)).astype(np.int64), idx)
+            idx = np.where(
+                memory > 0, base + (h % np.maximum(memory, 1).astype(np.uint64)).astype(np.int64), idx
+            )
         return idx

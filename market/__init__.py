@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec
+
 from soccer_env import register_team
 
 from market.comm import Award, Message, Radio
@@ -41,8 +42,27 @@ if ENV_ID not in pettingzoo.parallel_registry:
     pettingzoo.register("aec", ENV_ID, entry_point="market:env")
 
 __all__ = [
-    "Award", "CommConfig", "CostEngine", "Decision", "ENV_ID", "Market", "MarketConfig",
-    "MarketCoordinator", "MarketTeam", "Message", "N_ACTIONS", "PlaysConfig", "Radio", "Role", "TeamCosts",
-    "assign_roles", "auction", "env", "lane_obstruction", "parallel_env", "raw_env", "t_align",
+    "Award",
+    "CommConfig",
+    "CostEngine",
+    "Decision",
+    "ENV_ID",
+    "Market",
+    "MarketConfig",
+    "MarketCoordinator",
+    "MarketTeam",
+    "Message",
+    "N_ACTIONS",
+    "PlaysConfig",
+    "Radio",
+    "Role",
+    "TeamCosts",
+    "assign_roles",
+    "auction",
+    "env",
+    "lane_obstruction",
+    "parallel_env",
+    "raw_env",
+    "t_align",
     "t_dist",
 ]

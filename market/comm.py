@@ -93,15 +93,23 @@ class Radio:
         self.in_flight: deque[tuple[int, list[Message]]] = deque()
         self.mailboxes = [Mailbox(self.n) for _ in range(self.n)]
 
-    def broadcast(self, step: int, playing: list[bool], c_es: list[float], c_defender: list[float],
-                  awards: dict[int, Award]) -> None:
+    def broadcast(
+        self,
+        step: int,
+        playing: list[bool],
+        c_es: list[float],
+        c_defender: list[float],
+        awards: dict[int, Award],
+    ) -> None:
         """Every playing robot's broadcast of this step: its costs, and its pass in the air from
         ``awards`` (by passer). When all play on a perfect, instant radio (the paper's), they are
         copied straight into every mailbox, as ``exchange`` would file them, without messages."""
         n = len(playing)
         if self.comm.loss > 0.0 or self.comm.latency > 0 or n != self.n or not all(playing):
-            self.exchange(step, [Message(k, step, c_es[k], c_defender[k], awards.get(k))
-                                 for k in range(n) if playing[k]])
+            self.exchange(
+                step,
+                [Message(k, step, c_es[k], c_defender[k], awards.get(k)) for k in range(n) if playing[k]],
+            )
             return
         stamp = [step] * n
         passes = [Message(k, step, c_es[k], c_defender[k], awards[k]) for k in sorted(awards)]

@@ -86,11 +86,15 @@ class PlaysConfig:
 
     def __post_init__(self) -> None:
         values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
-        bad = [f"{k}={v!r}" for k, v in values.items()  # only hold_x (behind halfway) is negative
-               if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")]
+        bad = [
+            f"{k}={v!r}"
+            for k, v in values.items()  # only hold_x (behind halfway) is negative
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")
+        ]
         if bad:
-            raise ValueError(f"PlaysConfig: expected finite numbers >= 0 (hold_x of any sign), got "
-                             f"{', '.join(bad)}")
+            raise ValueError(
+                f"PlaysConfig: expected finite numbers >= 0 (hold_x of any sign), got {', '.join(bad)}"
+            )
 
 
 @dataclass(frozen=True)
@@ -142,15 +146,18 @@ class MarketConfig:
 
         for name in [f"mu_{k}" for k in range(1, 8)] + ["role_inertia", "lane_margin", "pass_lead"]:
             need(name, _real(getattr(self, name)) and getattr(self, name) >= 0, "a finite number >= 0")
-        need("aim_points", _whole(self.aim_points) and 1 <= self.aim_points <= 1000,
-             "a whole number in [1, 1000]")
+        need(
+            "aim_points",
+            _whole(self.aim_points) and 1 <= self.aim_points <= 1000,
+            "a whole number in [1, 1000]",
+        )
         need("aim_span", _real(self.aim_span) and 0.0 <= self.aim_span <= 1.0, "a finite number in [0, 1]")
         need("pass_range", _real(self.pass_range) and self.pass_range > 0, "a finite number > 0")
         need("comm", isinstance(self.comm, CommConfig), "a CommConfig")
         need("plays", isinstance(self.plays, PlaysConfig), "a PlaysConfig")
         _raise("MarketConfig", problems)
 
-    def replace(self, **changes) -> "MarketConfig":
+    def replace(self, **changes) -> MarketConfig:
         return dataclasses.replace(self, **changes)
 
 

@@ -86,9 +86,6 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from market.config import MarketConfig
-from market.engine import Market
-from market.roles import N_ACTIONS, Role
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
 from soccer_env.soccer import (
@@ -99,6 +96,10 @@ from soccer_env.soccer import (
     whole_number,
 )
 from soccer_env.teams import Team
+
+from market.config import MarketConfig
+from market.engine import Market
+from market.roles import N_ACTIONS, Role
 
 N_LOGICAL = 9
 N_STATE = N_PERCEPTUAL + N_LOGICAL
@@ -117,10 +118,8 @@ def cost_high(config: FieldConfig, market_config: MarketConfig) -> np.ndarray:
     """(2 (n - 1),) the observation space's upper bounds of the field players' C_ES, then
     C_defender: the longest drive and turn and every robot in the way."""
     m, c, n = market_config, config, config.n_players
-    es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate \
-        + m.mu_3 * (2 * n - 1)
-    def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate \
-        + m.mu_7 * (2 * n - 1)
+    es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate + m.mu_3 * (2 * n - 1)
+    def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate + m.mu_7 * (2 * n - 1)
     return np.concatenate([np.full(n - 1, es_max), np.full(n - 1, def_max)])
 
 
@@ -150,14 +149,32 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         "is_parallelizable": True,
     }
 
-    def __init__(self, opponent: str | Team = "riy", home_side: str = "west",
-                 max_cycles: int | None = None, decision_interval: int = 1,
-                 render_mode: str | None = None, config: FieldConfig | None = None,
-                 market_config: MarketConfig | None = None, ball_progress_reward: float = 0.0,
-                 opponent_kwargs: dict | None = None, mask_in_observation: bool = False):
-        CopiesCarryState.__init__(self, opponent, home_side, max_cycles, decision_interval, render_mode,
-                                  config, market_config, ball_progress_reward, opponent_kwargs,
-                                  mask_in_observation)
+    def __init__(
+        self,
+        opponent: str | Team = "riy",
+        home_side: str = "west",
+        max_cycles: int | None = None,
+        decision_interval: int = 1,
+        render_mode: str | None = None,
+        config: FieldConfig | None = None,
+        market_config: MarketConfig | None = None,
+        ball_progress_reward: float = 0.0,
+        opponent_kwargs: dict | None = None,
+        mask_in_observation: bool = False,
+    ):
+        CopiesCarryState.__init__(
+            self,
+            opponent,
+            home_side,
+            max_cycles,
+            decision_interval,
+            render_mode,
+            config,
+            market_config,
+            ball_progress_reward,
+            opponent_kwargs,
+            mask_in_observation,
+        )
         if opponent is None:
             raise ValueError("MarketCoordinator needs a scripted opponent (a team name or a Team)")
         if market_config is not None and not isinstance(market_config, MarketConfig):
@@ -166,12 +183,20 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
         config = config or FieldConfig()
         self.interval = whole_number("decision_interval", decision_interval)
-        self.max_cycles = config.max_cycles // self.interval if max_cycles is None else \
-            whole_number("max_cycles", max_cycles)
-        self.env = SoccerEnv(opponent=opponent, home_side=home_side,
-                             max_cycles=self.max_cycles * self.interval, render_mode=render_mode,
-                             config=config, ball_progress_reward=ball_progress_reward,
-                             opponent_kwargs=opponent_kwargs)
+        self.max_cycles = (
+            config.max_cycles // self.interval
+            if max_cycles is None
+            else whole_number("max_cycles", max_cycles)
+        )
+        self.env = SoccerEnv(
+            opponent=opponent,
+            home_side=home_side,
+            max_cycles=self.max_cycles * self.interval,
+            render_mode=render_mode,
+            config=config,
+            ball_progress_reward=ball_progress_reward,
+            opponent_kwargs=opponent_kwargs,
+        )
         self.render_mode = render_mode
         self.config = config
         self.market = Market(config, market_config)
@@ -186,8 +211,9 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
         self.mask_in_observation = bool(mask_in_observation)
         if self.mask_in_observation:
-            obs_space = spaces.Dict({"observation": obs_space,
-                                     "action_mask": spaces.Box(0, 1, (N_ACTIONS,), np.int8)})
+            obs_space = spaces.Dict(
+                {"observation": obs_space, "action_mask": spaces.Box(0, 1, (N_ACTIONS,), np.int8)}
+            )
         act_space = spaces.Discrete(N_ACTIONS)
         self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
         self.action_spaces = dict.fromkeys(self.possible_agents, act_space)
@@ -217,7 +243,8 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             roles = played_roles(self.decision.roles, chosen)
             motors = self.market.act(self.env.view(), self.decision, roles)
             _, field_rewards, _, field_trunc, field_infos = self.env.step(
-                {f"blue_{k}": motors[k] for k in range(self.n)})
+                {f"blue_{k}": motors[k] for k in range(self.n)}
+            )
             reward += field_rewards["blue_0"]
             steps += 1
             self.decision = self.market.decide(self.env.view())
@@ -236,8 +263,9 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
     def _roles(self, actions: dict) -> dict[int, Role]:
         """Checked actions as roles by player number."""
         check_action_dict(actions, self.possible_agents)
-        expected = (f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), "
-                    "a whole number of shape ()")
+        expected = (
+            f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), a whole number of shape ()"
+        )
         chosen = {}
         for agent, action in actions.items():
             a = real_array(agent, action, (), expected)
@@ -250,8 +278,10 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
     def _observations(self, infos: dict) -> dict:
         rows = market_state(self.env.view(), self.market, self._cost_high)
         if self.mask_in_observation:
-            return {a: {"observation": row, "action_mask": infos[a]["action_mask"]}
-                    for a, row in zip(self.possible_agents, rows)}
+            return {
+                a: {"observation": row, "action_mask": infos[a]["action_mask"]}
+                for a, row in zip(self.possible_agents, rows)
+            }
         return dict(zip(self.possible_agents, rows))
 
     def _infos(self, field_infos: dict, steps: int) -> dict:
@@ -263,8 +293,13 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             if overridden:
                 mask[:] = 0
                 mask[Role.ATTACKER] = 1
-            out[agent] = {**field_infos[agent], "role": role, "overridden": overridden,
-                          "action_mask": mask, "steps": steps}
+            out[agent] = {
+                **field_infos[agent],
+                "role": role,
+                "overridden": overridden,
+                "action_mask": mask,
+                "steps": steps,
+            }
         return out
 
     def state(self) -> np.ndarray:
@@ -276,18 +311,24 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
 
     def snapshot(self) -> dict:
         """The whole state of the game and the market (module docstring), picklable."""
-        return {"env": self.env.snapshot(), "market": copy.deepcopy(self.market),
-                "decision": copy.deepcopy(self.decision), "agents": list(self.agents),
-                "interval": self.interval}
+        return {
+            "env": self.env.snapshot(),
+            "market": copy.deepcopy(self.market),
+            "decision": copy.deepcopy(self.decision),
+            "agents": list(self.agents),
+            "interval": self.interval,
+        }
 
     def restore(self, snapshot: dict) -> None:
         """Go back to ``snapshot`` (from this env or one built with the same arguments)."""
         if not isinstance(snapshot, dict) or "market" not in snapshot:
-            raise ValueError("restore() takes a dict from MarketCoordinator.snapshot(), "
-                             f"got {type(snapshot).__name__}")
+            raise ValueError(
+                f"restore() takes a dict from MarketCoordinator.snapshot(), got {type(snapshot).__name__}"
+            )
         if snapshot["interval"] != self.interval or snapshot["market"].config != self.market.config:
-            raise ValueError("restore(): the snapshot is of a coordinator with another decision_interval "
-                             "or market_config")
+            raise ValueError(
+                "restore(): the snapshot is of a coordinator with another decision_interval or market_config"
+            )
         self.env.restore(snapshot["env"])
         self.market = copy.deepcopy(snapshot["market"])
         self.decision = copy.deepcopy(snapshot["decision"])

@@ -65,8 +65,14 @@ def t_align(angle, field: FieldConfig):
     return np.abs(wrap_angle(np.asarray(angle))) / field.max_turn_rate
 
 
-def lane_obstruction(start: np.ndarray, end: np.ndarray, obstacles: np.ndarray, counts: np.ndarray,
-                     half_width: float, spread: float) -> np.ndarray:
+def lane_obstruction(
+    start: np.ndarray,
+    end: np.ndarray,
+    obstacles: np.ndarray,
+    counts: np.ndarray,
+    half_width: float,
+    spread: float,
+) -> np.ndarray:
     """(a, b) obstruction of the lanes from ``start`` (a, 2) to each of ``end`` (a, b, 2).
 
     ``obstacles`` (c, 2) are robot centres; ``counts`` (a, c) says which obstacles count for each
@@ -76,9 +82,15 @@ def lane_obstruction(start: np.ndarray, end: np.ndarray, obstacles: np.ndarray, 
     """
     end = np.asarray(end, dtype=np.float64)
     out = np.empty(end.shape[:2])
-    kernels.lane_obstruction(np.asarray(start, dtype=np.float64), end,
-                             np.asarray(obstacles, dtype=np.float64), np.asarray(counts, dtype=np.bool_),
-                             half_width, spread, out)
+    kernels.lane_obstruction(
+        np.asarray(start, dtype=np.float64),
+        end,
+        np.asarray(obstacles, dtype=np.float64),
+        np.asarray(counts, dtype=np.bool_),
+        half_width,
+        spread,
+        out,
+    )
     return out
 
 
@@ -120,10 +132,26 @@ class CostEngine:
         f = self.field
         n = len(view.own_pos)
         c_es, c_def, clear, aim = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2))
-        kernels.team_costs(view.own_pos, view.opp_pos, view.own_heading, view.ball, self.aims,
-                           self._own_goal, f.max_speed, f.max_turn_rate, self.ball_lane,
-                           self.robot_lane, self.spread, self.kick_offset, self._w_es, self._w_def,
-                           c_es, c_def, aim, clear)
+        kernels.team_costs(
+            view.own_pos,
+            view.opp_pos,
+            view.own_heading,
+            view.ball,
+            self.aims,
+            self._own_goal,
+            f.max_speed,
+            f.max_turn_rate,
+            self.ball_lane,
+            self.robot_lane,
+            self.spread,
+            self.kick_offset,
+            self._w_es,
+            self._w_def,
+            c_es,
+            c_def,
+            aim,
+            clear,
+        )
         return TeamCosts(c_es=c_es, c_defender=c_def, aim=aim, clear_goal=clear)
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
@@ -148,10 +176,25 @@ class CostEngine:
         f, m = self.field, self.market
         targets = np.array(self._reception_points(view, bidders))
         out = np.empty(len(bidders))
-        kernels.bidder_costs(view.own_pos, view.opp_pos, view.own_heading, auctioneer, view.ball,
-                             targets, np.array(bidders, dtype=np.int64), self.aims, f.max_speed,
-                             f.max_turn_rate, self.ball_lane, self.spread, self.kick_offset,
-                             self._w_es, m.mu_4, m.pass_range, out)
+        kernels.bidder_costs(
+            view.own_pos,
+            view.opp_pos,
+            view.own_heading,
+            auctioneer,
+            view.ball,
+            targets,
+            np.array(bidders, dtype=np.int64),
+            self.aims,
+            f.max_speed,
+            f.max_turn_rate,
+            self.ball_lane,
+            self.spread,
+            self.kick_offset,
+            self._w_es,
+            m.mu_4,
+            m.pass_range,
+            out,
+        )
         return out
 
 

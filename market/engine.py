@@ -29,6 +29,7 @@ from market.costs import CostEngine, TeamCosts, touching
 from market.plays import Plays
 from market.roles import Role, assign_roles, auction
 
+
 def roll_time(distance: float, speed: float, friction: float) -> float:
     """Seconds a ball kicked at ``speed`` takes to roll ``distance`` under linear deceleration
     ``friction``; inf if it stops short."""
@@ -112,13 +113,19 @@ class Market:
                         reached = np.hypot(gap[:, 0], gap[:, 1]) < self.at_ball
                     winner = box.winner(step, playing, reached)
                 previous = self.previous[k]
-                for c_es_k, c_def_k, winner_k, previous_k, assignment in solved:
-                    if (winner_k == winner and previous_k == previous and c_es_k == box.c_es
-                            and c_def_k == box.c_defender):
+                for c_es_k, c_def_k, winner_k, previous_k, known in solved:
+                    if (
+                        winner_k == winner
+                        and previous_k == previous
+                        and c_es_k == box.c_es
+                        and c_def_k == box.c_defender
+                    ):
+                        assignment = known
                         break
                 else:
-                    assignment = assign_roles(box.c_es, box.c_defender, playing, winner, previous,
-                                              self.config.role_inertia)
+                    assignment = assign_roles(
+                        box.c_es, box.c_defender, playing, winner, previous, self.config.role_inertia
+                    )
                     solved.append((box.c_es, box.c_defender, winner, previous, assignment))
                 beliefs[k] = assignment
                 roles[k] = assignment[k]

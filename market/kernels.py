@@ -69,14 +69,14 @@ def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
                 ux, uy = dx / length, dy / length
                 for c in range(obstacles.shape[0]):
                     if counts[a, c]:
-                        s += block(ux, uy, length, obstacles[c, 0] - sx, obstacles[c, 1] - sy,
-                                   half_width, spread)
+                        s += block(
+                            ux, uy, length, obstacles[c, 0] - sx, obstacles[c, 1] - sy, half_width, spread
+                        )
             out[a, b] = s
 
 
 @njit(cache=True)
-def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
-               kick_offset, w_es):
+def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread, kick_offset, w_es):
     """Eq. (1) for robot ``j`` at (x, y) heading ``h`` with the ball at (bx, by): the cost, the
     index of the clearest aim point and its clearance; every robot but ``j`` is an obstacle."""
     best, best_k = np.inf, 0
@@ -95,8 +95,26 @@ def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane
 
 
 @njit(cache=True)
-def team_costs(own_pos, opp_pos, heading, ball, aims, own_goal, max_speed, turn_rate, ball_lane,
-               robot_lane, spread, kick_offset, w_es, w_def, c_es, c_def, aim, clear_goal):
+def team_costs(
+    own_pos,
+    opp_pos,
+    heading,
+    ball,
+    aims,
+    own_goal,
+    max_speed,
+    turn_rate,
+    ball_lane,
+    robot_lane,
+    spread,
+    kick_offset,
+    w_es,
+    w_def,
+    c_es,
+    c_def,
+    aim,
+    clear_goal,
+):
     """Eq. (1) and (4) for every player (see costs.py)."""
     robots = np.concatenate((own_pos, opp_pos))  # every robot, the own players first
     bx, by = ball[0], ball[1]
@@ -104,8 +122,21 @@ def team_costs(own_pos, opp_pos, heading, ball, aims, own_goal, max_speed, turn_
     for j in range(own_pos.shape[0]):
         x, y = own_pos[j, 0], own_pos[j, 1]
         c_es[j], k, clear_goal[j] = score_cost(
-            j, x, y, heading[j], bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread,
-            kick_offset, w_es)
+            j,
+            x,
+            y,
+            heading[j],
+            bx,
+            by,
+            robots,
+            aims,
+            max_speed,
+            turn_rate,
+            ball_lane,
+            spread,
+            kick_offset,
+            w_es,
+        )
         aim[j, 0], aim[j, 1] = aims[k, 0], aims[k, 1]
         clear = lane(x, y, px_def, py_def, robots, j, j, robot_lane, 0.0)
         t_dist = math.hypot(px_def - x, py_def - y) / max_speed
@@ -114,8 +145,25 @@ def team_costs(own_pos, opp_pos, heading, ball, aims, own_goal, max_speed, turn_
 
 
 @njit(cache=True)
-def bidder_costs(own_pos, opp_pos, heading, auctioneer, ball, targets, bidders, aims, max_speed,
-                 turn_rate, ball_lane, spread, kick_offset, w_es, mu_4, pass_range, out):
+def bidder_costs(
+    own_pos,
+    opp_pos,
+    heading,
+    auctioneer,
+    ball,
+    targets,
+    bidders,
+    aims,
+    max_speed,
+    turn_rate,
+    ball_lane,
+    spread,
+    kick_offset,
+    w_es,
+    mu_4,
+    pass_range,
+    out,
+):
     """Eq. (2) for each bidder as the auctioneer prices it (costs.py): the pass's t_dist, the
     auctioneer's t_align and clear_teammate, plus the bidder's C_ES with the ball at its
     reception point; inf beyond pass range."""
@@ -130,8 +178,22 @@ def bidder_costs(own_pos, opp_pos, heading, auctioneer, ball, targets, bidders, 
             continue
         clear = lane(ball[0], ball[1], tx, ty, robots, auctioneer, i, ball_lane, spread)
         turn = abs(wrap(math.atan2(ty - ay, tx - ax) - heading[auctioneer]))
-        c_es_i = score_cost(i, robots[i, 0], robots[i, 1], heading[i], tx, ty, robots, aims,
-                            max_speed, turn_rate, ball_lane, spread, kick_offset, w_es)[0]
+        c_es_i = score_cost(
+            i,
+            robots[i, 0],
+            robots[i, 1],
+            heading[i],
+            tx,
+            ty,
+            robots,
+            aims,
+            max_speed,
+            turn_rate,
+            ball_lane,
+            spread,
+            kick_offset,
+            w_es,
+        )[0]
         out[b] = w_es[0] * dist / max_speed + w_es[1] * turn / turn_rate + mu_4 * clear + c_es_i
 
 
@@ -172,10 +234,39 @@ def attraction(pos, target, zero_within, full_beyond):
 
 
 @njit(cache=True)
-def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, mate_gains,
-           opp_gains, radius, ball_radius, kick_zone, half_length, half_width, goal_half_width,
-           walls, near, behind, around, free_cone, kick_cone, arrive, restart_back, hold_x, hold_y,
-           stand_within, goalie_depth, goalie_reach, help_reach, out):
+def motors(
+    own_pos,
+    opp_pos,
+    heading,
+    ball_xy,
+    can_kick,
+    roles,
+    aims,
+    passing,
+    mate_gains,
+    opp_gains,
+    radius,
+    ball_radius,
+    kick_zone,
+    half_length,
+    half_width,
+    goal_half_width,
+    walls,
+    near,
+    behind,
+    around,
+    free_cone,
+    kick_cone,
+    arrive,
+    restart_back,
+    hold_x,
+    hold_y,
+    stand_within,
+    goalie_depth,
+    goalie_reach,
+    help_reach,
+    out,
+):
     """out (n, 3): the motor commands of plays.py's table for ``roles``.
 
     It calls the team skills' kernels of soccer_env.teams.skills. numba's cache checks only this
@@ -189,16 +280,21 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
     for i in range(opp_pos.shape[0]):
         robots[n + i] = complex(opp_pos[i, 0], opp_pos[i, 1])
     pos, opp_goal, own_goal = robots[:n], complex(half_length, 0.0), complex(-half_length, 0.0)
-    push = (inverse_square(pos, pos, mate_gains, radius)
-            + inverse_square(pos, robots[n:], opp_gains, radius)
-            + _wall_forces(pos, half_length, half_width, walls))
+    push = (
+        inverse_square(pos, pos, mate_gains, radius)
+        + inverse_square(pos, robots[n:], opp_gains, radius)
+        + _wall_forces(pos, half_length, half_width, walls)
+    )
     free = _free_direction(pos, opp_goal, robots, radius, ball_radius, radius + kick_zone, near)
     ball = complex(ball_xy[0], ball_xy[1])
     headings, reach = np.empty(n), np.empty(n)
     for k in range(n):
         p, hk, role = pos[k], heading[k], roles[k]
-        if (role == ATTACKER or (role == GOALIE and abs(ball - own_goal) < goalie_reach)
-                or (role == THIRD and abs(ball - p) < help_reach)):  # plays the ball
+        if (
+            role == ATTACKER
+            or (role == GOALIE and abs(ball - own_goal) < goalie_reach)
+            or (role == THIRD and abs(ball - p) < help_reach)
+        ):  # plays the ball
             if passing == k:
                 aim = angle(complex(aims[k, 0], aims[k, 1]) - ball)
             else:
@@ -215,8 +311,9 @@ def motors(own_pos, opp_pos, heading, ball_xy, can_kick, roles, aims, passing, m
         else:
             if role == GOALIE:  # skills.goalie_spot
                 to_ball = ball + half_length
-                spot = complex(goalie_depth - half_length,
-                               goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
+                spot = complex(
+                    goalie_depth - half_length, goal_half_width * to_ball.imag / max(abs(to_ball), TINY)
+                )
             elif role == DEFENDER:
                 spot = 0.5 * (own_goal + ball)
             elif role == SECOND:  # just behind the centre spot, where a stalled ball is put back

@@ -13,12 +13,13 @@ import sys
 import imageio.v2 as imageio
 import numpy as np
 
-from market.roles import Role
-from market.team import MarketTeam
 from soccer_env import Field, FieldConfig
 from soccer_env.render import Renderer
 from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
+
+from market.roles import Role
+from market.team import MarketTeam
 
 # the scene of tests/test_market.py's auction test, west team in the absolute frame: player 1
 # touching the ball (0.06 m behind it: the ball is a point to robots)
@@ -47,12 +48,18 @@ def main(path: str) -> None:
         motors = team.act(view)
         d = team.market.last
         if step == 0:
-            print(f"step 0: auctioneer {d.auctioneer} C_auctioneer {d.c_auctioneer:.2f}, bids "
-                  + ", ".join(f"{k}: {c:.2f}" for k, c in d.c_bidders.items()) + f" -> receiver {d.receiver}")
+            print(
+                f"step 0: auctioneer {d.auctioneer} C_auctioneer {d.c_auctioneer:.2f}, bids "
+                + ", ".join(f"{k}: {c:.2f}" for k, c in d.c_bidders.items())
+                + f" -> receiver {d.receiver}"
+            )
         if passed is None and d.receiver is not None and motors[d.auctioneer, 2] >= 0.5:
             passed = step
-            print(f"step {step}: auctioneer {d.auctioneer} C_auctioneer {d.c_auctioneer:.2f}, bids "
-                  + ", ".join(f"{k}: {c:.2f}" for k, c in d.c_bidders.items()) + f" -> pass to {d.receiver}")
+            print(
+                f"step {step}: auctioneer {d.auctioneer} C_auctioneer {d.c_auctioneer:.2f}, bids "
+                + ", ".join(f"{k}: {c:.2f}" for k, c in d.c_bidders.items())
+                + f" -> pass to {d.receiver}"
+            )
         if step in (0, 40) or (passed is not None and step == passed + 1):
             frames.append(renderer.draw(field, home=0, team_names=("blue", "red")).copy())
         if d.roles[2] == Role.ATTACKER and passed is not None and len(frames) == 2:

@@ -49,12 +49,39 @@ class Plays:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
         f, c = self.field, self.config
         out = np.empty((len(view.own_pos), 3), np.float32)
-        kernels.motors(view.own_pos, view.opp_pos, view.own_heading, view.ball, view.can_kick,
-                       np.array(roles, dtype=np.int64), aims, -1 if passing is None else passing,
-                       self.mate_gains, self.opp_gains, f.robot_radius, f.ball_radius, f.kick_zone,
-                       f.half_length, f.half_width, f.goal_half_width, c.walls, c.near, self.behind,
-                       self.around, c.free_cone, c.kick_cone, c.arrive, self.restart_back, c.hold_x,
-                       c.hold_y, c.stand_within, c.goalie_depth, c.goalie_reach, c.help_reach, out)
+        kernels.motors(
+            view.own_pos,
+            view.opp_pos,
+            view.own_heading,
+            view.ball,
+            view.can_kick,
+            np.array(roles, dtype=np.int64),
+            aims,
+            -1 if passing is None else passing,
+            self.mate_gains,
+            self.opp_gains,
+            f.robot_radius,
+            f.ball_radius,
+            f.kick_zone,
+            f.half_length,
+            f.half_width,
+            f.goal_half_width,
+            c.walls,
+            c.near,
+            self.behind,
+            self.around,
+            c.free_cone,
+            c.kick_cone,
+            c.arrive,
+            self.restart_back,
+            c.hold_x,
+            c.hold_y,
+            c.stand_within,
+            c.goalie_depth,
+            c.goalie_reach,
+            c.help_reach,
+            out,
+        )
         return out
 
 

@@ -23,7 +23,6 @@ from __future__ import annotations
 from enum import IntEnum
 
 
-
 class Role(IntEnum):
     """The four roles a field player can be given (the learner's actions are 0..3), the goalie,
     and OUT for a disabled robot."""
@@ -47,8 +46,14 @@ def as_action(role: int) -> int | None:
 ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = Role  # plain names: read faster than Role.X
 
 
-def assign_roles(c_es, c_defender, playing, winner: int | None = None,
-                 previous: list[Role] | None = None, inertia: float = 0.0) -> list[Role]:
+def assign_roles(
+    c_es,
+    c_defender,
+    playing,
+    winner: int | None = None,
+    previous: list[Role] | None = None,
+    inertia: float = 0.0,
+) -> list[Role]:
     """The role of every player (by number) under the rules above; ``previous`` is the last
     assignment, whose holders get ``inertia`` seconds off the cost of keeping their role."""
     n = len(playing)

@@ -15,9 +15,7 @@ from __future__ import annotations
 import gymnasium
 import pettingzoo
 
-import market
 import soccer_env
-from market import MarketConfig, MarketCoordinator, MarketTeam
 from soccer_env import (
     SHORT_GAME,
     FieldConfig,
@@ -29,6 +27,9 @@ from soccer_env import (
     play_match,
     register_team,
 )
+
+import market
+from market import MarketConfig, MarketCoordinator, MarketTeam
 
 __version__ = "0.1.0"
 
@@ -54,8 +55,10 @@ def make(env_id: str, api: str | None = None, **kwargs):
         raise ValueError(f"unknown env id {env_id!r}: expected one of {sorted(ENV_IDS)}")
     kind = ENV_IDS[full][0]
     if api not in (None, kind, "aec") or (api == "aec" and kind != "parallel"):
-        raise ValueError(f"{full} is a {kind} env: api must be None or {kind!r}"
-                         f"{' or aec' if kind == 'parallel' else ''}, got {api!r}")
+        raise ValueError(
+            f"{full} is a {kind} env: api must be None or {kind!r}"
+            f"{' or aec' if kind == 'parallel' else ''}, got {api!r}"
+        )
     if kind == "gymnasium":
         return gymnasium.make(full, **kwargs)
     return pettingzoo.make(api or kind, full, **kwargs)

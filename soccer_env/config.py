@@ -17,10 +17,18 @@ import numpy as np
 #: SoccerBots lists the east team's spots; the west team uses them with x negated, which in a
 #: team's own frame (see sensing.py) gives the same spots for both teams.
 KICKOFF_SPOTS = (
-    (-1.2, 0.0), (-0.5, 0.0), (-0.15, 0.5), (-0.15, 0.0), (-0.15, -0.5),
+    (-1.2, 0.0),
+    (-0.5, 0.0),
+    (-0.15, 0.5),
+    (-0.15, 0.0),
+    (-0.15, -0.5),
 )
 RECEIVE_SPOTS = (
-    (-1.2, 0.0), (-0.5, 0.25), (-0.15, 0.5), (-0.5, -0.25), (-0.15, -0.5),
+    (-1.2, 0.0),
+    (-0.5, 0.25),
+    (-0.15, 0.5),
+    (-0.5, -0.25),
+    (-0.15, -0.5),
 )
 
 
@@ -134,26 +142,42 @@ class FieldConfig:
 
         def real(name: str, lo: float, hi: float = math.inf, lo_open: bool = True) -> None:
             v = getattr(self, name)
-            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and (
-                lo < v if lo_open else lo <= v) and v <= hi
+            ok = (
+                isinstance(v, (int, float))
+                and not isinstance(v, bool)
+                and math.isfinite(v)
+                and (lo < v if lo_open else lo <= v)
+                and v <= hi
+            )
             need(name, ok, f"a finite number in {'(' if lo_open else '['}{lo}, {hi}]")
 
         def whole(name: str, lo: int, hi: int) -> None:
             v = getattr(self, name)
-            need(name, isinstance(v, int) and not isinstance(v, bool) and lo <= v <= hi,
-                 f"a whole number in [{lo}, {hi}]")
+            need(
+                name,
+                isinstance(v, int) and not isinstance(v, bool) and lo <= v <= hi,
+                f"a whole number in [{lo}, {hi}]",
+            )
 
         need("physics", self.physics in PHYSICS, f"one of {PHYSICS}")
         need("update_order", self.update_order in UPDATE_ORDERS, f"one of {UPDATE_ORDERS}")
-        need("west_end_slip", isinstance(self.west_end_slip, bool) and not (
-            self.west_end_slip and self.physics == "rigid"), "True or False; True only with physics='soccerbots'")
+        need(
+            "west_end_slip",
+            isinstance(self.west_end_slip, bool) and not (self.west_end_slip and self.physics == "rigid"),
+            "True or False; True only with physics='soccerbots'",
+        )
         real("half_length", 0.5, 10.0)
         real("half_width", 0.3, 10.0)
         real("goal_half_width", 0.0, 0.9 * self.half_width if math.isfinite(self.half_width) else 0)
         real("corner_radius", 0.0, 100.0, lo_open=False)
         pair = self.corner_centre
-        need("corner_centre", isinstance(pair, tuple) and len(pair) == 2 and all(
-            isinstance(v, (int, float)) and math.isfinite(v) for v in pair), "a pair of finite numbers")
+        need(
+            "corner_centre",
+            isinstance(pair, tuple)
+            and len(pair) == 2
+            and all(isinstance(v, (int, float)) and math.isfinite(v) for v in pair),
+            "a pair of finite numbers",
+        )
         real("goal_depth", 0.0, 1.0)
         whole("corner_segments", 1, 64)
         real("robot_radius", 0.0, 0.2)
@@ -178,17 +202,30 @@ class FieldConfig:
         real("stall_threshold", 0.0, 1.0, lo_open=False)
         for name in ("kickoff_spots", "receive_spots"):
             spots = getattr(self, name)
-            need(name, isinstance(spots, tuple) and len(spots) == N_PLAYERS and all(
-                len(s) == 2 and all(isinstance(v, (int, float)) and math.isfinite(v) for v in s)
-                for s in spots), f"{N_PLAYERS} (x, y) pairs")
+            need(
+                name,
+                isinstance(spots, tuple)
+                and len(spots) == N_PLAYERS
+                and all(
+                    len(s) == 2 and all(isinstance(v, (int, float)) and math.isfinite(v) for v in s)
+                    for s in spots
+                ),
+                f"{N_PLAYERS} (x, y) pairs",
+            )
         if not problems:
-            need("robot_radius", 2 * self.robot_radius < min(self.half_width, self.goal_half_width * 4),
-                 "small enough for robots to fit on the field")
+            need(
+                "robot_radius",
+                2 * self.robot_radius < min(self.half_width, self.goal_half_width * 4),
+                "small enough for robots to fit on the field",
+            )
             x_max, y_max = self.half_length - self.robot_radius, self.half_width - self.robot_radius
             for name in ("kickoff_spots", "receive_spots"):
-                need(name, all(abs(x) <= x_max and abs(y) <= y_max for x, y in getattr(self, name)),
-                     f"spots on the field, within |x| <= {x_max:.3f} and |y| <= {y_max:.4f} "
-                     "(half_length or half_width too small for them?)")
+                need(
+                    name,
+                    all(abs(x) <= x_max and abs(y) <= y_max for x, y in getattr(self, name)),
+                    f"spots on the field, within |x| <= {x_max:.3f} and |y| <= {y_max:.4f} "
+                    "(half_length or half_width too small for them?)",
+                )
         if problems:
             raise ValueError("FieldConfig: invalid " + "; ".join(problems))
 
@@ -230,9 +267,17 @@ class FieldConfig:
         """Steps in ``minutes`` of game time (at least one)."""
         return max(1, round(minutes * 60 / self.dt))
 
-    def replace(self, **changes) -> "FieldConfig":
+    def replace(self, **changes) -> FieldConfig:
         return dataclasses.replace(self, **changes)
 
 
 DEFAULT_FIELD = FieldConfig()
-__all__ = ["DEFAULT_FIELD", "FieldConfig", "KICKOFF_SPOTS", "N_PLAYERS", "PHYSICS", "RECEIVE_SPOTS", "UPDATE_ORDERS"]
+__all__ = [
+    "DEFAULT_FIELD",
+    "FieldConfig",
+    "KICKOFF_SPOTS",
+    "N_PLAYERS",
+    "PHYSICS",
+    "RECEIVE_SPOTS",
+    "UPDATE_ORDERS",
+]

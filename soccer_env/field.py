@@ -132,7 +132,7 @@ class Field:
         for side in (WEST, EAST):
             own = np.array(c.kickoff_spots if side == kicking_side else c.receive_spots, float)
             own[:, 0] *= SIDE_SIGN[side]
-            pos[side * self.n:(side + 1) * self.n] = own
+            pos[side * self.n : (side + 1) * self.n] = own
         goal_x = np.repeat([c.half_length, -c.half_length], self.n)
         return pos, np.arctan2(-pos[:, 1], goal_x - pos[:, 0])
 
@@ -202,8 +202,15 @@ class Field:
         """(10,) bool: the ball's centre is within the kick zone of each robot's kick spot."""
         c = self.config
         out = np.empty(2 * self.n, dtype=bool)
-        kernels.kickable(self.robot_pos, self.heading, self.ball_pos, self.active,
-                         c.robot_radius + self.kick_reach, c.kick_zone, out)
+        kernels.kickable(
+            self.robot_pos,
+            self.heading,
+            self.ball_pos,
+            self.active,
+            c.robot_radius + self.kick_reach,
+            c.kick_zone,
+            out,
+        )
         return out
 
     def toucher(self) -> int | None:
@@ -224,7 +231,7 @@ class Field:
         """Advance one step from each side's (5, 3) motor commands in its own frame (teams/base.py)."""
         cmd = np.concatenate([west, east]).astype(np.float64)
         heading = np.pi * cmd[:, 0]
-        heading[self.n:] = np.pi - heading[self.n:]  # the east team's frame is the mirror image
+        heading[self.n :] = np.pi - heading[self.n :]  # the east team's frame is the mirror image
         return self.step(heading, cmd[:, 1], cmd[:, 2] >= 0.5)
 
     def order(self) -> np.ndarray:

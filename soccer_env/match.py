@@ -39,7 +39,7 @@ class MatchResult:
 
     @property
     def outcome(self) -> str:
-        """"W", "T" or "L" for the home team."""
+        """ "W", "T" or "L" for the home team."""
         return "W" if self.goal_difference > 0 else "L" if self.goal_difference < 0 else "T"
 
     def to_dict(self) -> dict:
@@ -53,10 +53,17 @@ def game_streams(rng: np.random.Generator) -> tuple[np.random.Generator, ...]:
     return tuple(rng.spawn(3))
 
 
-def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: int | None = None,
-               home_side: str = "west", config: FieldConfig | None = None,
-               home_kwargs: dict | None = None, away_kwargs: dict | None = None,
-               on_step: Callable[[Field, StepEvents], None] | None = None) -> MatchResult:
+def play_match(
+    home: str | Team,
+    away: str | Team,
+    seed: int = 0,
+    max_cycles: int | None = None,
+    home_side: str = "west",
+    config: FieldConfig | None = None,
+    home_kwargs: dict | None = None,
+    away_kwargs: dict | None = None,
+    on_step: Callable[[Field, StepEvents], None] | None = None,
+) -> MatchResult:
     """Play one game between two scripted teams and return the result.
 
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
@@ -82,9 +89,14 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
     pitch = Field(config)
     pitch.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
     kicks = [0, 0]
-    result = MatchResult(home=getattr(home_team, "name", str(home)),
-                         away=getattr(away_team, "name", str(away)),
-                         seed=seed, home_side=home_side, steps=steps, score=(0, 0))
+    result = MatchResult(
+        home=getattr(home_team, "name", str(home)),
+        away=getattr(away_team, "name", str(away)),
+        seed=seed,
+        home_side=home_side,
+        steps=steps,
+        score=(0, 0),
+    )
     just_scored = False
     for _ in range(steps):
         west = teams[WEST].act(team_view(pitch, WEST, just_scored))
@@ -103,6 +115,7 @@ def play_match(home: str | Team, away: str | Team, seed: int = 0, max_cycles: in
             result.stalled_resets += 1
     result.score = (int(pitch.score[h]), int(pitch.score[1 - h]))
     result.kicks = (kicks[h], kicks[1 - h])
-    result.home_stats, result.away_stats = (team.stats() if hasattr(team, "stats") else None
-                                            for team in (home_team, away_team))
+    result.home_stats, result.away_stats = (
+        team.stats() if hasattr(team, "stats") else None for team in (home_team, away_team)
+    )
     return result

@@ -15,9 +15,16 @@ import pygame  # noqa: E402
 
 SCALE = 220  # pixels per metre
 MARGIN = 0.16  # metres of border around the walls
-COLOURS = {"grass": (34, 120, 52), "line": (235, 235, 235), "wall": (60, 60, 60),
-           "blue": (40, 90, 220), "red": (210, 50, 50), "ball": (255, 150, 20),
-           "text": (255, 255, 255), "disabled": (120, 120, 120)}
+COLOURS = {
+    "grass": (34, 120, 52),
+    "line": (235, 235, 235),
+    "wall": (60, 60, 60),
+    "blue": (40, 90, 220),
+    "red": (210, 50, 50),
+    "ball": (255, 150, 20),
+    "text": (255, 255, 255),
+    "disabled": (120, 120, 120),
+}
 
 
 class Renderer:
@@ -25,8 +32,10 @@ class Renderer:
         self.config = config
         self.human = human
         self.fps = fps
-        self.size = (int(2 * (config.half_length + MARGIN) * SCALE),
-                     int(2 * (config.half_width + MARGIN) * SCALE))
+        self.size = (
+            int(2 * (config.half_length + MARGIN) * SCALE),
+            int(2 * (config.half_width + MARGIN) * SCALE),
+        )
         if human:
             pygame.init()
             self.screen = pygame.display.set_mode(self.size)
@@ -50,8 +59,11 @@ class Renderer:
         L, W, g, d = c.half_length, c.half_width, c.goal_half_width, c.goal_depth
         pygame.draw.rect(bg, COLOURS["grass"], pygame.Rect(self.px(-L, W), (2 * L * SCALE, 2 * W * SCALE)))
         for s in (1, -1):
-            pygame.draw.rect(bg, COLOURS["grass"],
-                             pygame.Rect(self.px(min(s * L, s * (L + d)), g), (d * SCALE, 2 * g * SCALE)))
+            pygame.draw.rect(
+                bg,
+                COLOURS["grass"],
+                pygame.Rect(self.px(min(s * L, s * (L + d)), g), (d * SCALE, 2 * g * SCALE)),
+            )
             pygame.draw.line(bg, COLOURS["line"], self.px(s * L, g), self.px(s * L, -g), 2)
         # the corner arcs, filled with wall colour
         cx, cy = c.corner_centre
@@ -60,15 +72,23 @@ class Renderer:
                 centre = self.px(sx * cx, sy * cy)
                 pygame.draw.circle(bg, COLOURS["wall"], centre, int(c.corner_radius * SCALE))
         pygame.draw.rect(bg, COLOURS["wall"], pygame.Rect(0, 0, self.size[0], int(MARGIN * SCALE)))
-        pygame.draw.rect(bg, COLOURS["wall"], pygame.Rect(0, self.size[1] - int(MARGIN * SCALE),
-                                                          self.size[0], int(MARGIN * SCALE) + 1))
+        pygame.draw.rect(
+            bg,
+            COLOURS["wall"],
+            pygame.Rect(0, self.size[1] - int(MARGIN * SCALE), self.size[0], int(MARGIN * SCALE) + 1),
+        )
         pygame.draw.line(bg, COLOURS["line"], self.px(0, W), self.px(0, -W), 1)
         pygame.draw.circle(bg, COLOURS["line"], self.px(0, 0), int(0.15 * SCALE), 1)
         for s in (1, -1):  # defense zones, drawn only
             x0 = s * L
             x1 = s * (L - 0.225)
-            pygame.draw.lines(bg, COLOURS["line"], False,
-                              [self.px(x0, 0.5), self.px(x1, 0.5), self.px(x1, -0.5), self.px(x0, -0.5)], 1)
+            pygame.draw.lines(
+                bg,
+                COLOURS["line"],
+                False,
+                [self.px(x0, 0.5), self.px(x1, 0.5), self.px(x1, -0.5), self.px(x0, -0.5)],
+                1,
+            )
         return bg
 
     def draw(self, field, home: int, team_names: tuple[str, str]) -> np.ndarray | None:
@@ -88,10 +108,14 @@ class Renderer:
             pygame.draw.line(surf, COLOURS["text"], centre, tip, 2)
             label = self.font.render(str(k), True, COLOURS["text"])
             surf.blit(label, label.get_rect(center=(centre[0], centre[1] - r - 6)))
-        pygame.draw.circle(surf, COLOURS["ball"], self.px(*field.ball_pos), max(int(c.ball_radius * SCALE), 2))
+        pygame.draw.circle(
+            surf, COLOURS["ball"], self.px(*field.ball_pos), max(int(c.ball_radius * SCALE), 2)
+        )
         t = field.cycle * c.dt
-        text = (f"{team_names[0]} {field.score[home]} : {field.score[1 - home]} {team_names[1]}"
-                f"    {int(t // 60):02d}:{t % 60:04.1f}")
+        text = (
+            f"{team_names[0]} {field.score[home]} : {field.score[1 - home]} {team_names[1]}"
+            f"    {int(t // 60):02d}:{t % 60:04.1f}"
+        )
         surf.blit(self.big_font.render(text, True, COLOURS["text"]), (8, 4))
         if self.human:
             pygame.event.pump()

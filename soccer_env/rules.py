@@ -53,8 +53,23 @@ def _reflect(vel, qx, qy, cx, cy):
 
 
 @njit(cache=True)
-def ball_update(ball, vel, robots, present, ids, corners, corner_radius, robot_radius, half_length,
-                half_width, goal_half_width, ball_radius, dt, friction, west_end_slip):
+def ball_update(
+    ball,
+    vel,
+    robots,
+    present,
+    ids,
+    corners,
+    corner_radius,
+    robot_radius,
+    half_length,
+    half_width,
+    goal_half_width,
+    ball_radius,
+    dt,
+    friction,
+    west_end_slip,
+):
     """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball`` and changes
     ``vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side that
     scored (0 west, 1 east) or -1."""
@@ -63,8 +78,9 @@ def ball_update(ball, vel, robots, present, ids, corners, corner_radius, robot_r
     # end walls beside the mouths, reflected from the old position
     if qx + ball_radius >= half_length and abs(qy) > goal_half_width:
         vel[0], mx = -abs(vel[0]), -abs(mx)
-    elif (qx + ball_radius <= -half_length if west_end_slip else qx - ball_radius <= -half_length) \
-            and abs(qy) > goal_half_width:
+    elif (qx + ball_radius <= -half_length if west_end_slip else qx - ball_radius <= -half_length) and abs(
+        qy
+    ) > goal_half_width:
         vel[0], mx = abs(vel[0]), abs(mx)
     if qy + ball_radius >= half_width:
         vel[1], my = -abs(vel[1]), -abs(my)
@@ -100,9 +116,28 @@ def ball_update(ball, vel, robots, present, ids, corners, corner_radius, robot_r
 
 
 @njit(cache=True)
-def robots_update(order, pos, heading, speed, active, present, cmd_heading, cmd_speed, ball, vel,
-                  corners, corner_radius, radius, half_length, half_width, slew, max_speed, dt,
-                  push_noise, noise):
+def robots_update(
+    order,
+    pos,
+    heading,
+    speed,
+    active,
+    present,
+    cmd_heading,
+    cmd_speed,
+    ball,
+    vel,
+    corners,
+    corner_radius,
+    radius,
+    half_length,
+    half_width,
+    slew,
+    max_speed,
+    dt,
+    push_noise,
+    noise,
+):
     """Every robot's update in ``order`` (soccerbots.md 3 and 4.1): turn, move, walls, the
     cancelled move, the push. ``noise`` holds one uniform draw per robot, used by its push.
     Writes the robots' state, the ball's position and velocity in place; returns the index of
@@ -181,20 +216,50 @@ class RulesField(Field):
 
         before = self.ball_pos.copy()
         present = ~self.removed
-        goal = ball_update(self.ball_pos, self.ball_vel, self.robot_pos, present, self._orders[0],
-                           self.corners, c.corner_radius, c.robot_radius, c.half_length, c.half_width,
-                           c.goal_half_width, c.ball_radius, c.dt, c.ball_friction, c.west_end_slip)
+        goal = ball_update(
+            self.ball_pos,
+            self.ball_vel,
+            self.robot_pos,
+            present,
+            self._orders[0],
+            self.corners,
+            c.corner_radius,
+            c.robot_radius,
+            c.half_length,
+            c.half_width,
+            c.goal_half_width,
+            c.ball_radius,
+            c.dt,
+            c.ball_friction,
+            c.west_end_slip,
+        )
         self.clock_steps += 1
         if goal >= 0:
             events.goal = WEST if goal == 0 else EAST
         self._restart(events, before)
 
-        pusher = robots_update(order, self.robot_pos, self.heading, self.speed, self.active, present,
-                               np.asarray(heading_cmd, dtype=np.float64),
-                               np.asarray(speed_cmd, dtype=np.float64), self.ball_pos, self.ball_vel,
-                               self.corners, c.corner_radius, c.robot_radius, c.half_length,
-                               c.half_width, c.max_turn_rate * c.dt, c.max_speed, c.dt,
-                               c.push_noise, noise)
+        pusher = robots_update(
+            order,
+            self.robot_pos,
+            self.heading,
+            self.speed,
+            self.active,
+            present,
+            np.asarray(heading_cmd, dtype=np.float64),
+            np.asarray(speed_cmd, dtype=np.float64),
+            self.ball_pos,
+            self.ball_vel,
+            self.corners,
+            c.corner_radius,
+            c.robot_radius,
+            c.half_length,
+            c.half_width,
+            c.max_turn_rate * c.dt,
+            c.max_speed,
+            c.dt,
+            c.push_noise,
+            noise,
+        )
         if pusher >= 0:
             events.pusher = self.last_toucher = int(pusher)
         self.cycle += 1

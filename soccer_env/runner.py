@@ -24,12 +24,12 @@ import socket
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Callable
 
 from soccer_env.config import FieldConfig
 from soccer_env.match import MatchResult, play_match
@@ -52,9 +52,19 @@ class GameSpec:
     def key(self) -> str:
         """A stable name of the game, used to resume: every field value is in it, so a game played
         on another field (or physics) is never taken for this one."""
-        return json.dumps([self.home, dict(self.home_kwargs), self.away, dict(self.away_kwargs),
-                           self.seed, self.home_side, self.max_cycles, dataclasses.asdict(self.field)],
-                          sort_keys=True)
+        return json.dumps(
+            [
+                self.home,
+                dict(self.home_kwargs),
+                self.away,
+                dict(self.away_kwargs),
+                self.seed,
+                self.home_side,
+                self.max_cycles,
+                dataclasses.asdict(self.field),
+            ],
+            sort_keys=True,
+        )
 
 
 def kwargs_of(mapping: dict | None) -> tuple:
@@ -64,9 +74,16 @@ def kwargs_of(mapping: dict | None) -> tuple:
 
 def play_game(spec: GameSpec) -> MatchResult:
     """Play one game from its spec (the function workers run)."""
-    return play_match(spec.home, spec.away, seed=spec.seed, max_cycles=spec.max_cycles,
-                      home_side=spec.home_side, config=spec.field, home_kwargs=dict(spec.home_kwargs),
-                      away_kwargs=dict(spec.away_kwargs))
+    return play_match(
+        spec.home,
+        spec.away,
+        seed=spec.seed,
+        max_cycles=spec.max_cycles,
+        home_side=spec.home_side,
+        config=spec.field,
+        home_kwargs=dict(spec.home_kwargs),
+        away_kwargs=dict(spec.away_kwargs),
+    )
 
 
 @dataclass
@@ -103,11 +120,16 @@ def _result_of(line: bytes) -> tuple[str, MatchResult]:
     missing = [name for name in RESULT_FIELDS if name not in result]
     extra = sorted(set(result) - set(RESULT_FIELDS))
     if missing or extra:
-        raise ValueError(f"result: missing fields {missing}" if missing else
-                         f"result: unknown fields {extra}")
+        raise ValueError(
+            f"result: missing fields {missing}" if missing else f"result: unknown fields {extra}"
+        )
     try:
-        result = {**result, "score": tuple(result["score"]), "kicks": tuple(result["kicks"]),
-                  "goal_times": [tuple(g) for g in result["goal_times"]]}
+        result = {
+            **result,
+            "score": tuple(result["score"]),
+            "kicks": tuple(result["kicks"]),
+            "goal_times": [tuple(g) for g in result["goal_times"]],
+        }
     except TypeError as err:
         raise ValueError(f"result: {err}") from None
     return row["key"], MatchResult(**result)
@@ -135,8 +157,10 @@ def _load(path: Path, skipped: list[str]) -> dict[str, MatchResult]:
             with path.open("ab") as f:  # a whole line without its newline: end it before appending
                 f.write(b"\n")
         except ValueError:
-            skipped.append(f"{path} line {len(lines) + 1}: cut short (a crash while writing it): "
-                           f"removed, its game is played again")
+            skipped.append(
+                f"{path} line {len(lines) + 1}: cut short (a crash while writing it): "
+                f"removed, its game is played again"
+            )
             with path.open("r+b") as f:
                 f.truncate(sum(len(line) + 1 for line in lines))
     return done
@@ -171,10 +195,15 @@ def check_writable(path: str | Path, what: str, folder: bool = False) -> None:
         raise ValueError(f"{what} {path} cannot be written: {err.strerror or err}") from None
 
 
-def run_games(specs: list[GameSpec], workers: int = 1, results_path: str | Path | None = None,
-              retries: int = 1, ray_address: str | None = None,
-              on_result: Callable[[GameSpec, MatchResult], None] | None = None,
-              game: Callable[[GameSpec], MatchResult] = play_game) -> RunReport:
+def run_games(
+    specs: list[GameSpec],
+    workers: int = 1,
+    results_path: str | Path | None = None,
+    retries: int = 1,
+    ray_address: str | None = None,
+    on_result: Callable[[GameSpec, MatchResult], None] | None = None,
+    game: Callable[[GameSpec], MatchResult] = play_game,
+) -> RunReport:
     """Play every game of ``specs`` and return their results in order.
 
     ``workers`` > 1 uses that many processes; ``ray_address`` ("auto" or "host:port") runs the
@@ -233,15 +262,17 @@ def run_games(specs: list[GameSpec], workers: int = 1, results_path: str | Path 
     return report
 
 
-def _run_in_processes(specs: list[GameSpec], workers: int, game, finish, failed_attempt,
-                      retried: dict[str, int]) -> None:
+def _run_in_processes(
+    specs: list[GameSpec], workers: int, game, finish, failed_attempt, retried: dict[str, int]
+) -> None:
     lost = _pool_round(specs, workers, game, finish, failed_attempt)
     # a dead worker takes every game still in its pool down with it: replay each of those alone,
     # so that a crash is charged to the game that caused it
     for spec in lost:
         retried[spec.key] = retried.get(spec.key, 0) + 1
         while _pool_round([spec], 1, game, finish, failed_attempt) and failed_attempt(
-                spec, BrokenProcessPool("its worker process died")):
+            spec, BrokenProcessPool("its worker process died")
+        ):
             pass
 
 
@@ -293,8 +324,12 @@ def die_with_parent(parent: int) -> None:
 def worker_pool(workers: int) -> ProcessPoolExecutor:
     """A pool of ``workers`` processes that die with this one. Spawned, not forked: a worker starts
     clean whatever the parent has imported or opened."""
-    return ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"),
-                               initializer=die_with_parent, initargs=(os.getpid(),))
+    return ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=get_context("spawn"),
+        initializer=die_with_parent,
+        initargs=(os.getpid(),),
+    )
 
 
 def check_ray_address(address: str, timeout: float = 5.0) -> None:

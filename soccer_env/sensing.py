@@ -32,7 +32,8 @@ from soccer_env.field import SIDE_SIGN, Field, wrap_angle
 N_PERCEPTUAL = 24
 PERCEPTUAL_NAMES = tuple(
     f"{obj}_{q}"
-    for obj in ["ball", "opp_goal", "own_goal"] + [f"mate{k}" for k in range(1, 5)]
+    for obj in ["ball", "opp_goal", "own_goal"]
+    + [f"mate{k}" for k in range(1, 5)]
     + [f"opp{k}" for k in range(5)]
     for q in ("r", "theta")
 )

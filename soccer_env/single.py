@@ -42,16 +42,29 @@ from soccer_env.teams import Team
 class SoccerTeamEnv(gym.Env):
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 20}
 
-    def __init__(self, opponent: str | Team = "chaser", home_side: str = "west",
-                 max_cycles: int = SHORT_GAME["max_cycles"], render_mode: str | None = None,
-                 config=None, ball_progress_reward: float = SHORT_GAME["ball_progress_reward"],
-                 opponent_kwargs: dict | None = None, strict_actions: bool = False):
+    def __init__(
+        self,
+        opponent: str | Team = "chaser",
+        home_side: str = "west",
+        max_cycles: int = SHORT_GAME["max_cycles"],
+        render_mode: str | None = None,
+        config=None,
+        ball_progress_reward: float = SHORT_GAME["ball_progress_reward"],
+        opponent_kwargs: dict | None = None,
+        strict_actions: bool = False,
+    ):
         if opponent is None:
             raise ValueError("SoccerTeamEnv needs a scripted opponent (a team name or a Team), not None")
-        self.env = SoccerEnv(opponent=opponent, home_side=home_side, max_cycles=max_cycles,
-                             render_mode=render_mode, config=config,
-                             ball_progress_reward=ball_progress_reward,
-                             opponent_kwargs=opponent_kwargs, strict_actions=strict_actions)
+        self.env = SoccerEnv(
+            opponent=opponent,
+            home_side=home_side,
+            max_cycles=max_cycles,
+            render_mode=render_mode,
+            config=config,
+            ball_progress_reward=ball_progress_reward,
+            opponent_kwargs=opponent_kwargs,
+            strict_actions=strict_actions,
+        )
         self.render_mode = render_mode
         self.players = self.env.possible_agents
         obs, act = self.env.observation_space(self.players[0]), self.env.action_space(self.players[0])
@@ -73,8 +86,10 @@ class SoccerTeamEnv(gym.Env):
         except (TypeError, ValueError):
             a = np.asarray(None)
         if a.dtype.kind not in "biuf" or a.shape != self.action_space.shape:
-            raise ValueError(f"bad action: expected real numbers of shape {self.action_space.shape} "
-                             f"(five players' (heading/pi, speed, kick) in a row), got {action!r}")
+            raise ValueError(
+                f"bad action: expected real numbers of shape {self.action_space.shape} "
+                f"(five players' (heading/pi, speed, kick) in a row), got {action!r}"
+            )
         rows = a.reshape(len(self.players), -1)
         observations, rewards, terms, truncs, infos = self.env.step(dict(zip(self.players, rows)))
         first = self.players[0]

@@ -172,25 +172,46 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         "is_parallelizable": True,
     }
 
-    def __init__(self, opponent: str | Team | None = "chaser", home_side: str = "west",
-                 max_cycles: int | None = None, render_mode: str | None = None,
-                 config: FieldConfig | None = None, ball_progress_reward: float = 0.0,
-                 opponent_kwargs: dict | None = None, strict_actions: bool = False):
-        CopiesCarryState.__init__(self, opponent, home_side, max_cycles, render_mode, config,
-                                  ball_progress_reward, opponent_kwargs, strict_actions)
+    def __init__(
+        self,
+        opponent: str | Team | None = "chaser",
+        home_side: str = "west",
+        max_cycles: int | None = None,
+        render_mode: str | None = None,
+        config: FieldConfig | None = None,
+        ball_progress_reward: float = 0.0,
+        opponent_kwargs: dict | None = None,
+        strict_actions: bool = False,
+    ):
+        CopiesCarryState.__init__(
+            self,
+            opponent,
+            home_side,
+            max_cycles,
+            render_mode,
+            config,
+            ball_progress_reward,
+            opponent_kwargs,
+            strict_actions,
+        )
         if home_side not in SIDES:
             raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, "
-                             f"got {render_mode!r}")
+            raise ValueError(
+                f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}"
+            )
         if config is not None and not isinstance(config, FieldConfig):
             raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
         self.config = config or FieldConfig()
-        self.max_cycles = (self.config.max_cycles if max_cycles is None
-                           else whole_number("max_cycles", max_cycles))
+        self.max_cycles = (
+            self.config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
+        )
         self.render_mode = render_mode
-        if isinstance(ball_progress_reward, bool) or not isinstance(ball_progress_reward, numbers.Real) \
-                or not np.isfinite(ball_progress_reward):
+        if (
+            isinstance(ball_progress_reward, bool)
+            or not isinstance(ball_progress_reward, numbers.Real)
+            or not np.isfinite(ball_progress_reward)
+        ):
             raise ValueError(f"ball_progress_reward must be a finite number, got {ball_progress_reward!r}")
         self.ball_progress_reward = float(ball_progress_reward)
         self.strict_actions = bool(strict_actions)
@@ -201,31 +222,38 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         # controlled sides: the home side, and the away side in self-play
         self.sides = [self.home] if self.opponent is not None else [self.home, 1 - self.home]
         self.possible_agents = [f"{TEAM_NAMES[t]}_{k}" for t in range(len(self.sides)) for k in range(n)]
-        self._agent_slot = {a: (t, k) for t in range(len(self.sides)) for k in range(n)
-                            for a in [f"{TEAM_NAMES[t]}_{k}"]}
+        self._agent_slot = {
+            a: (t, k) for t in range(len(self.sides)) for k in range(n) for a in [f"{TEAM_NAMES[t]}_{k}"]
+        }
 
         c = self.config
         x_max = c.half_length + c.goal_depth
         y_min = c.half_width + c.bench_gap  # a robot removed from the game sits on the bench
-        low = np.concatenate([np.tile([0.0, -np.pi], N_PERCEPTUAL // 2),
-                              [-x_max, -y_min, -1, -1, 0, 0, 0]]).astype(np.float32)
-        high = np.concatenate([np.tile([c.diagonal, np.pi], N_PERCEPTUAL // 2),
-                               [x_max, c.half_width, 1, 1, 1, 1, 1]]).astype(np.float32)
+        low = np.concatenate(
+            [np.tile([0.0, -np.pi], N_PERCEPTUAL // 2), [-x_max, -y_min, -1, -1, 0, 0, 0]]
+        ).astype(np.float32)
+        high = np.concatenate(
+            [np.tile([c.diagonal, np.pi], N_PERCEPTUAL // 2), [x_max, c.half_width, 1, 1, 1, 1, 1]]
+        ).astype(np.float32)
         obs_space = spaces.Box(low, high, dtype=np.float32)
-        act_space = spaces.Box(np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32),
-                               dtype=np.float32)
+        act_space = spaces.Box(
+            np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32), dtype=np.float32
+        )
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
-        self._action_form = (f"a float array of shape (3,) inside {act_space} (heading/pi in [-1, 1], "
-                             f"speed in [0, 1], kick in [0, 1])"
-                             f"{'' if self.strict_actions else '; out-of-range values are clipped'}")
+        self._action_form = (
+            f"a float array of shape (3,) inside {act_space} (heading/pi in [-1, 1], "
+            f"speed in [0, 1], kick in [0, 1])"
+            f"{'' if self.strict_actions else '; out-of-range values are clipped'}"
+        )
         robot = [-x_max, -y_min, -1, -1, 0]
         robot_hi = [x_max, c.half_width, 1, 1, c.max_speed]
         v = c.kick_speed * 2
         self.state_space = spaces.Box(
             np.array([-x_max, -c.half_width, -v, -v] + robot * 2 * n + [0], np.float32),
             np.array([x_max, c.half_width, v, v] + robot_hi * 2 * n + [1], np.float32),
-            dtype=np.float32)
+            dtype=np.float32,
+        )
         self.field = Field(c)
         self.agents: list[str] = []
         self._views: list[TeamView] | None = None  # None until the first reset
@@ -336,7 +364,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             view = self._views[t]
             obs = np.empty((self.n, N_PERCEPTUAL + N_KINEMATIC), np.float32)
             obs[:, :N_PERCEPTUAL] = perception(view)
-            obs[:, N_PERCEPTUAL:N_PERCEPTUAL + 2] = view.own_pos
+            obs[:, N_PERCEPTUAL : N_PERCEPTUAL + 2] = view.own_pos
             obs[:, N_PERCEPTUAL + 2] = np.cos(view.own_heading)
             obs[:, N_PERCEPTUAL + 3] = np.sin(view.own_heading)
             obs[:, N_PERCEPTUAL + 4] = view.own_speed / c.max_speed
@@ -358,8 +386,15 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         toucher = self._robot_name(f.last_toucher)
         time = f.cycle * self.config.dt
         return {
-            agent: {"score": dict(score), "time": time, "goal": goal, "last_toucher": toucher,
-                    "can_kick": bool(self._views[self._agent_slot[agent][0]].can_kick[self._agent_slot[agent][1]])}
+            agent: {
+                "score": dict(score),
+                "time": time,
+                "goal": goal,
+                "last_toucher": toucher,
+                "can_kick": bool(
+                    self._views[self._agent_slot[agent][0]].can_kick[self._agent_slot[agent][1]]
+                ),
+            }
             for agent in self.possible_agents
         }
 
@@ -373,9 +408,13 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         home, away = self._views
         ball_vel = f.ball_vel * np.array([1.0 if self.home == 0 else -1.0, 1.0])
         away_heading = np.pi - away.own_heading  # the away team's frame is the mirror of home's
-        robots = [np.column_stack([pos, np.cos(h), np.sin(h), speed]).ravel()
-                  for pos, h, speed in ((home.own_pos, home.own_heading, home.own_speed),
-                                        (home.opp_pos, away_heading, away.own_speed))]
+        robots = [
+            np.column_stack([pos, np.cos(h), np.sin(h), speed]).ravel()
+            for pos, h, speed in (
+                (home.own_pos, home.own_heading, home.own_speed),
+                (home.opp_pos, away_heading, away.own_speed),
+            )
+        ]
         elapsed = min(f.cycle / self.max_cycles, 1.0)
         return np.concatenate([home.ball, ball_vel, *robots, [elapsed]]).astype(np.float32)
 
@@ -402,11 +441,14 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         """Go back to ``snapshot`` (from this env or one built with the same arguments); the
         snapshot stays usable. ``env.home_rng`` and the opponent are new objects afterwards."""
         if not isinstance(snapshot, dict) or "signature" not in snapshot:
-            raise ValueError(f"restore() takes a dict from {type(self).__name__}.snapshot(), "
-                             f"got {type(snapshot).__name__}")
+            raise ValueError(
+                f"restore() takes a dict from {type(self).__name__}.snapshot(), got {type(snapshot).__name__}"
+            )
         if snapshot["signature"] != self._signature():
-            raise ValueError("restore(): the snapshot is of a different env (config, home side, opponent "
-                             f"or max_cycles): {snapshot['signature']} != {self._signature()}")
+            raise ValueError(
+                "restore(): the snapshot is of a different env (config, home side, opponent "
+                f"or max_cycles): {snapshot['signature']} != {self._signature()}"
+            )
         self.field.restore(snapshot["field"])
         self.np_random = copy.deepcopy(snapshot["np_random"])
         self.home_rng = copy.deepcopy(snapshot["home_rng"])
@@ -425,8 +467,9 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         if self._renderer is None:
             from soccer_env.render import Renderer  # pygame only when asked to draw
 
-            self._renderer = Renderer(self.config, human=self.render_mode == "human",
-                                      fps=self.metadata["render_fps"])
+            self._renderer = Renderer(
+                self.config, human=self.render_mode == "human", fps=self.metadata["render_fps"]
+            )
         return self._renderer.draw(self.field, home=self.home, team_names=TEAM_NAMES)
 
     def close(self):

@@ -91,9 +91,13 @@ def summarise(results: list[MatchResult]) -> Summary:
     mean, ci = mean_ci(diffs)
     return Summary(
         games=len(results),
-        wins=sum(d > 0 for d in diffs), ties=sum(d == 0 for d in diffs), losses=sum(d < 0 for d in diffs),
-        goals_for=sum(r.score[0] for r in results), goals_against=sum(r.score[1] for r in results),
-        mean_goal_difference=mean, ci95=ci,
+        wins=sum(d > 0 for d in diffs),
+        ties=sum(d == 0 for d in diffs),
+        losses=sum(d < 0 for d in diffs),
+        goals_for=sum(r.score[0] for r in results),
+        goals_against=sum(r.score[1] for r in results),
+        mean_goal_difference=mean,
+        ci95=ci,
     )
 
 
@@ -106,5 +110,5 @@ def permutation_test(a, b, resamples: int = 20_000, seed: int = 0) -> float:
     observed = a.mean() - b.mean()
     rng = np.random.default_rng(seed)
     perms = rng.permuted(np.tile(pooled, (resamples, 1)), axis=1)
-    diffs = perms[:, : a.size].mean(axis=1) - perms[:, a.size:].mean(axis=1)
+    diffs = perms[:, : a.size].mean(axis=1) - perms[:, a.size :].mean(axis=1)
     return float((np.sum(diffs >= observed - 1e-12) + 1) / (resamples + 1))

@@ -69,10 +69,18 @@ class Standings:
         return out
 
 
-def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, workers: int = 1,
-                results_path=None, ray_address: str | None = None, on_result=None,
-                entries: dict[str, tuple[str, dict]] | None = None,
-                field: FieldConfig | None = None, mirror: bool = False) -> Standings:
+def round_robin(
+    teams: list[str],
+    seeds: list[int],
+    minutes: float = 10.0,
+    workers: int = 1,
+    results_path=None,
+    ray_address: str | None = None,
+    on_result=None,
+    entries: dict[str, tuple[str, dict]] | None = None,
+    field: FieldConfig | None = None,
+    mirror: bool = False,
+) -> Standings:
     """Play every pair of ``teams`` once per seed from each end on ``field``, through
     ``runner.run_games`` (``workers`` processes or Ray; with ``results_path`` an interrupted round
     robin resumes). ``entries`` maps a name of ``teams`` to a registered team and its keyword
@@ -81,15 +89,30 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
     field = field or FieldConfig()
     steps = field.cycles(minutes)
     entry = {t: (entries or {}).get(t, (t, {})) for t in teams}
-    games = [(home, away, seed, end) for home, away in itertools.combinations(teams, 2)
-             for seed in seeds for end in SIDES]
+    games = [
+        (home, away, seed, end)
+        for home, away in itertools.combinations(teams, 2)
+        for seed in seeds
+        for end in SIDES
+    ]
     if mirror:
         games += [(team, team, seed, SIDES[0]) for team in teams for seed in seeds]
-    specs = [GameSpec(entry[home][0], entry[away][0], seed=seed, home_side=end, max_cycles=steps,
-                      home_kwargs=kwargs_of(entry[home][1]), away_kwargs=kwargs_of(entry[away][1]),
-                      field=field) for home, away, seed, end in games]
-    report = run_games(specs, workers=workers, results_path=results_path, ray_address=ray_address,
-                       on_result=on_result)
+    specs = [
+        GameSpec(
+            entry[home][0],
+            entry[away][0],
+            seed=seed,
+            home_side=end,
+            max_cycles=steps,
+            home_kwargs=kwargs_of(entry[home][1]),
+            away_kwargs=kwargs_of(entry[away][1]),
+            field=field,
+        )
+        for home, away, seed, end in games
+    ]
+    report = run_games(
+        specs, workers=workers, results_path=results_path, ray_address=ray_address, on_result=on_result
+    )
     if report.failed:
         raise RuntimeError(f"{len(report.failed)} games failed: {next(iter(report.failed.values()))}")
 
@@ -105,6 +128,7 @@ def round_robin(teams: list[str], seeds: list[int], minutes: float = 10.0, worke
         records[away].add(a, h)
         head_to_head[home][away].add(h, a)
         head_to_head[away][home].add(a, h)
-    table = sorted(records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for,
-                                                    -r.goals_for, r.team))
+    table = sorted(
+        records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for, -r.goals_for, r.team)
+    )
     return Standings(table, head_to_head, report.results, mirrors)

@@ -26,12 +26,19 @@ def view(own, ball, opp=None, side=0, heading=None, time=1.0, can_kick=None) -> 
     if heading is None:
         heading = np.full(n, math.pi if side else 0.0)
     return TeamView(
-        config=FIELD, own_pos=to_own_frame(own, side), own_heading=heading_to_own_frame(
-            np.array(heading, dtype=float), side),
-        own_speed=np.zeros(n), opp_pos=to_own_frame(opp, side),
+        config=FIELD,
+        own_pos=to_own_frame(own, side),
+        own_heading=heading_to_own_frame(np.array(heading, dtype=float), side),
+        own_speed=np.zeros(n),
+        opp_pos=to_own_frame(opp, side),
         ball=to_own_frame(np.array(ball, dtype=float), side),
         can_kick=np.array([False] * n if can_kick is None else can_kick),
-        active=np.ones(n, dtype=bool), time=time, score=(0, 0), just_scored=False, side=side)
+        active=np.ones(n, dtype=bool),
+        time=time,
+        score=(0, 0),
+        just_scored=False,
+        side=side,
+    )
 
 
 def decode(out: np.ndarray, side: int = 0):

@@ -51,6 +51,7 @@ def main() -> None:
             def both(spec, result):
                 on_result(spec, result)
                 count_one()
+
             return run_games(*a, on_result=both, **k)
 
         soccer_env.runner.run_games = hooked
@@ -61,6 +62,7 @@ def main() -> None:
             def both(record):
                 on_game(record)
                 count_one()
+
             return train(*a, on_game=both, **k)
 
         cli.train.train = hooked

@@ -44,13 +44,20 @@ def play(name: str) -> dict:
 
     def mark(field, events) -> None:
         if field.cycle in MARKS:
-            marks[str(field.cycle)] = {"robots": np.round(field.robot_pos, 6).tolist(),
-                                       "ball": np.round(field.ball_pos, 6).tolist()}
+            marks[str(field.cycle)] = {
+                "robots": np.round(field.robot_pos, 6).tolist(),
+                "ball": np.round(field.ball_pos, 6).tolist(),
+            }
 
-    r = play_match("market", opponent, seed=seed, max_cycles=STEPS, home_side=side,
-                   home_kwargs=home_kwargs, on_step=mark)
-    return {"score": list(r.score), "kicks": list(r.kicks),
-            "resets": [r.shot_clock_resets, r.stalled_resets], "positions": marks}
+    r = play_match(
+        "market", opponent, seed=seed, max_cycles=STEPS, home_side=side, home_kwargs=home_kwargs, on_step=mark
+    )
+    return {
+        "score": list(r.score),
+        "kicks": list(r.kicks),
+        "resets": [r.shot_clock_resets, r.stalled_resets],
+        "positions": marks,
+    }
 
 
 def main() -> None:

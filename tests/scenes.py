@@ -22,10 +22,20 @@ def view(own, ball, opp=FAR_OPPONENTS, can_kick=(), time=1.0, side=0) -> TeamVie
     that can kick."""
     xy = lambda zs: np.array([[z.real, z.imag] for z in zs])  # noqa: E731
     n = len(own)
-    return TeamView(config=CONFIG, own_pos=xy(own), own_heading=np.zeros(n), own_speed=np.zeros(n),
-                    opp_pos=xy(opp), ball=np.array([ball.real, ball.imag]),
-                    can_kick=np.array([i in can_kick for i in range(n)]), active=np.ones(n, bool),
-                    time=time, score=(0, 0), just_scored=False, side=side)
+    return TeamView(
+        config=CONFIG,
+        own_pos=xy(own),
+        own_heading=np.zeros(n),
+        own_speed=np.zeros(n),
+        opp_pos=xy(opp),
+        ball=np.array([ball.real, ball.imag]),
+        can_kick=np.array([i in can_kick for i in range(n)]),
+        active=np.ones(n, bool),
+        time=time,
+        score=(0, 0),
+        just_scored=False,
+        side=side,
+    )
 
 
 def decide(team: str, scene: TeamView) -> list[tuple[float, float, bool]]:

@@ -61,7 +61,9 @@ def test_an_interrupted_eval_resumes_without_replaying(tmp_path):
     resumed = json.loads(again.stdout)
     assert resumed["resumed"] == 3 and resumed["games"] == 8
     fresh = eval_json("--games", "8")
-    assert {k: v for k, v in resumed.items() if k != "resumed"} == {k: v for k, v in fresh.items() if k != "resumed"}
+    assert {k: v for k, v in resumed.items() if k != "resumed"} == {
+        k: v for k, v in fresh.items() if k != "resumed"
+    }
 
 
 def test_bad_input_is_one_clear_line():
@@ -93,8 +95,16 @@ def test_help_teaches():
 
 
 def test_tournament_json_standings_and_resume(tmp_path):
-    args = ["tournament", "--teams", "chaser,idle,basic", "--minutes", "0.25", "--json",
-            "--results", str(tmp_path / "rr.jsonl")]
+    args = [
+        "tournament",
+        "--teams",
+        "chaser,idle,basic",
+        "--minutes",
+        "0.25",
+        "--json",
+        "--results",
+        str(tmp_path / "rr.jsonl"),
+    ]
     first = runner.invoke(app, args)
     assert first.exit_code == 0, first.output
     standings = json.loads(first.stdout)

@@ -72,10 +72,15 @@ def test_resume_trains_with_the_stored_options(tmp_path):
     np.testing.assert_array_equal(final_weights(out, 3), final_weights(tmp_path / "fresh", 3))
 
 
-@pytest.mark.parametrize("option, value, shown", [
-    ("--games", 5, "--games 3 (not 5)"), ("--alpha", 0.3, "--alpha 0.2 (not 0.3)"),
-    ("--workers", 2, "--workers 1 (not 2)"), ("--lambda", 0.5, "--lambda 0.9 (not 0.5)"),
-])
+@pytest.mark.parametrize(
+    "option, value, shown",
+    [
+        ("--games", 5, "--games 3 (not 5)"),
+        ("--alpha", 0.3, "--alpha 0.2 (not 0.3)"),
+        ("--workers", 2, "--workers 1 (not 2)"),
+        ("--lambda", 0.5, "--lambda 0.9 (not 0.5)"),
+    ],
+)
 def test_resume_refuses_options_that_contradict_the_run(tmp_path, option, value, shown):
     out = tmp_path / "run"
     interrupted_run(out, games=3, alpha=0.2)
@@ -135,22 +140,28 @@ def test_a_damaged_last_checkpoint_falls_back_to_the_one_before(tmp_path, damage
 def test_a_corrupt_config_is_one_line_naming_it(tmp_path):
     out = tmp_path / "run"
     interrupted_run(out, games=2, after=1)
-    (out / "config.json").write_text("{\"games\": ")
+    (out / "config.json").write_text('{"games": ')
     refused = command("train", "--resume", "--out", out)
     assert refused.exit_code == 2 and f"{out / 'config.json'}: not a training configuration" in refused.output
 
 
 # ---------------------------------------------------------------------- bad paths and numbers
-@pytest.mark.parametrize("args, message", [
-    (["train", "--out", "{afile}/sub"], "afile is a file, not a folder"),
-    (["train", "--out", "{afile}"], "is a file: expected a folder"),
-    ([*EVAL, "--results", "{tmp}"], "is a folder: expected a file"),
-    ([*EVAL, "--results", "{afile}/games.jsonl"], "afile is a file, not a folder"),
-    ([*EVAL, "--results", "/proc/marketsoccer/games.jsonl"], "cannot be written"),
-    (["tournament", "--teams", "chaser,idle", "--results", "{tmp}"], "is a folder: expected a file"),
-    (["reproduce", "--docs", "{afile}/results.md", "--out", "{tmp}/run"], "afile is a file, not a folder"),
-    (["watch", "chaser", "idle", "--record", "{afile}/game.gif"], "afile is a file, not a folder"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["train", "--out", "{afile}/sub"], "afile is a file, not a folder"),
+        (["train", "--out", "{afile}"], "is a file: expected a folder"),
+        ([*EVAL, "--results", "{tmp}"], "is a folder: expected a file"),
+        ([*EVAL, "--results", "{afile}/games.jsonl"], "afile is a file, not a folder"),
+        ([*EVAL, "--results", "/proc/marketsoccer/games.jsonl"], "cannot be written"),
+        (["tournament", "--teams", "chaser,idle", "--results", "{tmp}"], "is a folder: expected a file"),
+        (
+            ["reproduce", "--docs", "{afile}/results.md", "--out", "{tmp}/run"],
+            "afile is a file, not a folder",
+        ),
+        (["watch", "chaser", "idle", "--record", "{afile}/game.gif"], "afile is a file, not a folder"),
+    ],
+)
 def test_bad_output_paths_fail_before_any_game(tmp_path, args, message):
     (tmp_path / "afile").write_text("")
     args = [a.format(tmp=tmp_path, afile=tmp_path / "afile") for a in args]
@@ -160,16 +171,27 @@ def test_bad_output_paths_fail_before_any_game(tmp_path, args, message):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
 
 
-@pytest.mark.parametrize("args", [
-    [*EVAL[:-2], "--minutes", "inf"], [*EVAL[:-2], "--minutes", "nan"], [*EVAL, "--seed", "-1"],
-    ["match", "chaser", "idle", "--minutes", "inf"], ["match", "chaser", "idle", "--seed", "-1"],
-    ["tournament", "--teams", "chaser,idle", "--minutes", "-inf"],
-    ["watch", "chaser", "idle", "--record", "g.gif", "--minutes", "1e9"],
-    ["reproduce", "--minutes", "nan"], ["reproduce", "--seed", "-3"],
-    ["train", "--minutes", "inf"], ["train", "--seed", "-1"], ["train", "--games", "0"],
-    ["train", "--alpha", "nan"], ["train", "--heuristic-weight", "inf"], ["train", "--physics", "soft"],
-    ["eval", "--physics", "soft"],
-])
+@pytest.mark.parametrize(
+    "args",
+    [
+        [*EVAL[:-2], "--minutes", "inf"],
+        [*EVAL[:-2], "--minutes", "nan"],
+        [*EVAL, "--seed", "-1"],
+        ["match", "chaser", "idle", "--minutes", "inf"],
+        ["match", "chaser", "idle", "--seed", "-1"],
+        ["tournament", "--teams", "chaser,idle", "--minutes", "-inf"],
+        ["watch", "chaser", "idle", "--record", "g.gif", "--minutes", "1e9"],
+        ["reproduce", "--minutes", "nan"],
+        ["reproduce", "--seed", "-3"],
+        ["train", "--minutes", "inf"],
+        ["train", "--seed", "-1"],
+        ["train", "--games", "0"],
+        ["train", "--alpha", "nan"],
+        ["train", "--heuristic-weight", "inf"],
+        ["train", "--physics", "soft"],
+        ["eval", "--physics", "soft"],
+    ],
+)
 def test_impossible_numbers_are_refused_up_front(tmp_path, args):
     refused = command(*args, *(["--out", str(tmp_path / "run")] if args[0] in ("train", "reproduce") else []))
     assert refused.exit_code == 2, refused.output
@@ -192,8 +214,9 @@ def test_a_damaged_results_file_warns_with_file_and_line_and_replays(tmp_path):
     assert f"{results} line 2: not" in again.output and "played again" in again.output
     table = json.loads(again.stdout.splitlines()[-1])
     assert table["resumed"] == 1 and table["games"] == 2
-    assert {k: v for k, v in table.items() if k != "resumed"} == \
-        {k: v for k, v in json.loads(first.stdout).items() if k != "resumed"}
+    assert {k: v for k, v in table.items() if k != "resumed"} == {
+        k: v for k, v in json.loads(first.stdout).items() if k != "resumed"
+    }
     assert results.read_text().splitlines()[:2] == [lines[0], "\x00garbage"]
 
 
@@ -216,8 +239,11 @@ def test_marketql_plays_wherever_a_team_does(checkpoint, tmp_path):
 
 
 def test_marketql_without_a_checkpoint_says_what_to_pass():
-    for args in (["eval", "--team", "marketql"], ["match", "marketql", "riy"],
-                 ["tournament", "--teams", "marketql,riy"]):
+    for args in (
+        ["eval", "--team", "marketql"],
+        ["match", "marketql", "riy"],
+        ["tournament", "--teams", "marketql,riy"],
+    ):
         refused = command(*args)
         assert refused.exit_code == 2
         assert "--checkpoint" in refused.output and "marketql:PATH" in refused.output
@@ -231,11 +257,18 @@ def test_the_unknown_team_error_lists_every_team():
     from soccer_env import list_teams
 
     assert {"market", "marketql", "riy", "chaser"} <= set(list_teams())
-    refused = subprocess.run([sys.executable, "-m", "cli.main", "match", "nosuch", "riy"],
-                             capture_output=True, text=True, check=False)
+    refused = subprocess.run(
+        [sys.executable, "-m", "cli.main", "match", "nosuch", "riy"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert refused.returncode == 2 and all(name in refused.stderr for name in list_teams()), refused.stderr
-    library = subprocess.run([sys.executable, "-c", "from soccer_env import make_team; make_team('nosuch')"],
-                             capture_output=True, text=True)
+    library = subprocess.run(
+        [sys.executable, "-c", "from soccer_env import make_team; make_team('nosuch')"],
+        capture_output=True,
+        text=True,
+    )
     assert "aikhomog, basic, brian, chaser, dteam, idle, kechze, market, marketql" in library.stderr
 
 
@@ -258,8 +291,9 @@ def test_watch_without_a_display_says_to_record(monkeypatch):
 
 
 def test_no_empty_progress_bar_after_an_error(tmp_path):
-    refused = command("tournament", "--teams", "chaser,idle", "--minutes", "0.1",
-                      "--ray-address", "127.0.0.1:1")
+    refused = command(
+        "tournament", "--teams", "chaser,idle", "--minutes", "0.1", "--ray-address", "127.0.0.1:1"
+    )
     assert refused.exit_code == 2 and "127.0.0.1:1" in refused.output
     assert "round robin" not in refused.output and "0/2" not in refused.output
 
@@ -289,8 +323,20 @@ def test_the_physics_option_reaches_every_game(tmp_path):
     assert _env(config, 0).config.physics == "rigid" and _env(config, 0).env.config.physics == "rigid"
     assert play_training_game(config, np.zeros_like(train_weights(config)), 0, 0)["record"]["game"] == 0
     out = tmp_path / "run"
-    trained = command("train", "--out", out, "--games", 1, "--minutes", TINY, "--physics", "rigid",
-                      "--eval-games", 1, "--json")
+    trained = command(
+        "train",
+        "--out",
+        out,
+        "--games",
+        1,
+        "--minutes",
+        TINY,
+        "--physics",
+        "rigid",
+        "--eval-games",
+        1,
+        "--json",
+    )
     assert trained.exit_code == 0, trained.output
     assert json.loads((out / "config.json").read_text())["physics"] == "rigid"
     evaluated = [json.loads(line) for line in (out / "eval_riy.jsonl").read_text().splitlines()]
@@ -317,8 +363,9 @@ def test_a_training_game_leaves_its_inputs_alone(tmp_path):
     np.testing.assert_array_equal(weights, before)
     assert first["delta"].any()
     np.testing.assert_array_equal(first["delta"], again["delta"])
-    assert {k: v for k, v in first["record"].items() if k not in ("steps_per_s", "seconds")} == \
-        {k: v for k, v in again["record"].items() if k not in ("steps_per_s", "seconds")}
+    assert {k: v for k, v in first["record"].items() if k not in ("steps_per_s", "seconds")} == {
+        k: v for k, v in again["record"].items() if k not in ("steps_per_s", "seconds")
+    }
 
 
 def test_the_cli_modules_import_without_a_cycle():
@@ -327,5 +374,9 @@ def test_the_cli_modules_import_without_a_cycle():
     import sys
 
     code = "import sys, cli.reproduce; print('cli.main' in sys.modules)"
-    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          check=True).stdout.strip() == "False"
+    assert (
+        subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        == "False"
+    )

@@ -71,12 +71,14 @@ def test_spaces_are_identical_objects_and_observations_fit():
 def assert_plain_infos(infos: dict) -> None:
     """Every info value is a number, a boolean or a string (or a dict or int array of them):
     nothing that Tianshou's buffer would read as NaN."""
+
     def plain(v):
         if isinstance(v, dict):
             return all(plain(x) for x in v.values())
         if isinstance(v, np.ndarray):
             return v.dtype.kind in "biu"
         return isinstance(v, (numbers.Number, str, np.bool_)) and not (isinstance(v, float) and np.isnan(v))
+
     for agent, info in infos.items():
         assert all(plain(v) for v in info.values()), (agent, info)
 
@@ -175,6 +177,7 @@ def test_env_pickles_and_copies_into_workers():
 
 def test_supersuit_vector_env_steps():
     import supersuit as ss  # a test extra, installed by make test
+
     env = soccer_env.parallel_env(max_cycles=30)
     venv = ss.pettingzoo_env_to_vec_env_v1(env)
     venv = ss.concat_vec_envs_v1(venv, 2, num_cpus=0, base_class="gymnasium")
@@ -208,16 +211,19 @@ def test_ball_progress_shaping_is_off_by_default_and_signed_when_on():
 
 
 # ------------------------------------------------------------------ bad input
-@pytest.mark.parametrize("action, what", [
-    (np.zeros(2, np.float32), "shape"),
-    (np.array([0, np.nan, 0], np.float32), "nan"),
-    (np.array([0, np.inf, 0], np.float32), "inf"),
-    ("fast", "not numbers"),
-    (np.array([0, 1j, 0]), "complex"),
-    ([0, [1, 2], 0], "ragged"),
-    (None, "none"),
-    (np.zeros((1, 3), np.float32), "a row"),
-])
+@pytest.mark.parametrize(
+    "action, what",
+    [
+        (np.zeros(2, np.float32), "shape"),
+        (np.array([0, np.nan, 0], np.float32), "nan"),
+        (np.array([0, np.inf, 0], np.float32), "inf"),
+        ("fast", "not numbers"),
+        (np.array([0, 1j, 0]), "complex"),
+        ([0, [1, 2], 0], "ragged"),
+        (None, "none"),
+        (np.zeros((1, 3), np.float32), "a row"),
+    ],
+)
 def test_bad_actions_name_the_agent_and_apply_nothing(action, what):
     env = soccer_env.parallel_env(max_cycles=50)
     env.reset(seed=0)
@@ -305,8 +311,9 @@ def test_restoring_a_snapshot_replays_the_same_trajectory(physics, opponent):
     env = soccer_env.parallel_env(opponent=opponent, max_cycles=400, config=FieldConfig(physics=physics))
     env.reset(seed=3)
     rng = np.random.default_rng(0)
-    moves = [{a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents}
-             for _ in range(300)]
+    moves = [
+        {a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents} for _ in range(300)
+    ]
     play_on(env, moves[:100])
     snap = env.snapshot()
     first = play_on(env, moves[100:])
@@ -329,8 +336,9 @@ def test_copies_of_a_live_env_play_on_from_the_same_moment(how):
     env = soccer_env.parallel_env(opponent="aikhomog", max_cycles=300)
     env.reset(seed=8)
     rng = np.random.default_rng(1)
-    moves = [{a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents}
-             for _ in range(200)]
+    moves = [
+        {a: rng.uniform([-1, 0, 0], [1, 1, 1]).astype(np.float32) for a in env.agents} for _ in range(200)
+    ]
     play_on(env, moves[:50])
     clone = how(env)
     assert clone is not env and clone.field is not env.field

@@ -14,7 +14,7 @@ import pytest
 pytestmark = pytest.mark.slow
 
 DOC = (Path(__file__).parents[1] / "docs" / "env.md").read_text()
-USE = DOC[DOC.index("## Use it from"):]
+USE = DOC[DOC.index("## Use it from") :]
 BLOCKS = dict(re.findall(r"### ([^\n(]+?)\s*(?:\([^\n]*\))?\n```python\n(.*?)```", USE, re.S))
 
 

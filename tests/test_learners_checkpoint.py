@@ -65,12 +65,25 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
     assert path.read_bytes() == before and [p.name for p in tmp_path.iterdir()] == ["agent.npz"]
 
 
-@pytest.mark.parametrize("other, field", [
-    (lambda: QLambdaAgent(TileCoder(paper_tiling("fine")), 4, CONFIG, rng=0), r"tile_coder\.groups\[0\]\.tile_widths"),
-    (lambda: QLambdaAgent(TileCoder(paper_tiling("paper")), 4, dataclasses.replace(CONFIG, lambda_=0.9), rng=0),
-     r"qlambda\.lambda_: 0\.8 in the checkpoint, 0\.9 here"),
-    (lambda: QLambdaAgent(TileCoder(paper_tiling("paper")), 3, CONFIG, rng=0), r"n_actions: 4 in the checkpoint, 3 here"),
-])
+@pytest.mark.parametrize(
+    "other, field",
+    [
+        (
+            lambda: QLambdaAgent(TileCoder(paper_tiling("fine")), 4, CONFIG, rng=0),
+            r"tile_coder\.groups\[0\]\.tile_widths",
+        ),
+        (
+            lambda: QLambdaAgent(
+                TileCoder(paper_tiling("paper")), 4, dataclasses.replace(CONFIG, lambda_=0.9), rng=0
+            ),
+            r"qlambda\.lambda_: 0\.8 in the checkpoint, 0\.9 here",
+        ),
+        (
+            lambda: QLambdaAgent(TileCoder(paper_tiling("paper")), 3, CONFIG, rng=0),
+            r"n_actions: 4 in the checkpoint, 3 here",
+        ),
+    ],
+)
 def test_a_mismatched_agent_refuses_the_checkpoint(tmp_path, other, field):
     path = tmp_path / "agent.npz"
     trained_agent().save(path)
@@ -91,7 +104,9 @@ def test_a_checkpoint_from_before_a_new_hyperparameter_loads_with_its_default(tm
     agent.load(old)
     assert np.array_equal(agent.weights, saved.weights)
     assert QLambdaAgent.from_checkpoint(old, rng=0).config == CONFIG
-    heuristic = QLambdaAgent(TileCoder(paper_tiling("paper")), 4, dataclasses.replace(CONFIG, heuristic_weight=1.0), rng=0)
+    heuristic = QLambdaAgent(
+        TileCoder(paper_tiling("paper")), 4, dataclasses.replace(CONFIG, heuristic_weight=1.0), rng=0
+    )
     with pytest.raises(ValueError, match=r"qlambda\.heuristic_weight: 0\.0 in the checkpoint, 1\.0 here"):
         heuristic.load(old)
 
@@ -126,12 +141,18 @@ def test_a_damaged_file_is_one_error_naming_it(tmp_path, damage):
         ckpt.read(tmp_path / "none.npz")
 
 
-@pytest.mark.parametrize("weights, message", [
-    (lambda w: np.where(np.arange(w.size).reshape(w.shape) == 7, np.nan, w), "1 values are NaN or infinite"),
-    (lambda w: np.full_like(w, np.inf), "are NaN or infinite"),
-    (lambda w: w[:-1], "expected floats of shape"),
-    (lambda w: w.astype(np.int64), "expected floats of shape"),
-])
+@pytest.mark.parametrize(
+    "weights, message",
+    [
+        (
+            lambda w: np.where(np.arange(w.size).reshape(w.shape) == 7, np.nan, w),
+            "1 values are NaN or infinite",
+        ),
+        (lambda w: np.full_like(w, np.inf), "are NaN or infinite"),
+        (lambda w: w[:-1], "expected floats of shape"),
+        (lambda w: w.astype(np.int64), "expected floats of shape"),
+    ],
+)
 def test_bad_weights_are_refused_at_load(tmp_path, weights, message):
     path = tmp_path / "agent.npz"
     saved = trained_agent()

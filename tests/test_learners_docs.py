@@ -5,7 +5,9 @@ from pathlib import Path
 
 import pytest
 
-BLOCKS = re.findall(r"```python\n(.*?)```", (Path(__file__).parents[1] / "docs" / "learners.md").read_text(), re.S)
+BLOCKS = re.findall(
+    r"```python\n(.*?)```", (Path(__file__).parents[1] / "docs" / "learners.md").read_text(), re.S
+)
 
 
 def test_the_docs_have_both_examples():

@@ -6,13 +6,21 @@ import pytest
 
 from learners import QLambdaAgent, QLambdaConfig, TileCoder, TileCoderConfig, TilingGroup
 
-FEATURES = TileCoderConfig(n_inputs=2, groups=(TilingGroup(
-    variables=(0, 1), tile_widths=(1.7 / 8, 0.14 / 8), low=(-1.2, -0.07), high=(0.5, 0.07), tilings=8),))
+FEATURES = TileCoderConfig(
+    n_inputs=2,
+    groups=(
+        TilingGroup(
+            variables=(0, 1), tile_widths=(1.7 / 8, 0.14 / 8), low=(-1.2, -0.07), high=(0.5, 0.07), tilings=8
+        ),
+    ),
+)
 
 
 def steps_per_episode(algorithm, lambda_, episodes, seed):
     env = gym.make("MountainCar-v0").unwrapped  # the 200-step limit lifted
-    config = QLambdaConfig(algorithm=algorithm, alpha=0.5, gamma=1.0, lambda_=lambda_, epsilon=0.0)  # 0.5 / 8 per tile
+    config = QLambdaConfig(
+        algorithm=algorithm, alpha=0.5, gamma=1.0, lambda_=lambda_, epsilon=0.0
+    )  # 0.5 / 8 per tile
     agent = QLambdaAgent(TileCoder(FEATURES), 3, config, rng=seed)
     steps = []
     for episode in range(episodes):

@@ -1,7 +1,5 @@
 """The PettingZoo loop on environments no one here wrote, and on a small masked one written to check masks."""
 
-import functools
-
 import numpy as np
 import pettingzoo
 import pytest
@@ -17,16 +15,21 @@ class MaskedEnv(ParallelEnv):
     metadata = {"name": "masked_v0"}
     possible_agents = ["a", "b"]
 
-    @functools.lru_cache(maxsize=None)
-    def observation_space(self, agent):
-        return spaces.Box(0.0, 1.0, (2, 1), np.float32)
+    # one space object per agent and call, as PettingZoo's tests expect
+    _observation_space = spaces.Box(0.0, 1.0, (2, 1), np.float32)
+    _action_space = spaces.Discrete(3, start=1)
 
-    @functools.lru_cache(maxsize=None)
+    def observation_space(self, agent):
+        return self._observation_space
+
     def action_space(self, agent):
-        return spaces.Discrete(3, start=1)
+        return self._action_space
 
     def _infos(self):
-        self.masks = {a: self.rng.permutation(np.array([1, 0, self.rng.integers(2)], dtype=np.int8)) for a in self.agents}
+        self.masks = {
+            a: self.rng.permutation(np.array([1, 0, self.rng.integers(2)], dtype=np.int8))
+            for a in self.agents
+        }
         return {a: {"action_mask": self.masks[a]} for a in self.agents}
 
     def _obs(self):
@@ -78,6 +81,7 @@ def test_agents_can_own_their_tables_and_seeding_repeats_a_run():
 
 def test_mpe2_simple_spread_runs_unchanged():
     from mpe2 import simple_spread_v3 as simple_spread  # a test extra
+
     env = simple_spread.parallel_env(max_cycles=25)
     with pytest.raises(ValueError, match="unbounded"):
         make_agents(env, rng=0)

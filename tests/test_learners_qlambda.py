@@ -20,15 +20,35 @@ def backend(request):
 
 def mountain_car_coder(backend="auto"):
     """Sutton and Barto's features: 8 tilings of 8 x 8 tiles over (position, velocity)."""
-    return TileCoder(TileCoderConfig(n_inputs=2, groups=(TilingGroup(
-        variables=(0, 1), tile_widths=(1.7 / 8, 0.14 / 8), low=(-1.2, -0.07), high=(0.5, 0.07), tilings=8),)),
-        backend=backend)
+    return TileCoder(
+        TileCoderConfig(
+            n_inputs=2,
+            groups=(
+                TilingGroup(
+                    variables=(0, 1),
+                    tile_widths=(1.7 / 8, 0.14 / 8),
+                    low=(-1.2, -0.07),
+                    high=(0.5, 0.07),
+                    tilings=8,
+                ),
+            ),
+        ),
+        backend=backend,
+    )
 
 
 def table_coder(n_states):
     """One feature per integer state: a lookup table."""
-    return TileCoder(TileCoderConfig(n_inputs=1, groups=(TilingGroup(
-        variables=(0,), tile_widths=(1.0,), low=(-0.5,), high=(n_states - 0.5,), tilings=1),)))
+    return TileCoder(
+        TileCoderConfig(
+            n_inputs=1,
+            groups=(
+                TilingGroup(
+                    variables=(0,), tile_widths=(1.0,), low=(-0.5,), high=(n_states - 0.5,), tilings=1
+                ),
+            ),
+        )
+    )
 
 
 def sarsa_lambda_reference(coder, w, alpha, gamma, lam, cutoff, episodes, max_steps):
@@ -39,7 +59,7 @@ def sarsa_lambda_reference(coder, w, alpha, gamma, lam, cutoff, episodes, max_st
         f = coder.indices(obs)
         a = int(np.argmax(w[f].sum(axis=0)))
         e = np.zeros_like(w)
-        for t in range(max_steps):
+        for _ in range(max_steps):
             actions.append(a)
             obs, r, terminated, _, _ = env.step(a)
             delta = r - w[f, a].sum()
@@ -97,8 +117,14 @@ class RandomInputs:
 def test_traces_are_cut_after_a_non_greedy_action_and_only_then(algorithm, backend):
     coder = TileCoder(per_variable_tiling([0, 0], [1, 1], tiles=2, tilings=2), backend=backend)
     table = np.random.default_rng(4).integers(0, 2, (coder.n_features, 4)).astype(float)  # ties are common
-    agent = QLambdaAgent(coder, 4, QLambdaConfig(algorithm=algorithm, epsilon=1.0, lambda_=0.9), rng=5,
-                         weights=table.copy(), backend=backend)
+    agent = QLambdaAgent(
+        coder,
+        4,
+        QLambdaConfig(algorithm=algorithm, epsilon=1.0, lambda_=0.9),
+        rng=5,
+        weights=table.copy(),
+        backend=backend,
+    )
     inputs = RandomInputs(6)
     agent.begin_episode(inputs.obs())
     cut = kept = tied = 0
@@ -177,8 +203,15 @@ class Chain:
 @pytest.mark.parametrize("algorithm", ["watkins", "peng"])
 def test_both_versions_converge_to_q_star_on_a_chain(algorithm):
     chain = Chain(seed=8)
-    config = QLambdaConfig(algorithm=algorithm, alpha=0.2, gamma=chain.gamma, lambda_=0.8, epsilon=0.3,
-                           epsilon_final=0.0, epsilon_decay_decisions=2000)
+    config = QLambdaConfig(
+        algorithm=algorithm,
+        alpha=0.2,
+        gamma=chain.gamma,
+        lambda_=0.8,
+        epsilon=0.3,
+        epsilon_final=0.0,
+        epsilon_decay_decisions=2000,
+    )
     agent = QLambdaAgent(table_coder(chain.n), 2, config, rng=9)
     for _ in range(1000):
         chain.episode(agent)
@@ -189,8 +222,14 @@ def test_masked_actions_are_never_picked_nor_bootstrapped_on(backend):
     coder = table_coder(3)
     weights = np.zeros((3, 4))
     weights[1] = [1.0, 100.0, 2.0, 100.0]  # the masked actions look best in the next state
-    agent = QLambdaAgent(coder, 4, QLambdaConfig(alpha=1.0, gamma=1.0, lambda_=0.0, epsilon=0.0), rng=0,
-                         weights=weights, backend=backend)
+    agent = QLambdaAgent(
+        coder,
+        4,
+        QLambdaConfig(alpha=1.0, gamma=1.0, lambda_=0.0, epsilon=0.0),
+        rng=0,
+        weights=weights,
+        backend=backend,
+    )
     mask = np.array([1, 0, 1, 0], dtype=np.int8)
     a = agent.begin_episode(np.array([0]), mask)
     assert a in (0, 2)
@@ -214,8 +253,8 @@ def test_semi_mdp_steps_discount_by_the_duration(backend):
     agent = QLambdaAgent(coder, 2, config, rng=0, weights=weights, backend=backend)
     a = agent.begin_episode(np.array([0]))
     assert agent.step(0.5, np.array([1]), duration=3) == 1
-    assert weights[0, a] == pytest.approx(0.5 + 0.9 ** 3)
-    assert agent.traces == {0 * 2 + a: pytest.approx(0.9 ** 3 * 0.5)}  # traces decay by (gamma^tau) lambda
+    assert weights[0, a] == pytest.approx(0.5 + 0.9**3)
+    assert agent.traces == {0 * 2 + a: pytest.approx(0.9**3 * 0.5)}  # traces decay by (gamma^tau) lambda
 
 
 def test_terminal_value_is_zero_and_truncation_bootstraps(backend):
@@ -223,8 +262,14 @@ def test_terminal_value_is_zero_and_truncation_bootstraps(backend):
     for terminated, expected in ((True, 1.0), (False, 1.0 + 0.5 * 4.0)):
         weights = np.zeros((2, 1))
         weights[1] = 4.0
-        agent = QLambdaAgent(coder, 1, QLambdaConfig(alpha=1.0, gamma=0.5, epsilon=0.0), rng=0, weights=weights,
-                             backend=backend)
+        agent = QLambdaAgent(
+            coder,
+            1,
+            QLambdaConfig(alpha=1.0, gamma=0.5, epsilon=0.0),
+            rng=0,
+            weights=weights,
+            backend=backend,
+        )
         agent.begin_episode(np.array([0]))
         assert agent.step(1.0, np.array([1]), terminated=terminated, truncated=not terminated) is None
         assert weights[0, 0] == expected and agent.traces == {}
@@ -283,12 +328,25 @@ def test_numba_and_numpy_give_the_same_learning(algorithm):
 
 @pytest.mark.parametrize("algorithm", ["watkins", "peng"])
 def test_backends_agree_when_hashing_repeats_features(algorithm):
-    config = TileCoderConfig(n_inputs=3, groups=(TilingGroup(
-        variables=(0, 1, 2), tile_widths=(0.25,) * 3, low=(0.0,) * 3, high=(1.0,) * 3, tilings=16, memory=24),))
+    config = TileCoderConfig(
+        n_inputs=3,
+        groups=(
+            TilingGroup(
+                variables=(0, 1, 2),
+                tile_widths=(0.25,) * 3,
+                low=(0.0,) * 3,
+                high=(1.0,) * 3,
+                tilings=16,
+                memory=24,
+            ),
+        ),
+    )
     runs = []
     for backend in ("numpy", "numba"):
         coder = TileCoder(config, backend=backend)
-        agent = QLambdaAgent(coder, 3, QLambdaConfig(algorithm=algorithm, epsilon=0.2), rng=12, backend=backend)
+        agent = QLambdaAgent(
+            coder, 3, QLambdaConfig(algorithm=algorithm, epsilon=0.2), rng=12, backend=backend
+        )
         inputs = RandomInputs(13)
         actions = [agent.begin_episode(np.append(inputs.obs(), 0.5))]
         actions += [agent.step(1.0, np.append(inputs.obs(), 0.5)) for _ in range(200)]

@@ -13,10 +13,20 @@ BACKENDS = ["numpy"] + (["numba"] if NUMBA is not None else [])
 
 
 def hashed_config(memory=64):
-    return TileCoderConfig(n_inputs=4, groups=(
-        TilingGroup(variables=(0, 1, 2, 3), tile_widths=(0.5,) * 4, low=(-2.0,) * 4, high=(2.0,) * 4,
-                    tilings=16, memory=memory),
-        TilingGroup(variables=(1,), tile_widths=(1.0,), low=(-2.0,), high=(2.0,), tilings=4)))
+    return TileCoderConfig(
+        n_inputs=4,
+        groups=(
+            TilingGroup(
+                variables=(0, 1, 2, 3),
+                tile_widths=(0.5,) * 4,
+                low=(-2.0,) * 4,
+                high=(2.0,) * 4,
+                tilings=16,
+                memory=memory,
+            ),
+            TilingGroup(variables=(1,), tile_widths=(1.0,), low=(-2.0,), high=(2.0,), tilings=4),
+        ),
+    )
 
 
 def paper_inputs(rng, n):
@@ -85,7 +95,9 @@ def test_layout_is_checked():
 
 @pytest.mark.parametrize("memory", [None, 1 << 20])
 def test_negative_inputs_floor(memory, backend):
-    group = TilingGroup(variables=(0,), tile_widths=(1.0,), low=(-4.0,), high=(4.0,), tilings=1, memory=memory)
+    group = TilingGroup(
+        variables=(0,), tile_widths=(1.0,), low=(-4.0,), high=(4.0,), tilings=1, memory=memory
+    )
     coder = TileCoder(TileCoderConfig(n_inputs=1, groups=(group,)), backend=backend)
     tile = {v: coder.indices(np.array([v]))[0] for v in (-1.5, -1.0, -0.9, -0.5, -0.01, 0.0, 0.5)}
     assert tile[-1.0] == tile[-0.9] == tile[-0.5] == tile[-0.01]  # [-1, 0) is one tile
@@ -107,7 +119,9 @@ def test_nearby_inputs_share_most_tiles_and_distant_ones_few(backend):
 
 
 def test_angles_wrap_around(backend):
-    group = TilingGroup(variables=(0,), tile_widths=(np.pi / 4,), low=(-np.pi,), high=(np.pi,), tilings=8, wrap=(True,))
+    group = TilingGroup(
+        variables=(0,), tile_widths=(np.pi / 4,), low=(-np.pi,), high=(np.pi,), tilings=8, wrap=(True,)
+    )
     coder = TileCoder(TileCoderConfig(n_inputs=1, groups=(group,)), backend=backend)
     at = lambda a: coder.indices(np.array([a]))  # noqa: E731
     assert np.array_equal(at(np.pi), at(-np.pi))
@@ -132,11 +146,21 @@ def test_hashing_stays_in_memory_and_agrees_between_backends_and_batches():
 
 
 def test_hashing_is_the_same_in_every_process():
-    code = ("import numpy as np; from tests.test_learners_tiles import hashed_config; from learners import TileCoder;"
-            "x = np.linspace(-2.5, 2.5, 40).reshape(10, 4);"
-            "print(TileCoder(hashed_config(1 << 16), backend='numpy').indices(x).sum())")
-    sums = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                           env={"PYTHONHASHSEED": seed, "PATH": ""}).stdout.strip() for seed in ("1", "2")}
+    code = (
+        "import numpy as np; from tests.test_learners_tiles import hashed_config; from learners import TileCoder;"
+        "x = np.linspace(-2.5, 2.5, 40).reshape(10, 4);"
+        "print(TileCoder(hashed_config(1 << 16), backend='numpy').indices(x).sum())"
+    )
+    sums = {
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={"PYTHONHASHSEED": seed, "PATH": ""},
+        ).stdout.strip()
+        for seed in ("1", "2")
+    }
     x = np.linspace(-2.5, 2.5, 40).reshape(10, 4)
     assert sums == {str(TileCoder(hashed_config(1 << 16), backend="numpy").indices(x).sum())}
 
@@ -148,6 +172,8 @@ def test_bad_input_names_the_field():
     with pytest.raises(ValueError, match="tile_widths"):
         TilingGroup(variables=(0, 1), tile_widths=(1.0,), low=(0, 0), high=(1, 1))
     with pytest.raises(ValueError, match="variables"):
-        TileCoderConfig(n_inputs=2, groups=(TilingGroup(variables=(2,), tile_widths=(1.0,), low=(0,), high=(1,)),))
+        TileCoderConfig(
+            n_inputs=2, groups=(TilingGroup(variables=(2,), tile_widths=(1.0,), low=(0,), high=(1,)),)
+        )
     with pytest.raises(ValueError, match="low/high"):
         per_variable_tiling([0.0, -np.inf], [1.0, 1.0])

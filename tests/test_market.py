@@ -7,11 +7,12 @@ import math
 import numpy as np
 import pytest
 
+from soccer_env import Field, FieldConfig, TeamView
+
 import market
 from market import CommConfig, Market, MarketConfig, Role, assign_roles, auction
 from market.comm import Message, Radio
 from market.costs import CostEngine, lane_obstruction, t_align, t_dist, touching
-from soccer_env import Field, FieldConfig, TeamView
 
 FIELD = FieldConfig()
 TOUCHING = touching(FIELD)  # a ball on a robot's rim: 0.06 m from its centre (a point to robots)
@@ -21,10 +22,19 @@ FIELD_ROLES = {Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD}
 def view(own, opp, ball, heading=None, active=None) -> TeamView:
     own, opp = np.array(own, float), np.array(opp, float)
     n = len(own)
-    return TeamView(config=FIELD, own_pos=own, own_heading=np.zeros(n) if heading is None else np.array(heading, float),
-                    own_speed=np.zeros(n), opp_pos=opp, ball=np.array(ball, float),
-                    can_kick=np.zeros(n, bool), active=np.ones(n, bool) if active is None else np.array(active),
-                    time=0.0, score=(0, 0), just_scored=False)
+    return TeamView(
+        config=FIELD,
+        own_pos=own,
+        own_heading=np.zeros(n) if heading is None else np.array(heading, float),
+        own_speed=np.zeros(n),
+        opp_pos=opp,
+        ball=np.array(ball, float),
+        can_kick=np.zeros(n, bool),
+        active=np.ones(n, bool) if active is None else np.array(active),
+        time=0.0,
+        score=(0, 0),
+        just_scored=False,
+    )
 
 
 # robots parked along the side walls, out of every lane that matters below
@@ -71,7 +81,9 @@ def test_score_and_defence_costs_hand_worked():
     # defence point halfway between the own goal's centre and the ball: (-0.435, 0)
     assert costs.c_defender[2] == pytest.approx(1.5 * 0.065 / 0.3)
     # facing away costs the turn to the ball, pi at 2 pi rad/s (the shot needs no further turn)
-    turned = CostEngine(FIELD, cfg).team_costs(view(own, PARKED_OPP, (0.5, 0.0), heading=[0, math.pi, 0, 0, 0]))
+    turned = CostEngine(FIELD, cfg).team_costs(
+        view(own, PARKED_OPP, (0.5, 0.0), heading=[0, math.pi, 0, 0, 0])
+    )
     assert turned.c_es[1] == pytest.approx((0.5 - TOUCHING) / 0.3 + 2.0 * 0.5)
 
 
@@ -110,11 +122,20 @@ def test_role_assignment_hand_worked_and_tie_breaks():
     roles = assign_roles([0, 3, 1, 2, 4], [0, 1, 5, 0.5, 2], playing)
     assert roles == [Role.GOALIE, Role.SECOND, Role.ATTACKER, Role.DEFENDER, Role.THIRD]
     # all equal: the lower number wins every tie
-    assert assign_roles([1] * 5, [1] * 5, playing) == [Role.GOALIE, Role.ATTACKER, Role.DEFENDER,
-                                                       Role.SECOND, Role.THIRD]
+    assert assign_roles([1] * 5, [1] * 5, playing) == [
+        Role.GOALIE,
+        Role.ATTACKER,
+        Role.DEFENDER,
+        Role.SECOND,
+        Role.THIRD,
+    ]
     # nothing heard yet: still a permutation
-    assert assign_roles([math.inf] * 5, [math.inf] * 5, playing)[1:] == [Role.ATTACKER, Role.DEFENDER,
-                                                                         Role.SECOND, Role.THIRD]
+    assert assign_roles([math.inf] * 5, [math.inf] * 5, playing)[1:] == [
+        Role.ATTACKER,
+        Role.DEFENDER,
+        Role.SECOND,
+        Role.THIRD,
+    ]
     # the winner of a pass is the attacker whatever its cost
     assert assign_roles([0, 3, 1, 2, 4], [0, 1, 5, 0.5, 2], playing, winner=4)[4] == Role.ATTACKER
 
@@ -125,7 +146,7 @@ def test_role_assignment_is_a_permutation_for_random_costs_and_players():
         playing = rng.random(5) < 0.8
         roles = assign_roles(rng.random(5), rng.random(5), playing)
         field = [roles[k] for k in range(1, 5) if playing[k]]
-        order = [Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD][:len(field)]
+        order = [Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD][: len(field)]
         assert sorted(field) == sorted(order)  # each role once, filled in priority order
         assert all(roles[k] == Role.OUT for k in range(5) if not playing[k])
         assert roles[0] == (Role.GOALIE if playing[0] else Role.OUT)
@@ -189,8 +210,9 @@ def test_a_pass_kick_makes_the_receiver_the_next_winner():
     for k in range(5):
         field.place_robot(k, scene.own_pos[k], to_receiver if k == 1 else 0.0)
         field.place_robot(5 + k, scene.opp_pos[k], math.pi)  # the west team's frame is the field's
-    field.place_robot(1, scene.ball - TOUCHING * np.array([math.cos(to_receiver), math.sin(to_receiver)]),
-                      to_receiver)
+    field.place_robot(
+        1, scene.ball - TOUCHING * np.array([math.cos(to_receiver), math.sin(to_receiver)]), to_receiver
+    )
     field.place_ball(scene.ball)
     kicker = team_view(field, 0)
     assert kicker.can_kick.tolist() == [False, True, False, False, False]
@@ -222,8 +244,9 @@ def test_radio_latency_and_whole_broadcast_loss():
     assert 60 < heard < 140
 
 
-@pytest.mark.parametrize("comm, remove", [(CommConfig(), False), (CommConfig(loss=0.5, latency=3), False),
-                                          (CommConfig(), True)])
+@pytest.mark.parametrize(
+    "comm, remove", [(CommConfig(), False), (CommConfig(loss=0.5, latency=3), False), (CommConfig(), True)]
+)
 def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm, remove):
     from soccer_env import Field
     from soccer_env.sensing import team_view
@@ -246,7 +269,7 @@ def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm, rem
         d = team.market.last
         playing = [k for k in range(1, 5) if home.active[k]]
         taken = sorted(d.roles[k] for k in playing)
-        assert taken == sorted([Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD][:len(playing)])
+        assert taken == sorted([Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD][: len(playing)])
         assert all(d.roles[k] == Role.OUT and motors[k, 1] == 0 for k in range(5) if not home.active[k])
         assert all(d.beliefs[k] == d.roles for k in range(5) if home.active[k])  # no leader needed
         field.step_teams(motors, opponent.act(team_view(field, 1)))
@@ -304,8 +327,9 @@ def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lan
     assert back == pytest.approx(TOUCHING + 0.002)  # the ball put back 2 mm ahead of its rim
     second = play(roles, own, (0.5, 0.5))[3]
     assert abs(second[0] * math.pi - math.atan2(0.3, -back - 0.6)) < math.radians(10) and second[2] == 0.0
-    standing = play(roles, PARKED_OWN[:3] + [(-back, 0.0), PARKED_OWN[4]], (0.5, 0.5),
-                    heading=[0.0, 0.0, 0.0, 2.0, 0.0])[3]
+    standing = play(
+        roles, PARKED_OWN[:3] + [(-back, 0.0), PARKED_OWN[4]], (0.5, 0.5), heading=[0.0, 0.0, 0.0, 2.0, 0.0]
+    )[3]
     assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
     field = Field(FIELD)
     field.reset(np.random.default_rng(0))
@@ -323,7 +347,11 @@ def test_the_plays_are_configured_through_market_config_and_share_riy_teams_gain
     from market import PlaysConfig
 
     assert (PlaysConfig().mates, PlaysConfig().opponents, PlaysConfig().walls, PlaysConfig().arrive) == (
-        RIYWeights().mates, RIYWeights().opponents, RIYWeights().walls, RIYWeights().arrive)
+        RIYWeights().mates,
+        RIYWeights().opponents,
+        RIYWeights().walls,
+        RIYWeights().arrive,
+    )
     wide = MarketConfig(plays=PlaysConfig(hold_y=0.6))
     assert Market(FIELD, wide).plays.config.hold_y == 0.6
     roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]

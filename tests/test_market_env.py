@@ -13,9 +13,10 @@ import pytest
 from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, render_test
 from pettingzoo.utils.conversions import parallel_to_aec
 
+from soccer_env import SoccerEnv, play_match
+
 import market
 from market import CommConfig, MarketConfig, MarketCoordinator, MarketTeam, Role
-from soccer_env import SoccerEnv, play_match
 from tests.test_env import assert_plain_infos
 
 
@@ -100,8 +101,9 @@ def test_semi_mdp_decides_every_k_steps():
         market.parallel_env(opponent="chaser", decision_interval=0)
 
 
-@pytest.mark.parametrize("bad", [4, -1, 1.5, math.inf, math.nan, "x", 1j, None, np.array([1, 2]),
-                                 np.array([1]), [1]])
+@pytest.mark.parametrize(
+    "bad", [4, -1, 1.5, math.inf, math.nan, "x", 1j, None, np.array([1, 2]), np.array([1]), [1]]
+)
 def test_bad_roles_are_refused_naming_the_agent(bad):
     env = market.parallel_env(opponent="chaser", max_cycles=5)
     env.reset(seed=0)
@@ -114,17 +116,38 @@ def test_bad_roles_are_refused_naming_the_agent(bad):
     env.step({"blue_1": np.int64(2), "blue_2": 3.0, "blue_3": np.array(1)})  # whole numbers of any type
 
 
-@pytest.mark.parametrize("name, bad", [("max_cycles", 0), ("max_cycles", math.inf), ("max_cycles", 1.7),
-                                       ("decision_interval", 0), ("decision_interval", math.nan)])
+@pytest.mark.parametrize(
+    "name, bad",
+    [
+        ("max_cycles", 0),
+        ("max_cycles", math.inf),
+        ("max_cycles", 1.7),
+        ("decision_interval", 0),
+        ("decision_interval", math.nan),
+    ],
+)
 def test_max_cycles_and_interval_must_be_whole_numbers(name, bad):
     with pytest.raises(ValueError, match=name):
         market.parallel_env(opponent="chaser", **{name: bad})
 
 
-@pytest.mark.parametrize("field, bad", [("mu_1", math.nan), ("mu_7", -1.0), ("mu_3", math.inf),
-                                        ("role_inertia", math.nan), ("aim_points", 0), ("aim_points", 2.5),
-                                        ("aim_span", 1.5), ("pass_range", 0.0), ("lane_margin", -0.1),
-                                        ("pass_lead", math.inf), ("comm", "perfect"), ("mu_2", True)])
+@pytest.mark.parametrize(
+    "field, bad",
+    [
+        ("mu_1", math.nan),
+        ("mu_7", -1.0),
+        ("mu_3", math.inf),
+        ("role_inertia", math.nan),
+        ("aim_points", 0),
+        ("aim_points", 2.5),
+        ("aim_span", 1.5),
+        ("pass_range", 0.0),
+        ("lane_margin", -0.1),
+        ("pass_lead", math.inf),
+        ("comm", "perfect"),
+        ("mu_2", True),
+    ],
+)
 def test_market_config_validates_every_field(field, bad):
     with pytest.raises(ValueError, match=f"MarketConfig: invalid {field}="):
         MarketConfig(**{field: bad})
@@ -175,15 +198,22 @@ def roles_run(env, moves):
     out = []
     for roles in moves:
         obs, rewards, _, truncs, infos = env.step(roles)
-        out.append(([obs[a].copy() for a in sorted(obs)], rewards, truncs,
-                     {a: {k: v for k, v in i.items() if k != "action_mask"} for a, i in infos.items()},
-                     env.state()))
+        out.append(
+            (
+                [obs[a].copy() for a in sorted(obs)],
+                rewards,
+                truncs,
+                {a: {k: v for k, v in i.items() if k != "action_mask"} for a, i in infos.items()},
+                env.state(),
+            )
+        )
     return out
 
 
 def test_snapshot_restore_and_copies_replay_the_same_game():
-    env = market.parallel_env(opponent="aikhomog", max_cycles=400, market_config=MarketConfig(
-        comm=CommConfig(loss=0.3, latency=2)))  # a lossy radio: the market's generator and mailboxes matter
+    env = market.parallel_env(
+        opponent="aikhomog", max_cycles=400, market_config=MarketConfig(comm=CommConfig(loss=0.3, latency=2))
+    )  # a lossy radio: the market's generator and mailboxes matter
     env.reset(seed=6)
     rng = np.random.default_rng(2)
     moves = [{a: int(rng.integers(4)) for a in env.agents} for _ in range(300)]
@@ -199,7 +229,6 @@ def test_snapshot_restore_and_copies_replay_the_same_game():
             np.testing.assert_array_equal(sa, sb)
     with pytest.raises(ValueError, match="decision_interval or market_config"):
         market.parallel_env(opponent="aikhomog", max_cycles=400).restore(snap)
-
 
 
 @pytest.mark.parametrize("remove", [False, True])

@@ -98,9 +98,12 @@ def bidder_cost(engine, view: TeamView, auctioneer: int, i: int) -> float:
     robots = np.concatenate([view.own_pos, view.opp_pos])
     others = np.delete(robots, [auctioneer, i], axis=0)
     turn = abs(wrapped(bearing(target - view.own_pos[auctioneer]) - view.own_heading[auctioneer]))
-    return (m.mu_1 * dist / f.max_speed + m.mu_2 * turn / f.max_turn_rate
-            + m.mu_4 * obstruction(view.ball, target, others, engine.ball_lane, engine.spread)
-            + score_cost(engine, view, i, target)[0])
+    return (
+        m.mu_1 * dist / f.max_speed
+        + m.mu_2 * turn / f.max_turn_rate
+        + m.mu_4 * obstruction(view.ball, target, others, engine.ball_lane, engine.spread)
+        + score_cost(engine, view, i, target)[0]
+    )
 
 
 def random_views(seed: int, steps: int):
@@ -119,10 +122,19 @@ def random_views(seed: int, steps: int):
             ball = own[k] + touching(FIELD) * np.array([np.cos(heading[k]), np.sin(heading[k])])
         else:
             ball = np.clip(ball + rng.normal(0.0, 0.03, 2), -box, box)
-        yield TeamView(config=FIELD, own_pos=own, own_heading=heading, own_speed=np.zeros(n),
-                       opp_pos=opp, ball=ball, can_kick=rng.random(n) < 0.5,
-                       active=rng.random(n) > 0.03, time=step * FIELD.dt, score=(0, 0),
-                       just_scored=bool(rng.random() < 0.005))
+        yield TeamView(
+            config=FIELD,
+            own_pos=own,
+            own_heading=heading,
+            own_speed=np.zeros(n),
+            opp_pos=opp,
+            ball=ball,
+            can_kick=rng.random(n) < 0.5,
+            active=rng.random(n) > 0.03,
+            time=step * FIELD.dt,
+            score=(0, 0),
+            just_scored=bool(rng.random() < 0.005),
+        )
 
 
 @pytest.mark.parametrize("config", [MarketConfig(), MarketConfig(mu_2=1.0, mu_3=3.0, mu_7=0.0, aim_points=4)])
@@ -153,8 +165,10 @@ def test_the_auction_on_random_scenes_follows_its_rule_and_awards_live_until_the
         awards = 0
         for view in random_views(1, 1500):
             d = engine.decide(view)
-            assert all(step < award.expires for step, award in
-                       ((engine.step, a) for k, a in engine.awards_out.items() if view.active[k]))
+            assert all(
+                step < award.expires
+                for step, award in ((engine.step, a) for k, a in engine.awards_out.items() if view.active[k])
+            )
             if view.just_scored:
                 assert not engine.awards_out
             if d.auctioneer is not None:
@@ -188,13 +202,38 @@ def test_the_plays_kernel_matches_its_python():
     box = np.array([FIELD.half_length, FIELD.half_width]) - FIELD.robot_radius
     for _ in range(200):
         own, opp = rng.uniform(-box, box, (5, 2)), rng.uniform(-box, box, (5, 2))
-        args = [own, opp, rng.uniform(-np.pi, np.pi, 5), own[1] + rng.normal(0.0, 0.1, 2),
-                rng.random(5) < 0.5, rng.integers(0, 6, 5), rng.uniform(-box, box, (5, 2)),
-                int(rng.integers(-1, 5)), plays.mate_gains, plays.opp_gains, FIELD.robot_radius,
-                FIELD.ball_radius, FIELD.kick_zone, FIELD.half_length, FIELD.half_width,
-                FIELD.goal_half_width, c.walls, c.near, plays.behind, plays.around, c.free_cone,
-                c.kick_cone, c.arrive, plays.restart_back, c.hold_x, c.hold_y, c.stand_within,
-                c.goalie_depth, c.goalie_reach, c.help_reach]
+        args = [
+            own,
+            opp,
+            rng.uniform(-np.pi, np.pi, 5),
+            own[1] + rng.normal(0.0, 0.1, 2),
+            rng.random(5) < 0.5,
+            rng.integers(0, 6, 5),
+            rng.uniform(-box, box, (5, 2)),
+            int(rng.integers(-1, 5)),
+            plays.mate_gains,
+            plays.opp_gains,
+            FIELD.robot_radius,
+            FIELD.ball_radius,
+            FIELD.kick_zone,
+            FIELD.half_length,
+            FIELD.half_width,
+            FIELD.goal_half_width,
+            c.walls,
+            c.near,
+            plays.behind,
+            plays.around,
+            c.free_cone,
+            c.kick_cone,
+            c.arrive,
+            plays.restart_back,
+            c.hold_x,
+            c.hold_y,
+            c.stand_within,
+            c.goalie_depth,
+            c.goalie_reach,
+            c.help_reach,
+        ]
         compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
         kernels.motors(*args, compiled)
         kernels.motors.py_func(*args, python)
@@ -235,8 +274,10 @@ def test_the_coordinator_with_random_roles_plays_the_market_with_those_roles():
         coordinator.step(dict(zip(coordinator.agents, chosen)))
         view = env.view()
         d = engine.decide(view)
-        roles = [r if k == 0 or r in (Role.ATTACKER, Role.OUT) else Role(chosen[k - 1])
-                 for k, r in enumerate(d.roles)]
+        roles = [
+            r if k == 0 or r in (Role.ATTACKER, Role.OUT) else Role(chosen[k - 1])
+            for k, r in enumerate(d.roles)
+        ]
         env.step(dict(zip(env.agents, engine.act(view, d, roles))))
 
 
@@ -252,8 +293,12 @@ def test_recorded_games_are_played_again(name):
     want, got = RECORDED["games"][name], market_games.play(name)
     for step in map(str, market_games.MARKS):
         for what in ("robots", "ball"):
-            np.testing.assert_allclose(got["positions"][step][what], want["positions"][step][what], atol=2e-6,
-                                       err_msg=f"{name}: {what} after step {step}")
+            np.testing.assert_allclose(
+                got["positions"][step][what],
+                want["positions"][step][what],
+                atol=2e-6,
+                err_msg=f"{name}: {what} after step {step}",
+            )
     assert (got["score"], got["kicks"], got["resets"]) == (want["score"], want["kicks"], want["resets"])
 
 
@@ -273,10 +318,16 @@ def test_broadcast_files_what_exchange_files():
             for k in [k for k, a in awards.items() if step >= a.expires]:
                 del awards[k]
             direct.broadcast(step, playing, c_es, c_def, awards)
-            messaged.exchange(step, [Message(k, step, c_es[k], c_def[k], awards.get(k))
-                                     for k in range(n) if playing[k]])
+            messaged.exchange(
+                step, [Message(k, step, c_es[k], c_def[k], awards.get(k)) for k in range(n) if playing[k]]
+            )
             reached = rng.random(n) < 0.2
             for a, b in zip(direct.mailboxes, messaged.mailboxes):
                 assert a.winner(step, playing, reached) == b.winner(step, playing, reached)
-                assert (a.c_es, a.c_defender, a.stamp, list(a.awards.items()), a.consumed) == \
-                    (b.c_es, b.c_defender, b.stamp, list(b.awards.items()), b.consumed)
+                assert (a.c_es, a.c_defender, a.stamp, list(a.awards.items()), a.consumed) == (
+                    b.c_es,
+                    b.c_defender,
+                    b.stamp,
+                    list(b.awards.items()),
+                    b.consumed,
+                )

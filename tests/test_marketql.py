@@ -9,8 +9,11 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-import market
 import soccer_env
+from soccer_env import make_team, play_match
+from soccer_env.runner import GameSpec, kwargs_of, run_games
+
+import market
 from cli.main import app
 from cli.marketql import MarketQLTeam, load_policy, role_summary
 from cli.train import TrainConfig, agents_for, train
@@ -18,8 +21,6 @@ from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_
 from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
 from market.roles import as_action
-from soccer_env import make_team, play_match
-from soccer_env.runner import GameSpec, kwargs_of, run_games
 
 runner = CliRunner()
 SHORT = 0.25  # minutes: 300 field steps
@@ -60,8 +61,9 @@ def test_market_state_is_the_envs_perception_plus_the_mailboxes():
         for k in range(1, 5):
             np.testing.assert_array_equal(state[k - 1, :24], obs[f"blue_{k}"][:24])
             box = team.radio.mailboxes[k]
-            np.testing.assert_allclose(state[k - 1, 24:32],
-                                       np.minimum(box.c_es[1:] + box.c_defender[1:], ceiling), rtol=1e-6)
+            np.testing.assert_allclose(
+                state[k - 1, 24:32], np.minimum(box.c_es[1:] + box.c_defender[1:], ceiling), rtol=1e-6
+            )
         gap = np.hypot(*(view.own_pos[1:] - view.ball).T)
         assert (state[:, 32] == np.argmin(gap) + 1).all()
         obs, *_ = env.step(dict(zip(env.agents, team.act(view, team.last, team.last.roles))))
@@ -86,17 +88,26 @@ def test_the_team_plays_a_checkpoint_and_its_stats_survive_the_results_file(runs
 
 
 def test_role_summary_pools_games_into_rates():
-    game = {"decisions": {"attack": 3, "defence": 1}, "shared_role": {"attack": 3, "defence": 0},
-            "doubled": {"attack": {"ATTACKER": 0, "SECOND": 2, "THIRD": 0, "DEFENDER": 1},
-                        "defence": dict.fromkeys(("ATTACKER", "SECOND", "THIRD", "DEFENDER"), 0)},
-            "roles": {"attack": {"ATTACKER": 0, "SECOND": 5, "THIRD": 1, "DEFENDER": 3},
-                      "defence": {"ATTACKER": 0, "SECOND": 1, "THIRD": 1, "DEFENDER": 1}}}
+    game = {
+        "decisions": {"attack": 3, "defence": 1},
+        "shared_role": {"attack": 3, "defence": 0},
+        "doubled": {
+            "attack": {"ATTACKER": 0, "SECOND": 2, "THIRD": 0, "DEFENDER": 1},
+            "defence": dict.fromkeys(("ATTACKER", "SECOND", "THIRD", "DEFENDER"), 0),
+        },
+        "roles": {
+            "attack": {"ATTACKER": 0, "SECOND": 5, "THIRD": 1, "DEFENDER": 3},
+            "defence": {"ATTACKER": 0, "SECOND": 1, "THIRD": 1, "DEFENDER": 1},
+        },
+    }
     pooled = role_summary([game, game])
     assert pooled["attack"]["decisions"] == 6 and pooled["attack"]["shared_role"] == 1.0
     assert pooled["attack"]["doubled"]["SECOND"] == pytest.approx(2 / 3)
     assert pooled["defence"]["shared_role"] == 0.0
     assert pooled["all"]["shared_role"] == pytest.approx(6 / 8)
-    assert pooled["all"]["role_share"] == pytest.approx({"ATTACKER": 0, "SECOND": 0.5, "THIRD": 1 / 6, "DEFENDER": 1 / 3})
+    assert pooled["all"]["role_share"] == pytest.approx(
+        {"ATTACKER": 0, "SECOND": 0.5, "THIRD": 1 / 6, "DEFENDER": 1 / 3}
+    )
 
 
 def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
@@ -111,17 +122,22 @@ def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
     cases = {
         "bare.npz": ({}, r"extra\.train_config is missing"),
         "old_layout.npz": ({"train_config": asdict(config)}, r"tile_coder\.groups\[20\]\.high"),
-        "unknown_field.npz": ({"train_config": {**asdict(config), "learning_rate": 1}},
-                              r"extra\.train_config\.learning_rate"),
-        "bad_value.npz": ({"train_config": {**asdict(config), "games": 0}},
-                          r"extra\.train_config: games must be at least 1"),
+        "unknown_field.npz": (
+            {"train_config": {**asdict(config), "learning_rate": 1}},
+            r"extra\.train_config\.learning_rate",
+        ),
+        "bad_value.npz": (
+            {"train_config": {**asdict(config), "games": 0}},
+            r"extra\.train_config: games must be at least 1",
+        ),
     }
     for name, (extra, message) in cases.items():
         stale.save(tmp_path / name, extra=extra)
         with pytest.raises(ValueError, match=f"{name}.*{message}"):
             MarketQLTeam(str(tmp_path / name))
-    wrong_actions = QLambdaAgent(TileCoder(paper_tiling("fine", StateLayout(n_categories=5))), 3,
-                                 QLambdaConfig(), rng=0)
+    wrong_actions = QLambdaAgent(
+        TileCoder(paper_tiling("fine", StateLayout(n_categories=5))), 3, QLambdaConfig(), rng=0
+    )
     wrong_actions.save(tmp_path / "three.npz", extra={"train_config": asdict(config)})
     with pytest.raises(ValueError, match=r"three\.npz.*n_actions"):
         MarketQLTeam(str(tmp_path / "three.npz"))
@@ -132,8 +148,12 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
     market's role as heuristic, as trained): score, goal times, and decisions and shared-role
     decisions by situation, counted here from the actions."""
     agent, config = load_policy(checkpoint)
-    env = market.parallel_env(opponent=opponent, home_side=side, decision_interval=config.decision_interval,
-                              max_cycles=steps // config.decision_interval)
+    env = market.parallel_env(
+        opponent=opponent,
+        home_side=side,
+        decision_interval=config.decision_interval,
+        max_cycles=steps // config.decision_interval,
+    )
     obs, infos = env.reset(seed=seed)
     agents = [agent.teammate(r) for r in env.env.home_rng.spawn(4)]  # the team's generators
     goals = []
@@ -149,8 +169,10 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
     env.env.step = step_recording_goals
     decisions, shared = {"attack": 0, "defence": 0}, {"attack": 0, "defence": 0}
     while env.agents:
-        actions = {a: agents[i].greedy_action(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
-                   for i, a in enumerate(env.agents)}
+        actions = {
+            a: agents[i].greedy_action(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
+            for i, a in enumerate(env.agents)
+        }
         passive = [actions[a] for a in env.agents if not infos[a]["overridden"]]
         situation = "attack" if env.env.view().ball[0] > 0 else "defence"
         decisions[situation] += 1
@@ -163,8 +185,14 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
 @pytest.mark.parametrize("interval, side, seed, opponent", [(1, "west", 0, "riy"), (3, "east", 5, "idle")])
 def test_marketql_replays_the_coordinators_game(runs, interval, side, seed, opponent):
     steps = 2400
-    result = play_match("marketql", opponent, seed=seed, max_cycles=steps, home_side=side,
-                        home_kwargs={"checkpoint": str(runs[interval])})
+    result = play_match(
+        "marketql",
+        opponent,
+        seed=seed,
+        max_cycles=steps,
+        home_side=side,
+        home_kwargs={"checkpoint": str(runs[interval])},
+    )
     score, goals, decisions, shared = coordinator_game(runs[interval], opponent, seed, steps, side)
     assert result.score == score and result.goal_times == goals
     # where the ball was at every decision, and the learner's choices there: the whole game's trace
@@ -186,11 +214,17 @@ def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
         checkpoints[weight] = str(run / "checkpoints" / "games_00001.npz")
     assert np.abs(load_policy(checkpoints[1e6])[0].weights).max() > 0  # learnt something to outweigh
     steps = 2400
-    games = {w: play_match("marketql", "riy", seed=4, max_cycles=steps, home_kwargs={"checkpoint": c})
-             for w, c in checkpoints.items()}
+    games = {
+        w: play_match("marketql", "riy", seed=4, max_cycles=steps, home_kwargs={"checkpoint": c})
+        for w, c in checkpoints.items()
+    }
     market_team = play_match("market", "riy", seed=4, max_cycles=steps)
-    assert (games[1e6].score, games[1e6].kicks, games[1e6].goal_times, games[1e6].stalled_resets) == \
-        (market_team.score, market_team.kicks, market_team.goal_times, market_team.stalled_resets)
+    assert (games[1e6].score, games[1e6].kicks, games[1e6].goal_times, games[1e6].stalled_resets) == (
+        market_team.score,
+        market_team.kicks,
+        market_team.goal_times,
+        market_team.stalled_resets,
+    )
     assert games[0.0].kicks != market_team.kicks
 
 
@@ -227,13 +261,27 @@ def test_train_command_then_resume_continues_without_replaying(tmp_path):
     assert table["team"] == "marketql" and table["games"] == 2
     fresh = tmp_path / "fresh"
     train(TrainConfig(games=3, minutes=SHORT, workers=1), fresh)
-    with np.load(out / "checkpoints" / "games_00003.npz") as a, np.load(fresh / "checkpoints" / "games_00003.npz") as b:
+    with (
+        np.load(out / "checkpoints" / "games_00003.npz") as a,
+        np.load(fresh / "checkpoints" / "games_00003.npz") as b,
+    ):
         assert a["weights"].any()  # it learnt something, so equality means something
         np.testing.assert_array_equal(a["weights"], b["weights"])
 
 
 def test_eval_command_plays_a_marketql_checkpoint(runs):
-    args = ["eval", "--team", "marketql", "--opponent", "riy", "--games", "2", "--minutes", str(SHORT), "--json"]
+    args = [
+        "eval",
+        "--team",
+        "marketql",
+        "--opponent",
+        "riy",
+        "--games",
+        "2",
+        "--minutes",
+        str(SHORT),
+        "--json",
+    ]
     out = runner.invoke(app, [*args, "--checkpoint", str(runs[1])])
     assert out.exit_code == 0, out.output
     table = json.loads(out.stdout)

@@ -8,8 +8,9 @@ import pytest
 from typer.testing import CliRunner
 
 import soccer_env
-from cli.main import app
 from soccer_env import make_team, play_match
+
+from cli.main import app
 
 
 def test_same_seed_same_game_and_seeds_differ():
@@ -95,8 +96,14 @@ def test_cli_teams_lists_the_registry():
 
 def test_console_script_runs_in_a_real_process():
     exe = [sys.executable, "-m", "cli.main"]
-    out = subprocess.run(exe + ["match", "chaser", "idle", "--minutes", "0.5", "--json"],
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        exe + ["match", "chaser", "idle", "--minutes", "0.5", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert json.loads(out.stdout)["home"] == "chaser"
-    bad = subprocess.run(exe + ["match", "chaser", "idle", "--home-side", "north"], capture_output=True, text=True)
+    bad = subprocess.run(
+        exe + ["match", "chaser", "idle", "--home-side", "north"], capture_output=True, text=True
+    )
     assert bad.returncode == 2 and "home_side" in bad.stderr

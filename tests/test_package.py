@@ -26,10 +26,15 @@ def test_facade_has_version_constructors_make_and_the_team_registry():
     assert marketsoccer.make_team("market").name == "market"
 
 
-@pytest.mark.parametrize("env_id, api, cls", [
-    ("Soccer-v1", None, "SoccerEnv"), ("marketsoccer/Soccer-v1", "aec", "SoccerEnv"),
-    ("MarketSoccer-v1", None, "MarketCoordinator"), ("SoccerTeam-v0", None, "SoccerTeamEnv"),
-])
+@pytest.mark.parametrize(
+    "env_id, api, cls",
+    [
+        ("Soccer-v1", None, "SoccerEnv"),
+        ("marketsoccer/Soccer-v1", "aec", "SoccerEnv"),
+        ("MarketSoccer-v1", None, "MarketCoordinator"),
+        ("SoccerTeam-v0", None, "SoccerTeamEnv"),
+    ],
+)
 def test_make_builds_every_env_by_id(env_id, api, cls):
     env = marketsoccer.make(env_id, api=api, max_cycles=5)
     assert type(env.unwrapped).__name__ == cls
@@ -48,9 +53,11 @@ def run(code: str) -> subprocess.CompletedProcess:
 
 
 def test_fresh_process_gymnasium_imports_the_module_before_the_colon():
-    out = run("import gymnasium;"
-              "e = gymnasium.make('marketsoccer:marketsoccer/SoccerTeam-v0', opponent='riy');"
-              "print(e.reset(seed=0)[0].shape)")
+    out = run(
+        "import gymnasium;"
+        "e = gymnasium.make('marketsoccer:marketsoccer/SoccerTeam-v0', opponent='riy');"
+        "print(e.reset(seed=0)[0].shape)"
+    )
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "(155,)"
 
@@ -58,8 +65,10 @@ def test_fresh_process_gymnasium_imports_the_module_before_the_colon():
 def test_fresh_process_pettingzoo_needs_the_import_that_registers():
     bare = run("import pettingzoo; pettingzoo.make('parallel', 'marketsoccer/Soccer-v1')")
     assert bare.returncode != 0 and "marketsoccer" in bare.stderr  # PettingZoo has no plugin hook
-    after = run("import pettingzoo, marketsoccer;"
-                "e = pettingzoo.make('parallel', 'marketsoccer/MarketSoccer-v1'); print(e.possible_agents)")
+    after = run(
+        "import pettingzoo, marketsoccer;"
+        "e = pettingzoo.make('parallel', 'marketsoccer/MarketSoccer-v1'); print(e.possible_agents)"
+    )
     assert after.returncode == 0, after.stderr
     assert "blue_4" in after.stdout
 

@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 from pettingzoo.test import api_test, parallel_api_test
 
-import market
 import soccer_env
 from soccer_env import FieldConfig, play_match
 from soccer_env.field import Field
+
+import market
 
 PHYSICS = ["soccerbots", "rigid"]
 
@@ -58,10 +59,19 @@ def test_snapshot_and_restore_branch_a_game_on_either_physics(physics):
 
 
 def test_every_bad_config_value_is_refused_with_its_name():
-    for bad in [dict(dt=float("inf")), dict(half_length=1000.0), dict(robot_radius=1.0),
-                dict(ball_radius=-0.02), dict(ball_friction=-1.0), dict(max_turn_rate=-1.0),
-                dict(stall_decay=float("nan")), dict(physics="newton"), dict(update_order="east_first"),
-                dict(max_cycles=1.5), dict(west_end_slip="yes")]:
+    for bad in [
+        dict(dt=float("inf")),
+        dict(half_length=1000.0),
+        dict(robot_radius=1.0),
+        dict(ball_radius=-0.02),
+        dict(ball_friction=-1.0),
+        dict(max_turn_rate=-1.0),
+        dict(stall_decay=float("nan")),
+        dict(physics="newton"),
+        dict(update_order="east_first"),
+        dict(max_cycles=1.5),
+        dict(west_end_slip="yes"),
+    ]:
         name = next(iter(bad))
         with pytest.raises(ValueError, match=f"FieldConfig: invalid.*{name}="):
             FieldConfig(**bad)

@@ -12,8 +12,8 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
-from cli.train import TrainConfig
 from cli.reproduce import difference_ci
+from cli.train import TrainConfig
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parent.parent
@@ -22,8 +22,10 @@ COMPARED = ("tables", "significance", "roles", "training", "train_config")
 
 
 def reproduce(out: Path, *args: str) -> dict:
-    result = runner.invoke(app, ["reproduce", *TINY, "--out", str(out / "run"), "--docs",
-                                 str(out / "docs" / "results.md"), *args])
+    result = runner.invoke(
+        app,
+        ["reproduce", *TINY, "--out", str(out / "run"), "--docs", str(out / "docs" / "results.md"), *args],
+    )
     assert result.exit_code == 0, result.output
     return json.loads(result.stdout)
 
@@ -38,26 +40,43 @@ def test_reproduce_writes_both_tables_beside_the_papers_numbers(tmp_path):
     assert (tmp_path / "docs" / "img" / "marketql_learning_curve.png").stat().st_size > 0
     assert "![MarketQL learning curve](img/marketql_learning_curve.png)" in page
     for table in ("table1", "table2"):
-        assert {opp: row["games"] for opp, row in report["tables"][table].items()} == {"aikhomog": 2, "riy": 2}
+        assert {opp: row["games"] for opp, row in report["tables"][table].items()} == {
+            "aikhomog": 2,
+            "riy": 2,
+        }
     assert report["training"]["games"] == 1 and report["resumed"] == {"games": 0, "training_games": 0}
     assert report["roles"]["both"]["all"]["decisions"] == 4 * 300 // TrainConfig().decision_interval
     assert all(0 < sig["p"] <= 1 for sig in report["significance"].values())
     # Table 1 is exactly what `eval` measures for the same games
     row = report["tables"]["table1"]["riy"]
-    alone = runner.invoke(app, ["eval", "--team", "market", "--opponent", "riy", "--games", "2",
-                                "--minutes", "0.25", "--json"])
-    assert {k: v for k, v in json.loads(alone.stdout).items() if k in row} == {k: v for k, v in row.items()
-                                                                              if k != "paper"}
+    alone = runner.invoke(
+        app, ["eval", "--team", "market", "--opponent", "riy", "--games", "2", "--minutes", "0.25", "--json"]
+    )
+    assert {k: v for k, v in json.loads(alone.stdout).items() if k in row} == {
+        k: v for k, v in row.items() if k != "paper"
+    }
     line = f"| RIYTeam | {row['wins']} | {row['ties']} | {row['losses']} | {row['goals_for']} | {row['goals_against']} |"
     assert line in page
 
 
 def test_a_run_folder_refuses_other_options(tmp_path):
     (tmp_path / "run").mkdir()
-    (tmp_path / "run" / "reproduce.json").write_text(json.dumps(
-        {"games": 4, "train_games": 1, "minutes": 0.25, "seed": 0, "workers": 1}))
-    result = runner.invoke(app, ["reproduce", *TINY, "--train-games", "1", "--out", str(tmp_path / "run"),
-                                 "--docs", str(tmp_path / "results.md")])
+    (tmp_path / "run" / "reproduce.json").write_text(
+        json.dumps({"games": 4, "train_games": 1, "minutes": 0.25, "seed": 0, "workers": 1})
+    )
+    result = runner.invoke(
+        app,
+        [
+            "reproduce",
+            *TINY,
+            "--train-games",
+            "1",
+            "--out",
+            str(tmp_path / "run"),
+            "--docs",
+            str(tmp_path / "results.md"),
+        ],
+    )
     assert result.exit_code == 2 and "--games 4 (not 2)" in result.output and "Traceback" not in result.output
     assert not (tmp_path / "results.md").exists()
 
@@ -74,12 +93,29 @@ def test_difference_ci_is_welchs_interval():
 def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     args = ["--train-games", "5"]
     exe = shutil.which("marketsoccer", path=str(Path(sys.executable).parent))
-    cli_args = ["reproduce", *TINY, *args, "--out", str(tmp_path / "cut" / "run"),
-                "--docs", str(tmp_path / "cut" / "docs" / "results.md")]
+    cli_args = [
+        "reproduce",
+        *TINY,
+        *args,
+        "--out",
+        str(tmp_path / "cut" / "run"),
+        "--docs",
+        str(tmp_path / "cut" / "docs" / "results.md"),
+    ]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     # SIGKILLed right after the second training game's checkpoint: no chance to tidy up
-    killed = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), "training=2",
-                             str(tmp_path / "pids"), *cli_args], capture_output=True, text=True, env=env)
+    killed = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "tests" / "kill_hook.py"),
+            "training=2",
+            str(tmp_path / "pids"),
+            *cli_args,
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     assert killed.returncode == -signal.SIGKILL, killed.stderr
     checkpoints = tmp_path / "cut" / "run" / "train" / "checkpoints"
     assert [p.name for p in sorted(checkpoints.glob("games_*.npz"))] == ["games_00001.npz", "games_00002.npz"]
@@ -88,4 +124,7 @@ def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     assert resumed["resumed"] == {"games": 4, "training_games": 2}
     fresh = reproduce(tmp_path / "fresh", *args)
     assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
-    assert "were resumed from an earlier, interrupted one" in (tmp_path / "cut" / "docs" / "results.md").read_text()
+    assert (
+        "were resumed from an earlier, interrupted one"
+        in (tmp_path / "cut" / "docs" / "results.md").read_text()
+    )

@@ -131,7 +131,9 @@ def test_walls_reflect_the_ball_from_its_old_position_elastically():
     assert f.ball_vel[1] == pytest.approx(-(0.4 - 0.005), abs=1e-12)
 
 
-@pytest.mark.parametrize("y, scores", [(0.0, True), (0.249, True), (-0.24, True), (0.26, False), (-0.6, False)])
+@pytest.mark.parametrize(
+    "y, scores", [(0.0, True), (0.249, True), (-0.24, True), (0.26, False), (-0.6, False)]
+)
 def test_the_whole_mouth_is_open_and_beside_it_the_end_wall_reflects(y, scores):
     f = open_field()
     f.place_ball((1.2, y), (0.5, 0.0))
@@ -245,8 +247,10 @@ def test_dribbling_keeps_the_ball_in_front_at_the_robots_speed():
 
 
 # ------------------------------------------------------------------ the kick (section 5)
-@pytest.mark.parametrize("degrees, kickable", [(0.0, True), (19.0, True), (-19.0, True), (19.4, False),
-                                               (-19.4, False), (45.0, False)])
+@pytest.mark.parametrize(
+    "degrees, kickable",
+    [(0.0, True), (19.0, True), (-19.0, True), (19.4, False), (-19.4, False), (45.0, False)],
+)
 def test_can_kick_holds_for_a_ball_on_the_rim_within_1919_degrees_of_the_heading(degrees, kickable):
     f = open_field()
     f.place_robot(0, (0.0, 0.3), 0.3)
@@ -301,8 +305,10 @@ def test_a_robot_turns_at_most_0314_rad_a_step_and_a_half_turn_takes_10_steps():
     assert abs(f.heading[0]) == pytest.approx(math.pi, abs=1e-6)
 
 
-@pytest.mark.parametrize("start, command, direction", [(0.0, math.pi, 1), (math.pi, 0.0, -1),
-                                                       (0.5, 0.5 + math.pi, 1), (0.5 + math.pi, 0.5, -1)])
+@pytest.mark.parametrize(
+    "start, command, direction",
+    [(0.0, math.pi, 1), (math.pi, 0.0, -1), (0.5, 0.5 + math.pi, 1), (0.5 + math.pi, 0.5, -1)],
+)
 def test_a_half_turn_goes_the_way_soccerbots_turns_it(start, command, direction):
     """SoccerBots takes both angles into [0, 2pi) and turns by their difference unless it is more
     than pi either way: a turn of exactly +pi is counter-clockwise, -pi clockwise (3.1)."""
@@ -356,8 +362,11 @@ def test_robots_never_overlap_never_enter_a_corner_and_never_pass_x_131_in_rando
     heading = rng.uniform(-math.pi, math.pi, 2 * N)
     for t in range(3000):
         if t % 20 == 0:  # hold each command a second, so robots reach walls, corners and each other
-            heading = np.where(rng.random(2 * N) < 0.3, np.arctan2(*(f.ball_pos - f.robot_pos).T[::-1]),
-                               rng.uniform(-math.pi, math.pi, 2 * N))
+            heading = np.where(
+                rng.random(2 * N) < 0.3,
+                np.arctan2(*(f.ball_pos - f.robot_pos).T[::-1]),
+                rng.uniform(-math.pi, math.pi, 2 * N),
+            )
         f.step(heading, np.ones(2 * N), rng.random(2 * N) < 0.5)
         d = np.linalg.norm(f.robot_pos[:, None] - f.robot_pos[None], axis=-1) + np.eye(2 * N)
         assert d.min() >= 2 * CFG.robot_radius - 1e-12
@@ -434,11 +443,22 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
         ball = pos[rng.integers(2 * N)] + rng.normal(0, 0.05, 2)
         vel = rng.normal(0, 0.3, 2)
         present = rng.random(2 * N) < 0.9
-        args = (c.corner_radius, c.robot_radius, c.half_length, c.half_width, c.goal_half_width,
-                c.ball_radius, c.dt, c.ball_friction, bool(rng.random() < 0.5))
+        args = (
+            c.corner_radius,
+            c.robot_radius,
+            c.half_length,
+            c.half_width,
+            c.goal_half_width,
+            c.ball_radius,
+            c.dt,
+            c.ball_friction,
+            bool(rng.random() < 0.5),
+        )
         out = [(ball.copy(), vel.copy()) for _ in range(2)]
-        goals = [fn(b, v, pos, present, f.order(), f.corners, *args)
-                 for fn, (b, v) in zip((ball_update, ball_update.py_func), out)]
+        goals = [
+            fn(b, v, pos, present, f.order(), f.corners, *args)
+            for fn, (b, v) in zip((ball_update, ball_update.py_func), out)
+        ]
         assert goals[0] == goals[1]
         np.testing.assert_allclose(out[0][0], out[1][0], atol=1e-14)
         np.testing.assert_allclose(out[0][1], out[1][1], atol=1e-14)
@@ -448,9 +468,30 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
         active = rng.random(2 * N) < 0.9
         noise = rng.random(2 * N)
         states = [(pos.copy(), heading.copy(), np.zeros(2 * N), ball.copy(), vel.copy()) for _ in range(2)]
-        pushers = [fn(f.order(), p, h, s, active, present, *cmd, b, v, f.corners, c.corner_radius,
-                      c.robot_radius, c.half_length, c.half_width, 0.314, c.max_speed, c.dt, 0.1, noise)
-                   for fn, (p, h, s, b, v) in zip((robots_update, robots_update.py_func), states)]
+        pushers = [
+            fn(
+                f.order(),
+                p,
+                h,
+                s,
+                active,
+                present,
+                *cmd,
+                b,
+                v,
+                f.corners,
+                c.corner_radius,
+                c.robot_radius,
+                c.half_length,
+                c.half_width,
+                0.314,
+                c.max_speed,
+                c.dt,
+                0.1,
+                noise,
+            )
+            for fn, (p, h, s, b, v) in zip((robots_update, robots_update.py_func), states)
+        ]
         assert pushers[0] == pushers[1]
         for a, b in zip(*states):
             np.testing.assert_allclose(a, b, atol=1e-14)

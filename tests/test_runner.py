@@ -19,8 +19,16 @@ SHORT = 600  # 30 s games: the runner is under test here, not the teams
 
 
 def specs(n=6):
-    return [GameSpec("chaser", "idle" if s % 2 else "chaser", seed=s, home_side=("west", "east")[s % 2],
-                     max_cycles=SHORT) for s in range(n)]
+    return [
+        GameSpec(
+            "chaser",
+            "idle" if s % 2 else "chaser",
+            seed=s,
+            home_side=("west", "east")[s % 2],
+            max_cycles=SHORT,
+        )
+        for s in range(n)
+    ]
 
 
 def crashing_game(spec: GameSpec):
@@ -100,16 +108,19 @@ def damaged(lines: list[bytes], kind: str) -> tuple[list[bytes], int]:
     elif kind == "extra field":
         row["result"]["colour"] = "blue"
     edited = json.dumps(row).encode()
-    return {"garbage": ([lines[0], b"no game here", *lines[1:]], 2),
-            "blank": ([lines[0], b"", *lines[1:]], 2),
-            "binary": ([lines[0], b"\x00\x9f\xff\xfe", *lines[1:]], 2),
-            "cut mid-file": ([lines[0], lines[1][: len(lines[1]) // 2], lines[2]], 2),
-            "missing field": ([lines[0], edited, lines[2]], 2),
-            "extra field": ([lines[0], edited, lines[2]], 2)}[kind]
+    return {
+        "garbage": ([lines[0], b"no game here", *lines[1:]], 2),
+        "blank": ([lines[0], b"", *lines[1:]], 2),
+        "binary": ([lines[0], b"\x00\x9f\xff\xfe", *lines[1:]], 2),
+        "cut mid-file": ([lines[0], lines[1][: len(lines[1]) // 2], lines[2]], 2),
+        "missing field": ([lines[0], edited, lines[2]], 2),
+        "extra field": ([lines[0], edited, lines[2]], 2),
+    }[kind]
 
 
-@pytest.mark.parametrize("kind", ["garbage", "blank", "binary", "cut mid-file", "missing field",
-                                  "extra field"])
+@pytest.mark.parametrize(
+    "kind", ["garbage", "blank", "binary", "cut mid-file", "missing field", "extra field"]
+)
 def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind):
     path = tmp_path / "games.jsonl"
     run_games(specs()[:3], results_path=path)
@@ -137,11 +148,14 @@ def test_a_cut_last_line_is_removed_and_a_whole_one_without_newline_kept(tmp_pat
     assert [json.loads(line)["spec"]["seed"] for line in path.read_bytes().splitlines()] == [0, 1, 2]
 
 
-@pytest.mark.parametrize("where, message", [
-    (lambda tmp: tmp, "is a folder: expected a file"),
-    (lambda tmp: tmp / "afile" / "games.jsonl", "afile is a file, not a folder"),
-    (lambda tmp: Path("/proc/marketsoccer-test/games.jsonl"), "cannot be written"),
-])
+@pytest.mark.parametrize(
+    "where, message",
+    [
+        (lambda tmp: tmp, "is a folder: expected a file"),
+        (lambda tmp: tmp / "afile" / "games.jsonl", "afile is a file, not a folder"),
+        (lambda tmp: Path("/proc/marketsoccer-test/games.jsonl"), "cannot be written"),
+    ],
+)
 def test_an_unwritable_results_file_fails_before_any_game(tmp_path, where, message):
     (tmp_path / "afile").write_text("")
     played = []
@@ -177,19 +191,38 @@ def python_env() -> dict:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
-@pytest.mark.parametrize("command", [
-    ["games=1", "eval", "--team", "chaser", "--opponent", "idle", "--games", "6", "--minutes", "0.5",
-     "--workers", "2"],
-    ["training=2", "train", "--games", "6", "--minutes", "0.05", "--workers", "2", "--eval-games", "0"],
-])
+@pytest.mark.parametrize(
+    "command",
+    [
+        [
+            "games=1",
+            "eval",
+            "--team",
+            "chaser",
+            "--opponent",
+            "idle",
+            "--games",
+            "6",
+            "--minutes",
+            "0.5",
+            "--workers",
+            "2",
+        ],
+        ["training=2", "train", "--games", "6", "--minutes", "0.05", "--workers", "2", "--eval-games", "0"],
+    ],
+)
 def test_workers_die_with_their_parent_under_kill_9(tmp_path, command):
     where, *args = command
     if args[0] == "train":
         args += ["--out", str(tmp_path / "run")]
     pids = tmp_path / "pids"
     with (tmp_path / "out").open("w") as out:  # not a pipe: a surviving worker would hold it open
-        proc = subprocess.run([sys.executable, str(ROOT / "tests" / "kill_hook.py"), where, str(pids), *args],
-                              stdout=out, stderr=out, env=python_env())
+        proc = subprocess.run(
+            [sys.executable, str(ROOT / "tests" / "kill_hook.py"), where, str(pids), *args],
+            stdout=out,
+            stderr=out,
+            env=python_env(),
+        )
     assert proc.returncode == -signal.SIGKILL, (tmp_path / "out").read_text()
     children = [int(p) for p in pids.read_text().split()]
     assert len(children) >= 2  # the two workers (and multiprocessing's resource tracker)
@@ -198,12 +231,17 @@ def test_workers_die_with_their_parent_under_kill_9(tmp_path, command):
 
 def test_a_worker_whose_parent_is_gone_exits(tmp_path):
     """The watcher thread alone (as on systems without prctl): the parent exits, the worker follows."""
-    worker = ("import sys, time; from soccer_env.runner import die_with_parent; sys.platform = 'other'; "
-              "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)")
-    parent = ("import os, subprocess, sys; "
-              f"p = subprocess.Popen([sys.executable, '-c', {worker!r}, str(os.getpid())], "
-              "stdout=subprocess.PIPE); "
-              "assert p.stdout.readline() == b'ready\\n'; print(p.pid, flush=True)")
-    out = subprocess.run([sys.executable, "-c", parent], capture_output=True, text=True, env=python_env(),
-                         check=True)
+    worker = (
+        "import sys, time; from soccer_env.runner import die_with_parent; sys.platform = 'other'; "
+        "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)"
+    )
+    parent = (
+        "import os, subprocess, sys; "
+        f"p = subprocess.Popen([sys.executable, '-c', {worker!r}, str(os.getpid())], "
+        "stdout=subprocess.PIPE); "
+        "assert p.stdout.readline() == b'ready\\n'; print(p.pid, flush=True)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", parent], capture_output=True, text=True, env=python_env(), check=True
+    )
     assert wait_dead([int(out.stdout)]) == []

@@ -98,8 +98,9 @@ def test_steer_clear_turns_to_the_tangent_of_the_robot_in_the_way():
     assert turned == pytest.approx(math.atan2(0.05, 0.2) - math.asin(2 * R / d))
     short = S.steer_clear(np.array([0j]), np.array([0.0]), robot, C, 0.3, np.array([0.1]))[0]
     assert short == 0.0  # the target is nearer than the robot: keep going
-    aside = S.steer_clear(np.array([0j]), np.array([0.0]), np.array([0.2 + 0.2j]), C, 0.3,
-                          np.array([np.inf]))[0]
+    aside = S.steer_clear(
+        np.array([0j]), np.array([0.0]), np.array([0.2 + 0.2j]), C, 0.3, np.array([np.inf])
+    )[0]
     assert aside == 0.0  # clear of the path already
 
 
@@ -117,8 +118,9 @@ def test_slide_takes_out_the_part_of_a_heading_into_a_touching_robot():
 
 
 def test_back_away_from_the_nearest_robot_too_close():
-    crowded, away = S.back_away(np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), C,
-                                np.full(3, 1.4 * R))
+    crowded, away = S.back_away(
+        np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), C, np.full(3, 1.4 * R)
+    )
     assert crowded.tolist() == [True, False]
     assert away[0] == pytest.approx(math.pi)
 
@@ -138,7 +140,7 @@ def test_inverse_square_and_wall_forces():
     assert rim == pytest.approx(8 + 0j)  # attraction 2 / 0.5^2 towards the source
     assert S.wall_forces(pos, C, 1.0)[0] == pytest.approx(0j)  # the centre: balanced
     x = C.half_length - 0.1
-    expected = 1 / (x + C.half_length) ** 2 - 1 / 0.1 ** 2
+    expected = 1 / (x + C.half_length) ** 2 - 1 / 0.1**2
     assert S.wall_forces(np.array([complex(x, 0)]), C, 1.0)[0] == pytest.approx(expected)
 
 

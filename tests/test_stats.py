@@ -37,7 +37,9 @@ def test_permutation_test_sees_a_real_difference_and_not_a_fake_one():
     rng = np.random.default_rng(0)
     wide, narrow = rng.normal(2.0, 1.0, 30), rng.normal(1.0, 1.0, 30)
     assert permutation_test(wide, narrow) < 0.01
-    p_values = [permutation_test(rng.normal(1.0, 1.0, 30), rng.normal(1.0, 1.0, 30), resamples=2000)
-                for _ in range(40)]
+    p_values = [
+        permutation_test(rng.normal(1.0, 1.0, 30), rng.normal(1.0, 1.0, 30), resamples=2000)
+        for _ in range(40)
+    ]
     assert 0.35 <= np.mean(p_values) <= 0.65  # under no difference, p-values spread evenly
     assert permutation_test(narrow, wide) > 0.9

@@ -34,7 +34,7 @@ def test_observations_and_actions_are_the_players_in_a_row():
         assert info == minfos["blue_0"]
         action = single.action_space.sample()
         obs, reward, terminated, truncated, info = single.step(action)
-        mobs, mrew, _, mtrunc, minfos = multi.step({f"blue_{k}": action[3 * k:3 * k + 3] for k in range(5)})
+        mobs, mrew, _, mtrunc, minfos = multi.step({f"blue_{k}": action[3 * k : 3 * k + 3] for k in range(5)})
         assert reward == mrew["blue_0"] and truncated == mtrunc["blue_0"] and not terminated
     assert truncated
 

@@ -81,8 +81,10 @@ def test_the_teams_are_registered():
 
 def expected_failures(reasons: dict[str, str]) -> list:
     """CLASSIC, with the teams in ``reasons`` as strict expected failures."""
-    return [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=reasons[t]))
-            if t in reasons else t for t in CLASSIC]
+    return [
+        pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=reasons[t])) if t in reasons else t
+        for t in CLASSIC
+    ]
 
 
 @pytest.mark.slow
@@ -151,8 +153,9 @@ def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     farthest = 0.0
     for step in range(600):
         farthest = max(farthest, abs(a.ball_pos[0]))
-        np.testing.assert_allclose(b.robot_pos, mirror_rows(a.robot_pos * [-1, 1]), atol=1e-9,
-                                   err_msg=f"step {step}")
+        np.testing.assert_allclose(
+            b.robot_pos, mirror_rows(a.robot_pos * [-1, 1]), atol=1e-9, err_msg=f"step {step}"
+        )
         np.testing.assert_allclose(b.ball_pos, a.ball_pos * [-1, 1], atol=1e-9, err_msg=f"step {step}")
         a.step_teams(teams[0].act(team_view(a, WEST)), teams[1].act(team_view(a, EAST)))
         b.step_teams(teams[3].act(team_view(b, WEST)), teams[2].act(team_view(b, EAST)))
@@ -160,8 +163,9 @@ def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     assert farthest > 0.3  # the ball was played
 
 
-@pytest.mark.parametrize("home, away", list(itertools.combinations(
-    CLASSIC + ["idle", "chaser", "random"], 2)))
+@pytest.mark.parametrize(
+    "home, away", list(itertools.combinations(CLASSIC + ["idle", "chaser", "random"], 2))
+)
 def test_a_match_replays_from_its_seed(home, away):
     runs = []
     for _ in range(2):

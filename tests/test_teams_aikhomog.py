@@ -169,8 +169,9 @@ def force(me: complex, mates: list[complex], ball: complex) -> complex:
     """The field player's force of teams.md 6.6, written out from the specification."""
     L, W = CONFIG.half_length, CONFIG.half_width
     f = sum(-(m - me) / abs(m - me) ** 3 for m in mates)
-    f += complex(1 / (L + me.real) ** 2 - 1 / (L - me.real) ** 2,
-                 1 / (W + me.imag) ** 2 - 1 / (W - me.imag) ** 2)
+    f += complex(
+        1 / (L + me.real) ** 2 - 1 / (L - me.real) ** 2, 1 / (W + me.imag) ** 2 - 1 / (W - me.imag) ** 2
+    )
     a = ball - ANCHOR
     k = (1.0 if a.imag >= 0 else -1.0) if a.real < 0 else a.imag / abs(a)
     for spot in [complex(ANCHOR.real, k * CONFIG.goal_half_width)] + STRIKERS:

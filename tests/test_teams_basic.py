@@ -36,8 +36,15 @@ def test_distance_thresholds_by_player():
     ball = 0.0 + 0.0j
     k = ball + R * unit(ball - GOAL)
     cases = [  # (player, distance from the ball, target)
-        (0, 0.51, (OWN_GOAL + ball) / 2), (0, 0.5, k), (0, 0.11, k), (0, 0.1, ball),
-        (1, 0.31, k), (1, 0.3, ball), (3, 0.9, k), (3, 0.31, k), (3, 0.3, ball),
+        (0, 0.51, (OWN_GOAL + ball) / 2),
+        (0, 0.5, k),
+        (0, 0.11, k),
+        (0, 0.1, ball),
+        (1, 0.31, k),
+        (1, 0.3, ball),
+        (3, 0.9, k),
+        (3, 0.31, k),
+        (3, 0.3, ball),
     ]
     for player, d, target in cases:
         own = [-1.25 + 0.6j, 0.9 + 0.6j, 0.9 - 0.6j, -1.25 + 0.2j, 0.3 + 0.7j]  # out of the way

@@ -76,8 +76,9 @@ def test_chaser_runs_to_0_08_behind_the_ball_in_x():
     assert same_angle(h, angle_to(me, (-0.08, 0.0))) and not k
 
 
-@pytest.mark.parametrize("me, swerve", [
-    ((0.04, 0.11), math.pi / 3), ((0.04, -0.11), -math.pi / 3), ((0.1, 0.05), -math.pi / 3)])
+@pytest.mark.parametrize(
+    "me, swerve", [((0.04, 0.11), math.pi / 3), ((0.04, -0.11), -math.pi / 3), ((0.1, 0.05), -math.pi / 3)]
+)
 def test_near_but_not_behind_the_ball_the_chaser_swerves_60_degrees_by_its_y(me, swerve):
     ball = (0.0, 0.0)
     h, _ = act(me, ball)
@@ -145,7 +146,11 @@ def test_the_east_team_plays_the_mirror_image():
     team.reset(FIELD, np.random.default_rng(0))
     west = decode(team.act(view(own, ball, opp=opp, can_kick=[True] * 5)))
     mirror = [(-x, y) for x, y in own], [(-x, y) for x, y in opp], (-ball[0], ball[1])
-    east = decode(team.act(view(mirror[0], mirror[2], opp=mirror[1], side=1, heading=[math.pi] * 5,
-                                can_kick=[True] * 5)), 1)
+    east = decode(
+        team.act(
+            view(mirror[0], mirror[2], opp=mirror[1], side=1, heading=[math.pi] * 5, can_kick=[True] * 5)
+        ),
+        1,
+    )
     assert all(same_angle(e, math.pi - w) for w, e in zip(west[0], east[0]))
     assert list(west[2]) == list(east[2])

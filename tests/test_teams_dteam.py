@@ -69,9 +69,15 @@ def test_goalie_out_of_its_box_heads_for_the_goal_centre_without_kicking():
     assert not k[GOALIE]
 
 
-@pytest.mark.parametrize("side, x, ball_y, lean", [
-    (0, -1.30, 0.3, math.atan2(7, -1)), (0, -1.30, -0.3, math.atan2(-7, -1)),
-    (1, 1.30, 0.3, math.atan2(7, 1)), (1, 1.30, -0.3, math.atan2(-7, 1))])
+@pytest.mark.parametrize(
+    "side, x, ball_y, lean",
+    [
+        (0, -1.30, 0.3, math.atan2(7, -1)),
+        (0, -1.30, -0.3, math.atan2(-7, -1)),
+        (1, 1.30, 0.3, math.atan2(7, 1)),
+        (1, 1.30, -0.3, math.atan2(-7, 1)),
+    ],
+)
 def test_goalie_in_its_box_shuffles_leaning_towards_its_goal_line(side, x, ball_y, lean):
     own = players(goalie=(x, 0.0))
     h, s, _ = act(own, (-x / 3, ball_y), side=side)
@@ -181,10 +187,17 @@ def test_east_backup_spot_is_3R_east_of_the_ball():
 
 
 # ------------------------------------------------------------------ the centre
-@pytest.mark.parametrize("side, me, target", [
-    (0, (0.4, 0.3), (0.0, -1.8 * R)), (0, (0.4, -0.3), (0.0, -1.8 * R)),
-    (1, (-0.4, 0.3), (0.0, -1.8 * R)), (1, (-0.4, -0.3), (0.0, 1.8 * R)),
-    (0, (-0.5, 0.2), (-1.8 * R, 0.0)), (1, (0.5, 0.2), (1.8 * R, 0.0))])
+@pytest.mark.parametrize(
+    "side, me, target",
+    [
+        (0, (0.4, 0.3), (0.0, -1.8 * R)),
+        (0, (0.4, -0.3), (0.0, -1.8 * R)),
+        (1, (-0.4, 0.3), (0.0, -1.8 * R)),
+        (1, (-0.4, -0.3), (0.0, 1.8 * R)),
+        (0, (-0.5, 0.2), (-1.8 * R, 0.0)),
+        (1, (0.5, 0.2), (1.8 * R, 0.0)),
+    ],
+)
 def test_centre_gets_behind_the_field_centre(side, me, target):
     """In the attacking half: always south of it for the west team, on the far side of the axis
     for the east team; from its own half: 1.8R behind it."""

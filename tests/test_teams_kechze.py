@@ -164,11 +164,15 @@ def test_the_others_flee_a_close_opponent_before_a_close_teammate():
     assert same_angle(h[ME], angle_to(mate, me))
 
 
-@pytest.mark.parametrize("me, heading, speed", [
-    ((-0.05, 0.0), 0.0, 0.2),  # facing away from its spot, 0.05 away: the slowest, 0.2
-    ((-0.05, 0.0), math.pi, 0.2 + 10 * 0.05),  # facing it
-    ((-0.05, 0.0), math.pi / 2, 0.2 + 10 * 0.05 / 2),  # at right angles: half as fast
-    ((0.0, 0.05), math.atan2(-0.05, -0.1), 1.0)])  # facing it, 0.11 away: 0.2 + 10 r > 1
+@pytest.mark.parametrize(
+    "me, heading, speed",
+    [
+        ((-0.05, 0.0), 0.0, 0.2),  # facing away from its spot, 0.05 away: the slowest, 0.2
+        ((-0.05, 0.0), math.pi, 0.2 + 10 * 0.05),  # facing it
+        ((-0.05, 0.0), math.pi / 2, 0.2 + 10 * 0.05 / 2),  # at right angles: half as fast
+        ((0.0, 0.05), math.atan2(-0.05, -0.1), 1.0),
+    ],
+)  # facing it, 0.11 away: 0.2 + 10 r > 1
 def test_with_the_ball_far_out_the_player_nearest_the_centre_eases_to_0_1_behind_it(me, heading, speed):
     ball = (1.2, 0.65)  # 1.36 from the centre
     own = placed(me, p2=(1.1, 0.6))

@@ -5,8 +5,9 @@ import json
 
 from typer.testing import CliRunner
 
-from cli.main import app
 from soccer_env.tournament import round_robin
+
+from cli.main import app
 
 
 def test_mirror_games_are_played_and_kept_apart_from_the_standings():
@@ -26,8 +27,9 @@ def test_mirror_games_are_played_and_kept_apart_from_the_standings():
 
 
 def test_the_tournament_command_offers_mirror_games():
-    out = CliRunner().invoke(app, ["tournament", "--teams", "chaser,idle", "--minutes", "0.1",
-                                   "--json", "--mirror"])
+    out = CliRunner().invoke(
+        app, ["tournament", "--teams", "chaser,idle", "--minutes", "0.1", "--json", "--mirror"]
+    )
     assert out.exit_code == 0, out.output
     standings = json.loads(out.stdout)
     assert standings["chaser"]["won"] + standings["chaser"]["tied"] + standings["chaser"]["lost"] == 2

@@ -19,7 +19,6 @@ import math
 import numpy as np
 from numba import njit
 
-from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
@@ -53,8 +52,12 @@ def covers(right, left, a):
 @njit(cache=True)
 def compare(o, t, left, right):
     """0 when obstacles o and t overlap, else 1 when o is to the right of t, -1 to its left."""
-    if (covers(right[o], left[o], left[t]) or covers(right[o], left[o], right[t])
-            or covers(right[t], left[t], left[o]) or covers(right[t], left[t], right[o])):
+    if (
+        covers(right[o], left[o], left[t])
+        or covers(right[o], left[o], right[t])
+        or covers(right[t], left[t], left[o])
+        or covers(right[t], left[t], right[o])
+    ):
         return 0
     return 1 if angdist(left[o], right[t]) < angdist(right[o], left[t]) else -1
 
@@ -181,8 +184,10 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
     n = pos.shape[0]
     forward = 0.0 if fwd > 0 else math.pi
     goal = complex(fwd * half_length, 0.0)
-    strikers = (complex(fwd * STRIKER_X * 2 * half_length, goal_half_width + R),
-                complex(fwd * STRIKER_X * 2 * half_length, -goal_half_width - R))
+    strikers = (
+        complex(fwd * STRIKER_X * 2 * half_length, goal_half_width + R),
+        complex(fwd * STRIKER_X * 2 * half_length, -goal_half_width - R),
+    )
     n_opp = 0 if alone else opp.shape[0]
     others = np.empty(n_opp + n - 1, np.complex128)
     for i in range(n):
@@ -201,7 +206,8 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
         for T in mates:
             e = abs(b - T)
             if (fwd * T.real < fwd * b.real and fwd * b.real < 0.0 and e < RANGE) or (
-                    abs(b) >= RANGE and e + MARGIN < abs(b)):
+                abs(b) >= RANGE and e + MARGIN < abs(b)
+            ):
                 chaser = False
                 break
         if chaser:
@@ -224,8 +230,10 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
             for T in mates:
                 force -= TEAMMATE_G / abs(T) ** 3 * T
             y, x = me.imag, me.real
-            force += complex(WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
-                             WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2)
+            force += complex(
+                WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
+                WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2,
+            )
             spots = (goalie_spot(ball, fwd, R, half_length, goal_half_width), strikers[0], strikers[1])
             for s in spots:
                 v = s - me
@@ -260,11 +268,25 @@ class AIKHomoG(Team):
         opp = np.ascontiguousarray(view.opp_pos * flip).view(np.complex128)[:, 0]
         ball = complex(view.ball[0] * flip[0], view.ball[1])
         out = np.empty((len(pos), 3), np.float32)
-        decide(pos, opp, ball, view.can_kick, 1.0 - 2.0 * view.side, view.time == 0, c.robot_radius,
-               c.half_length, c.half_width, c.goal_half_width, out)
+        decide(
+            pos,
+            opp,
+            ball,
+            view.can_kick,
+            1.0 - 2.0 * view.side,
+            view.time == 0,
+            c.robot_radius,
+            c.half_length,
+            c.half_width,
+            c.goal_half_width,
+            out,
+        )
         return out
 
 
-register_team("aikhomog", AIKHomoG,
-              "AIKHomoG: emergent chasers shooting through free directions; a potential field holds "
-              "a goalie and two strikers")
+register_team(
+    "aikhomog",
+    AIKHomoG,
+    "AIKHomoG: emergent chasers shooting through free directions; a potential field holds "
+    "a goalie and two strikers",
+)

@@ -64,5 +64,9 @@ class BasicTeam(Team):
         return commands(headings, [1.0] * n, [True] * n)
 
 
-register_team("basic", BasicTeam, "BasicTeam: fixed posts far from the ball, straight at the kick "
-              "spot near it, full speed, kicks whenever it can")
+register_team(
+    "basic",
+    BasicTeam,
+    "BasicTeam: fixed posts far from the ball, straight at the kick "
+    "spot near it, full speed, kicks whenever it can",
+)

@@ -67,8 +67,11 @@ def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
         count = 0 if alone else rim_points(me, own, i, R, mates)
         heading, kick = angle(ball - me), False
         near = abs(me - ball) <= c.near
-        if near and ball.real > me.real and between_posts(angle(ball - me), angle(top - me),
-                                                          angle(bottom - me)):
+        if (
+            near
+            and ball.real > me.real
+            and between_posts(angle(ball - me), angle(top - me), angle(bottom - me))
+        ):
             # it has the ball; the shot's clear-line test reduces to that (teams.md 4.1)
             kick = abs(goal - 2 * me) < c.disc or me.real < -c.goal_box
         elif closest_to(me, mates, count, ball, c.margin):
@@ -96,16 +99,38 @@ class BrianTeam(Team):
         super().reset(config, rng)
         R = config.robot_radius
         self.constants = Constants(
-            goal=config.half_length, post=0.21, near=R + 0.01 + 0.05, behind=R + 0.02, top_half=0.1,
-            disc=0.3, goal_box=1.0, opp_gap=2 * R, mate_gap=4 * R, margin=0.05)
+            goal=config.half_length,
+            post=0.21,
+            near=R + 0.01 + 0.05,
+            behind=R + 0.02,
+            top_half=0.1,
+            disc=0.3,
+            goal_box=1.0,
+            opp_gap=2 * R,
+            mate_gap=4 * R,
+            margin=0.05,
+        )
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        decide(view.own_pos, view.opp_pos, view.ball, view.side == 1, view.time == 0, view.can_kick,
-               self.config.robot_radius, self.constants, out)
+        decide(
+            view.own_pos,
+            view.opp_pos,
+            view.ball,
+            view.side == 1,
+            view.time == 0,
+            view.can_kick,
+            self.config.robot_radius,
+            self.constants,
+            out,
+        )
         return out
 
 
-register_team("brian", BrianTeam, "BrianTeam: drives at the ball when behind it, one or more "
-              "chasers, a centre-spot fallback; kicks only near the goal or to clear")
+register_team(
+    "brian",
+    BrianTeam,
+    "BrianTeam: drives at the ball when behind it, one or more "
+    "chasers, a centre-spot fallback; kicks only near the goal or to clear",
+)

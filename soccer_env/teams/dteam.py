@@ -160,8 +160,15 @@ class DTeam(Team):
         super().reset(config, rng)
         R = config.robot_radius
         self.constants = Constants(
-            beside=1.8 * R, backup_shift=3 * R, too_close=1.4 * R, box_x=1.4 * R, box_y=4.25 * R,
-            still=0.15 * R, charge_bearing=4 * R, shot_range=15 * R)
+            beside=1.8 * R,
+            backup_shift=3 * R,
+            too_close=1.4 * R,
+            box_x=1.4 * R,
+            box_y=4.25 * R,
+            still=0.15 * R,
+            charge_bearing=4 * R,
+            shot_range=15 * R,
+        )
 
     def side_constant(self, view: TeamView) -> float:
         """The original's SIDE: -1 for the west team, +1 for the east, set at the start of a game
@@ -174,9 +181,20 @@ class DTeam(Team):
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        decide(view.own_pos, view.opp_pos, view.ball, view.own_heading, -1.0 if view.side else 1.0,
-               self.side_constant(view), view.time == 0, view.can_kick, self.config.half_length,
-               self.config.robot_radius, self.constants, out)
+        decide(
+            view.own_pos,
+            view.opp_pos,
+            view.ball,
+            view.own_heading,
+            -1.0 if view.side else 1.0,
+            self.side_constant(view),
+            view.time == 0,
+            view.can_kick,
+            self.config.half_length,
+            self.config.robot_radius,
+            self.constants,
+            out,
+        )
         return out
 
 

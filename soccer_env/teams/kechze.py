@@ -169,8 +169,23 @@ def goalie(me, ball, last, now, last_time, current, c):
 
 
 @njit(cache=True)
-def decide(own_pos, opp_pos, ball_xy, east, alone, now, last_time, last_ball, steps, ratio, headings,
-           can_kick, R, c, out):
+def decide(
+    own_pos,
+    opp_pos,
+    ball_xy,
+    east,
+    alone,
+    now,
+    last_time,
+    last_ball,
+    steps,
+    ratio,
+    headings,
+    can_kick,
+    R,
+    c,
+    out,
+):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays; writes this
     step's ball sightings into ``last_ball`` and returns player 4's new goalie-seen average."""
     own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
@@ -187,8 +202,9 @@ def decide(own_pos, opp_pos, ball_xy, east, alone, now, last_time, last_ball, st
         heading, speed, kick = angle(ball - me), 1.0, False
         if has_ball(me, seen, c):
             # a shot, or a clearing kick by the player closest to its own goal
-            if (clear_shot(me, ball, c) and abs(goal - me) < c.shot_range) or \
-                    closest_to(me, mates, count, -goal, 0.0):
+            if (clear_shot(me, ball, c) and abs(goal - me) < c.shot_range) or closest_to(
+                me, mates, count, -goal, 0.0
+            ):
                 kick = True
             else:
                 heading = go_behind_ball(me, ball, east, c)
@@ -231,12 +247,32 @@ class Kechze(Team):
         super().reset(config, rng)
         R, r_ball = config.robot_radius, 0.02  # the code's ball radius
         self.constants = Constants(
-            goal=config.half_length, post=0.2, close=R + r_ball + 0.02, aim_lift=2 * R,
-            kick_spot=R, behind=1.5 * R, beside=2 * R, shot_range=0.35, centre_radius=1.3,
-            wait=-0.1, at_spot=0.01, opp_gap=2 * R, mate_gap=4 * R, goalie_zone=3 * R,
-            goal_area=0.4, y_scale=0.8, step_out=R + r_ball, goalie_line=0.9 * R,
-            goalie_reach=0.2 + R, block_low=-0.2 - 3 * R, block_high=0.2, block_turn=R + r_ball,
-            ahead=0.6, goalie_ahead=0.2, blocking=0.7)
+            goal=config.half_length,
+            post=0.2,
+            close=R + r_ball + 0.02,
+            aim_lift=2 * R,
+            kick_spot=R,
+            behind=1.5 * R,
+            beside=2 * R,
+            shot_range=0.35,
+            centre_radius=1.3,
+            wait=-0.1,
+            at_spot=0.01,
+            opp_gap=2 * R,
+            mate_gap=4 * R,
+            goalie_zone=3 * R,
+            goal_area=0.4,
+            y_scale=0.8,
+            step_out=R + r_ball,
+            goalie_line=0.9 * R,
+            goalie_reach=0.2 + R,
+            block_low=-0.2 - 3 * R,
+            block_high=0.2,
+            block_turn=R + r_ball,
+            ahead=0.6,
+            goalie_ahead=0.2,
+            blocking=0.7,
+        )
         # memory between steps: the ball each robot last saw, the time, player 4's goalie average
         self.last_ball = np.zeros(config.n_players, dtype=np.complex128)
         self.last_time = 0.0
@@ -246,13 +282,29 @@ class Kechze(Team):
         self.steps = min(self.steps + 1, MEMORY)
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         # the first step's sensors see no robots (teams.md 0.2)
-        self.ratio = decide(view.own_pos, view.opp_pos, view.ball, view.side == 1, view.time == 0,
-                            view.time, self.last_time, self.last_ball, self.steps, self.ratio,
-                            view.own_heading, view.can_kick, self.config.robot_radius, self.constants,
-                            out)
+        self.ratio = decide(
+            view.own_pos,
+            view.opp_pos,
+            view.ball,
+            view.side == 1,
+            view.time == 0,
+            view.time,
+            self.last_time,
+            self.last_ball,
+            self.steps,
+            self.ratio,
+            view.own_heading,
+            view.can_kick,
+            self.config.robot_radius,
+            self.constants,
+            out,
+        )
         self.last_time = view.time
         return out
 
 
-register_team("kechze", Kechze, "Kechze: a swarm on the predicted ball, a predicting goalie and a "
-              "goalie-shoving blocker")
+register_team(
+    "kechze",
+    Kechze,
+    "Kechze: a swarm on the predicted ball, a predicting goalie and a goalie-shoving blocker",
+)

@@ -3,9 +3,9 @@ imported first, through the ``marketsoccer.teams`` entry-point group."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from importlib.metadata import entry_points
-from typing import Callable
 
 from soccer_env.teams.base import Team
 

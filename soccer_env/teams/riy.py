@@ -21,8 +21,17 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, attraction, commands, curl_behind, direction, goalie_spot, inside, inverse_square,
-    off_angle, points, wall_forces,
+    angle,
+    attraction,
+    commands,
+    curl_behind,
+    direction,
+    goalie_spot,
+    inside,
+    inverse_square,
+    off_angle,
+    points,
+    wall_forces,
 )
 
 
@@ -87,9 +96,11 @@ class RIYTeam(Team):
 
         side = -1j if ball.imag > 0 else 1j  # the supporter takes the roomier side
         back = ball - w.support_back
-        push = (inverse_square(pos, pos, self.mate_gains, c.robot_radius)
-                + inverse_square(pos, opp, self.opp_gains, c.robot_radius)
-                + wall_forces(pos, c, w.walls)).tolist()
+        push = (
+            inverse_square(pos, pos, self.mate_gains, c.robot_radius)
+            + inverse_square(pos, opp, self.opp_gains, c.robot_radius)
+            + wall_forces(pos, c, w.walls)
+        ).tolist()
         headings, speeds, kicks = [], [], []
         for i, p in enumerate(players):
             role = task.get(i)
@@ -100,17 +111,24 @@ class RIYTeam(Team):
             elif role == DEFENDER:
                 target = self.own_goal + w.defend * (ball - self.own_goal)
             else:
-                target = inside(back + (side if role == SUPPORTER else -side) * w.support_side,
-                                c, c.robot_radius)
+                target = inside(
+                    back + (side if role == SUPPORTER else -side) * w.support_side, c, c.robot_radius
+                )
             arrive = c.ball_radius if role == ATTACKER else w.arrive  # the attacker pushes through
             force = w.target * attraction(p, target, 0.0, arrive) + push[i]
-            kick = (role == ATTACKER and view.can_kick[i]
-                    and off_angle(direction(view.own_heading[i]), self.goal - p) < w.kick_cone)
+            kick = (
+                role == ATTACKER
+                and view.can_kick[i]
+                and off_angle(direction(view.own_heading[i]), self.goal - p) < w.kick_cone
+            )
             headings.append(view.own_heading[i] if kick else angle(force))  # a kicker follows the ball's line
             speeds.append(min(abs(force), 1.0))
             kicks.append(kick)
         return commands(headings, speeds, kicks)
 
 
-register_team("riy", RIYTeam, "RIYTeam (re-created): tasks bid on distance to the ball, moves "
-              "in a weighted potential field")
+register_team(
+    "riy",
+    RIYTeam,
+    "RIYTeam (re-created): tasks bid on distance to the ball, moves in a weighted potential field",
+)

@@ -19,7 +19,13 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
-    angle, attraction, behind_ball_in_x, clip_length, commands, kick_spot, points,
+    angle,
+    attraction,
+    behind_ball_in_x,
+    clip_length,
+    commands,
+    kick_spot,
+    points,
 )
 
 INFINITE = 1e14
@@ -110,11 +116,15 @@ class SchemaDemo(Team):
         headings, speeds = [], []
         for i, p in enumerate(pos.tolist()):
             if not behind_ball_in_x(p, ball, self.margin):
-                v = (apart[i] + self.SWIRL_WEIGHT * swirl(ball - p, halfway - p, self.SWIRL_SPHERE)
-                     + self.HOME_WEIGHT * toward(halfway - p))
+                v = (
+                    apart[i]
+                    + self.SWIRL_WEIGHT * swirl(ball - p, halfway - p, self.SWIRL_SPHERE)
+                    + self.HOME_WEIGHT * toward(halfway - p)
+                )
             elif i == 0:
-                v = (self.BALL_WEIGHT * toward(ball - p)
-                     + self.GOAL_WEIGHT * attraction(p, self.own_goal, *self.LEASH))
+                v = self.BALL_WEIGHT * toward(ball - p) + self.GOAL_WEIGHT * attraction(
+                    p, self.own_goal, *self.LEASH
+                )
             else:
                 v = apart[i] + self.SPOT_WEIGHT * toward(spot - p)
             v = clip_length(v)
@@ -123,5 +133,8 @@ class SchemaDemo(Team):
         return commands(headings, speeds, [True] * n)
 
 
-register_team("schema", SchemaDemo, "SchemaDemo: summed Clay motor schemas (avoid, swirl, attract), "
-              "kicks whenever it can")
+register_team(
+    "schema",
+    SchemaDemo,
+    "SchemaDemo: summed Clay motor schemas (avoid, swirl, attract), kicks whenever it can",
+)

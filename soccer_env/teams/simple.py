@@ -33,8 +33,9 @@ class ChaserTeam(Team):
         goal = view.config.opponents_goal
         target = approach(view.own_pos, view.ball, goal, view.config.robot_radius)
         pos = points(view.own_pos)
-        heading = slide(pos, bearing(view.own_pos, target), np.concatenate([pos, points(view.opp_pos)]),
-                        view.config)
+        heading = slide(
+            pos, bearing(view.own_pos, target), np.concatenate([pos, points(view.opp_pos)]), view.config
+        )
         facing_goal = np.abs(wrap_angle(view.own_heading - bearing(view.own_pos, goal)))
         kick = view.can_kick & (facing_goal < np.pi / 4)
         return motor(heading, np.ones(len(heading)), kick)

@@ -118,8 +118,13 @@ def clip_length(v: complex, limit: float = 1.0) -> complex:
 def commands(headings, speeds, kicks) -> np.ndarray:
     """(n, 3) motor commands from per-player sequences, as ``base.motor`` makes them, at a third
     of its cost on five players (one numpy call instead of six)."""
-    return np.array([((h + math.pi) % TAU / math.pi - 1.0, min(max(s, 0.0), 1.0), 1.0 if k else 0.0)
-                     for h, s, k in zip(headings, speeds, kicks)], dtype=np.float32)
+    return np.array(
+        [
+            ((h + math.pi) % TAU / math.pi - 1.0, min(max(s, 0.0), 1.0), 1.0 if k else 0.0)
+            for h, s, k in zip(headings, speeds, kicks)
+        ],
+        dtype=np.float32,
+    )
 
 
 # ------------------------------------------------------------------ the ball
@@ -179,8 +184,9 @@ def approach(pos, ball, aim, radius: float):
     return _approach(pos, complex(ball), complex(aim), radius, math.cos(math.pi / 6))
 
 
-def curl_behind(pos: complex, ball: complex, aim: complex, offset: float, around: float,
-                swing: float) -> complex:
+def curl_behind(
+    pos: complex, ball: complex, aim: complex, offset: float, around: float, swing: float
+) -> complex:
     """Where a player goes to get behind the ball and send it towards ``aim``.
 
     Within ``swing`` (radians) of straight behind the ball, seen from the ball: the spot
@@ -199,8 +205,9 @@ def goalie_spot(ball: complex, config: FieldConfig, depth: float) -> complex:
     """The goalie's spot ``depth`` in front of its own goal line; its y follows the ball's bearing
     seen from the goal centre, across the mouth (the mouth's half-width times its sine)."""
     to_ball = ball + config.half_length
-    return complex(depth - config.half_length,
-                   config.goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
+    return complex(
+        depth - config.half_length, config.goal_half_width * to_ball.imag / max(abs(to_ball), TINY)
+    )
 
 
 def attraction(pos: complex, target: complex, zero_within: float, full_beyond: float) -> complex:
@@ -286,8 +293,7 @@ def free_direction(pos, target: complex, robots, config: FieldConfig, reach: flo
     towards the target. With every direction blocked, the target's own direction.
     """
     R = config.robot_radius
-    return _free_direction(pos, complex(target), robots, R, config.ball_radius,
-                           R + config.kick_zone, reach)
+    return _free_direction(pos, complex(target), robots, R, config.ball_radius, R + config.kick_zone, reach)
 
 
 @njit(cache=True)
