@@ -31,7 +31,16 @@ PINNED = "no opponent avoidance: pinned against an idle robot (robots do not sli
 #: AIKHomoG's two chasers, touching at the ball, each block the other's arc of 99 degrees either
 #: side and swing between two headings without moving (docs/teams.md).
 LOCKED = "two chasers locked at the ball, each blocking the other's free directions"
-STANDS_AGAINST_IDLE = {"basic": PINNED, "schema": PINNED, "aikhomog": LOCKED}
+#: DTeam's blocker (player 2) drives into the opposing goalie and never backs off it (teams.md 3.3);
+#: BrianTeam's player 3, seed 0, swerves north into idle's player 3 beside the centre spot, its
+#: move cancelled every step (SoccerBots' order; both measured on the rules of this field).
+STANDS_AGAINST_IDLE = {
+    "basic": PINNED,
+    "schema": PINNED,
+    "aikhomog": LOCKED,
+    "dteam": "its blocker stays on the standing goalie, as the original's rule says",
+    "brian": "a player pinned against an idle robot beside the centre spot (robots do not slide)",
+}
 #: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
 LOSES_TO_IDLE = {"basic": "pinned players, and it kicks whenever it can, own goal included"}
 
@@ -128,7 +137,9 @@ def mirror_rows(rows: np.ndarray) -> np.ndarray:
 
 # AIKHomoG is left out: its original orders its obstacle list in absolute terms, so the two ends
 # play a scene differently (tests/test_teams_aikhomog.py)
-@pytest.mark.parametrize("home, away", [("riy", "chaser")])
+# RIYTeam's potential fields are smooth; a team that branches on a contact distance (the chaser's
+# slide) lets the mirror's last-bit rounding pick the branch, and the games part after a while
+@pytest.mark.parametrize("home, away", [("riy", "riy"), ("riy", "idle")])
 def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     """Neither end is favoured: with the kick and push noise off (SoccerBots turns both
     counter-clockwise, which a mirror reverses), a scene and its mirror image (x negated, the
