@@ -14,6 +14,7 @@ import gymnasium
 import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec
 
+from soccer_env import rigid, rules  # noqa: F401  (the two physics register with Field)
 from soccer_env.config import DEFAULT_FIELD, FieldConfig
 from soccer_env.field import Field
 from soccer_env.match import MatchResult, play_match

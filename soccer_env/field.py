@@ -75,13 +75,8 @@ class Field:
             Field._engines[cls.physics] = cls
 
     def __new__(cls, config: FieldConfig | None = None):
-        if cls is Field:
-            name = (config or FieldConfig()).physics
-            if name == "rigid":
-                from soccer_env import rigid  # noqa: F401  (pymunk only when asked for)
-            else:
-                from soccer_env import rules  # noqa: F401
-            cls = Field._engines[name]
+        if cls is Field:  # the engines register themselves as soccer_env imports them
+            cls = Field._engines[(config or FieldConfig()).physics]
         return super().__new__(cls)
 
     def __init__(self, config: FieldConfig | None = None):

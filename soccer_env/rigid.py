@@ -120,8 +120,12 @@ class RigidField(Field):
                 [(x0, -W), (x1, -W), (x1, -g), (x0, -g)],
                 [(x0, g), (s * (L + d), g), (s * (L + d), g + t), (x0, g + t)],  # net sides
                 [(x0, -g - t), (s * (L + d), -g - t), (s * (L + d), -g), (x0, -g)],
-                [(s * (L + d), -g - t), (s * (L + d + t), -g - t),
-                 (s * (L + d + t), g + t), (s * (L + d), g + t)],  # net back
+                [
+                    (s * (L + d), -g - t),
+                    (s * (L + d + t), -g - t),
+                    (s * (L + d + t), g + t),
+                    (s * (L + d), g + t),
+                ],  # net back
             ]
         boxes += self._corner_triangles()
         for verts in boxes:
@@ -137,8 +141,10 @@ class RigidField(Field):
         cx, cy = c.corner_centre
         r = c.corner_radius
         if r * r < (L - cx) ** 2 or r * r < (W - cy) ** 2:
-            raise ValueError(f"FieldConfig: corner_centre={c.corner_centre} with corner_radius={r} "
-                             f"does not cut the corners of a {2 * L} x {2 * W} m field")
+            raise ValueError(
+                f"FieldConfig: corner_centre={c.corner_centre} with corner_radius={r} "
+                f"does not cut the corners of a {2 * L} x {2 * W} m field"
+            )
         # the arc meets the end wall (x = L) and the side wall (y = W)
         a0 = math.atan2(-math.sqrt(r * r - (L - cx) ** 2), L - cx)
         a1 = math.atan2(W - cy, -math.sqrt(r * r - (W - cy) ** 2))
@@ -177,9 +183,19 @@ class RigidField(Field):
         kickers = [i for i in order if kick_cmd[i] and self.kickable[i]]
         kick_heading = self.heading.copy()
         velocities = self._velocities
-        drive(self.robot_pos, self.heading, self.speed, self.active,
-              np.asarray(heading_cmd, dtype=np.float64), np.asarray(speed_cmd, dtype=np.float64),
-              c.max_turn_rate * c.dt, c.max_speed, c.dt, 2 * c.robot_radius, velocities)
+        drive(
+            self.robot_pos,
+            self.heading,
+            self.speed,
+            self.active,
+            np.asarray(heading_cmd, dtype=np.float64),
+            np.asarray(speed_cmd, dtype=np.float64),
+            c.max_turn_rate * c.dt,
+            c.max_speed,
+            c.dt,
+            2 * c.robot_radius,
+            velocities,
+        )
         for i in kickers:  # each overwrites the last
             a = kick_heading[i] + c.kick_noise * self.rng.random()
             self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
