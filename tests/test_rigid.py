@@ -1,4 +1,4 @@
-"""The field against SoccerBots' numbers (../shared/reference/soccerbots.md), in real pymunk."""
+"""The rigid-body physics, ``FieldConfig(physics="rigid")``: SoccerBots' numbers in real pymunk, and its invariants."""
 
 import math
 
@@ -8,7 +8,7 @@ import pytest
 from soccer_env import FieldConfig
 from soccer_env.field import EAST, WEST, Field
 
-CFG = FieldConfig()
+CFG = FieldConfig(physics="rigid")
 N = CFG.n_players
 
 
@@ -105,7 +105,9 @@ def test_kick_off_after_a_goal_the_conceding_team_kicking_off():
     east = f.robot_pos[N:]
     np.testing.assert_allclose(west, np.array(CFG.kickoff_spots), atol=1e-9)
     np.testing.assert_allclose(east, np.array(CFG.receive_spots) * [-1, 1], atol=1e-9)
-    np.testing.assert_allclose(np.cos(f.heading), [1.0] * N + [-1.0] * N)  # facing the opponents
+    goal_x = np.repeat([CFG.half_length, -CFG.half_length], N)  # facing the goal each attacks
+    aim = np.arctan2(-f.robot_pos[:, 1], goal_x - f.robot_pos[:, 0])
+    np.testing.assert_allclose(np.cos(f.heading - aim), 1.0)
     np.testing.assert_allclose(f.ball_pos, [0.0, 0.0])
 
 
@@ -115,16 +117,19 @@ def test_shot_clock_puts_the_ball_back_at_the_centre():
     f.place_ball((0.3, 0.0), (0.0, 0.2))  # bounces between the side walls forever
     events = still(f, 60)
     resets = [i for i, e in enumerate(events) if e.ball_reset == "shot_clock"]
-    assert resets and (resets[0] + 1) * cfg.dt == pytest.approx(2.0, abs=cfg.dt)
+    # SoccerBots: the ball goes back in the first update after more than shot_clock seconds of them
+    assert resets and resets[0] + 1 == round(cfg.shot_clock / cfg.dt) + 1
     assert all(e.goal is None for e in events)
 
 
 def test_stalled_ball_is_put_back_at_the_centre():
     f = open_field()
-    f.place_ball((0.6, 0.3))
+    f.place_ball((0.6, 0.3), stall_sum=0.1)  # as if it had just rolled 1 cm a step
     events = still(f, 40)
     stalled = [i for i, e in enumerate(events) if e.ball_reset == "stalled"]
-    assert len(stalled) == 1 and 0.5 <= (stalled[0] + 1) * CFG.dt <= 2.0
+    # a still ball adds nothing, so the average decays until it is under the threshold
+    decays = math.ceil(math.log(CFG.stall_threshold / 0.1) / math.log(CFG.stall_decay))
+    assert stalled == [decays - 1]
     np.testing.assert_allclose(f.ball_pos, [0.0, 0.0])
 
 
