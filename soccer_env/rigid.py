@@ -390,8 +390,8 @@ def unsink(before, ball, starts, robots, walls, radius, ball_radius, near, reach
     it goes on with the robot; if that is still inside something (a robot drove it into a wall),
     it goes to the nearest free spot within ``reach`` (``free_spot``: it slides along the wall),
     clear of robots not given too; and if there is none and a wall holds the ball, the robots it
-    overlaps are moved out of it and the walls: the ball cannot give way, so the robots do (between
-    robots alone, pymunk squeezes it out)."""
+    overlaps are moved out of it and the walls: the ball cannot give way, so the robots do.
+    Returns False, the ball left where it is, for a ball pinched between robots alone."""
     t, hit = first_contact(before, ball, starts, robots, walls, radius, ball_radius)
     if t < 1.0:
         if hit < 0:
@@ -402,15 +402,17 @@ def unsink(before, ball, starts, robots, walls, radius, ball_radius, near, reach
             cy = starts[hit, 1] + t * (robots[hit, 1] - starts[hit, 1])
             bx, by = before[0] + t * (ball[0] - before[0]), before[1] + t * (ball[1] - before[1])
             ball[0], ball[1] = robots[hit, 0] + bx - cx, robots[hit, 1] + by - cy
+    pushed[:] = False
     if free_spot(ball, robots, walls, radius, ball_radius, near, 1.5 * reach):  # clear of robots not given
-        pushed[:] = False
-        return
+        return True
     _out_of_walls(ball, walls, ball_radius)
-    held = not _clear(ball[0], ball[1], robots[:0], walls, radius, ball_radius + 1e-6)
+    if _clear(ball[0], ball[1], robots[:0], walls, radius, ball_radius + 1e-6):
+        return False  # pinched between robots alone
     for j in range(robots.shape[0]):
-        pushed[j] = held and _apart(robots[j], ball, radius + ball_radius)
+        pushed[j] = _apart(robots[j], ball, radius + ball_radius)
         if pushed[j]:
             _out_of_walls(robots[j], walls, radius)
+    return True
 
 
 #: Shapes of one non-zero group never collide in pymunk: robots meet only through ``drive``.
@@ -442,11 +444,13 @@ class RigidField(Field):
         self._add_walls(space)
         self.robots = []
         for _ in range(2 * self.n):
-            body = pymunk.Body(c.robot_mass, math.inf)  # infinite moment: we set the heading
+            # kinematic: moved by its velocity alone, as if infinitely heavy against the ball, so
+            # pymunk never shoves a robot into another (their shapes do not collide) or a wall
+            body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
             shape = pymunk.Circle(body, c.robot_radius)
             shape.elasticity = c.ball_robot_elasticity
             shape.friction = 0.0
-            shape.filter = ROBOTS  # robots keep apart through ``drive``, never by shoving
+            shape.filter = ROBOTS  # robots keep apart through ``drive``
             space.add(body, shape)
             self.robots.append(body)
         self.ball = pymunk.Body(c.ball_mass, math.inf)
@@ -512,8 +516,12 @@ class RigidField(Field):
     def _unsink(self, before, xy, starts, ends, near, reach, pushed) -> None:
         """``unsink`` on the ball and the robots ``near`` it, the result written to their bodies."""
         c = self.config
-        unsink(before, xy, starts, ends, self._walls, c.robot_radius, c.ball_radius,
-               c.ball_radius + c.robot_radius, reach, pushed)
+        if not unsink(before, xy, starts, ends, self._walls, c.robot_radius, c.ball_radius,
+                      c.ball_radius + c.robot_radius, reach, pushed):
+            # squeezed out between the robots, as a pinched ball is, to the nearest free spot
+            everyone = np.array([body.position for body in self.robots])[~self.removed]
+            free_spot(xy, everyone, self._walls, c.robot_radius, c.ball_radius,
+                      c.ball_radius + c.robot_radius, math.inf)
         self.ball.position = tuple(xy)
         for body, moved, p in zip(near, pushed, ends.tolist()):
             if moved:
