@@ -258,7 +258,7 @@ def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000) -
     if rss_end - rss_start > RSS_GROWTH_MB:
         checker.flag("memory", steps, f"RSS grew from {rss_start:.0f} to {rss_end:.0f} MB")
     return {"steps": steps, "violations": checker.violations, "rss_mb_start": round(rss_start, 1),
-            "rss_mb_end": round(rss_end, 1), "worst": {k: round(v, 3) for k, v in checker.worst.items()},
+            "rss_mb_end": round(rss_end, 1), "worst": {k: round(float(v), 3) for k, v in checker.worst.items()},
             "steps_per_s": round(steps / (time.perf_counter() - t0)), "first": checker.first,
             "episodes": episode + 1}
 

@@ -513,12 +513,13 @@ class RigidField(Field):
         self.ball_vel[:] = self.ball.velocity
 
     # ------------------------------------------------------------------ stepping
-    def _unsink(self, before, xy, starts, ends, near, reach, pushed) -> None:
-        """``unsink`` on the ball and the robots ``near`` it, the result written to their bodies."""
+    def _unsink(self, before, xy, starts, ends, near, reach, pushed) -> bool:
+        """``unsink`` on the ball and the robots ``near`` it, the result written to their bodies;
+        True if the ball was pinched and went further, so every robot is near it from now on."""
         c = self.config
-        if not unsink(before, xy, starts, ends, self._walls, c.robot_radius, c.ball_radius,
-                      c.ball_radius + c.robot_radius, reach, pushed):
-            # squeezed out between the robots, as a pinched ball is, to the nearest free spot
+        pinched = not unsink(before, xy, starts, ends, self._walls, c.robot_radius, c.ball_radius,
+                             c.ball_radius + c.robot_radius, reach, pushed)
+        if pinched:  # squeezed out between the robots, as a pinched ball is, to the nearest free spot
             everyone = np.array([body.position for body in self.robots])[~self.removed]
             free_spot(xy, everyone, self._walls, c.robot_radius, c.ball_radius,
                       c.ball_radius + c.robot_radius, math.inf)
@@ -526,6 +527,7 @@ class RigidField(Field):
         for body, moved, p in zip(near, pushed, ends.tolist()):
             if moved:
                 body.position = p
+        return pinched
 
     def step(self, heading_cmd, speed_cmd, kick_cmd) -> StepEvents:
         c = self.config
@@ -575,7 +577,9 @@ class RigidField(Field):
             step(h)
             if guard:
                 ends = np.array([body.position for body in near]).reshape(-1, 2)
-                self._unsink(start, np.array(ball.position), starts, ends, near, reach, pushed)
+                if self._unsink(start, np.array(ball.position), starts, ends, near, reach, pushed):
+                    near = [body for body, gone in zip(self.robots, self.removed) if not gone]
+                    pushed = np.zeros(len(near), dtype=np.bool_)
             vx, vy = ball.velocity
             s = math.hypot(vx, vy)
             if s > 0.0:

@@ -7,6 +7,7 @@ import pytest
 
 from soccer_env import FieldConfig
 from soccer_env.field import EAST, WEST, Field
+from soccer_env.rigid import outline, penetration
 
 CFG = FieldConfig(physics="rigid")
 N = CFG.n_players
@@ -238,3 +239,113 @@ def test_a_failed_robot_stands_as_an_obstacle_or_leaves_the_field(remove):
         assert f.ball_pos[0] < 0.5 and np.allclose(f.robot_pos[2], (0.5, 0.0))
     f.kickoff(WEST)  # a kick-off brings back the obstacle, never the removed robot
     assert (f.robot_pos[2, 1] < -CFG.half_width) == remove
+
+
+# ---------------------------------------------------------------- invariants under adversarial play
+# Each scene below broke an invariant before the fix named in its docstring (docs/rigid.md).
+
+OUTLINE = outline(CFG)
+
+
+def into_walls(f):
+    """How far (m) the deepest robot and the ball reach into the walls of the field's outline."""
+    return (penetration(OUTLINE, f.robot_pos, CFG.robot_radius).max(),
+            penetration(OUTLINE, f.ball_pos[None], CFG.ball_radius)[0])
+
+
+def overlaps(f):
+    """The deepest overlap (m) between two robots, and between the ball and a robot."""
+    i, j = np.triu_indices(2 * N, 1)
+    robots = 2 * CFG.robot_radius - np.hypot(*(f.robot_pos[i] - f.robot_pos[j]).T).min()
+    ball = CFG.robot_radius + CFG.ball_radius - np.hypot(*(f.robot_pos - f.ball_pos).T).min()
+    return robots, ball
+
+
+def chase(f, robots, steps, kick=True):
+    """``robots`` drive at the ball at full speed (kicking every step); yields after each step."""
+    speed, kicks = np.zeros(2 * N), np.zeros(2 * N, bool)
+    speed[robots], kicks[robots] = 1.0, kick
+    for _ in range(steps):
+        d = f.ball_pos - f.robot_pos
+        f.step(np.arctan2(d[:, 1], d[:, 0]), speed, kicks)
+        yield
+
+
+def test_the_outline_is_the_free_region_of_the_field():
+    c = CFG
+    inside = [(0.0, 0.0), (c.half_length + 0.5 * c.goal_depth, 0.0), (1.0, c.half_width - 0.001)]
+    outside = [(0.0, c.half_width + 0.01), (c.half_length + 0.01, 0.5), (c.half_length - 0.001, c.half_width - 0.001)]
+    assert (penetration(OUTLINE, np.array(inside), 0.0) < 0).all()  # the net is inside, the corner not
+    assert (penetration(OUTLINE, np.array(outside), 0.0) > 0).all()
+    assert penetration(OUTLINE, np.array([(0.0, c.half_width - 0.05)]), 0.06)[0] == pytest.approx(0.01)
+
+
+@pytest.mark.parametrize("start, heading", [((1.0, 0.0), 0.0), ((1.0, 0.5), 0.3), ((0.0, 0.5), math.pi / 2)])
+def test_a_robot_driving_into_a_wall_stops_at_it(start, heading):
+    """pymunk moves a body by its velocity before it solves contacts: a robot driven into a wall
+    sank 11 mm into it. The drive kernel now stops it at the wall, sliding along it."""
+    f = open_field()
+    f.place_robot(3, start, heading)
+    speed = np.zeros(2 * N)
+    speed[3] = 1.0
+    deepest = 0.0
+    for _ in range(60):
+        still(f, 1, speed=speed)
+        deepest = max(deepest, penetration(OUTLINE, f.robot_pos[3:4], CFG.robot_radius)[0])
+    assert deepest <= 1e-6
+    assert penetration(OUTLINE, f.robot_pos[3:4], CFG.robot_radius)[0] > -0.002  # it got there
+
+
+def test_a_robot_kicking_the_ball_into_the_corner_never_squeezes_it_out():
+    """The issue's scene in small: a robot drove the ball into the north-east corner, kicking it
+    every step, and squeezed it 60 mm into the wall, from where it slid out of the field."""
+    f = open_field()
+    f.place_ball((1.30, 0.70))
+    f.place_robot(6, (1.22, 0.64), math.atan2(0.06, 0.08))
+    worst_ball, worst_in = 0.0, 0.0
+    for _ in chase(f, [6], 200):
+        worst_ball = max(worst_ball, into_walls(f)[1])
+        worst_in = max(worst_in, overlaps(f)[1])
+    assert worst_ball <= 1e-6 and worst_in <= 1e-6
+
+
+@pytest.mark.parametrize("offset", np.linspace(0.0, 0.025, 6))
+def test_a_fast_ball_never_ends_a_step_inside_a_wall(offset):
+    """pymunk has no continuous collision detection: a ball at kick speed ended a step up to a
+    sub-step's move (6 mm) inside the wall it was bouncing off."""
+    f = open_field(CFG.replace(ball_friction=0.0))
+    f.place_ball((0.3 + offset, 0.2 + offset), (0.0, CFG.kick_speed))
+    deepest = 0.0
+    for _ in range(40):
+        still(f, 1)
+        deepest = max(deepest, into_walls(f)[1])
+    assert deepest <= 1e-6
+    assert f.ball_vel[1] == pytest.approx(-CFG.kick_speed) or f.ball_vel[1] == pytest.approx(CFG.kick_speed)
+
+
+def test_two_robots_kicking_the_ball_at_each_other_keep_it_outside_both():
+    """Two robots with the ball between them, both driving at it and kicking it every step: each
+    kick drove the ball 6 mm into the other robot before pymunk looked, 13 mm deep in the end."""
+    f = open_field()
+    f.place_robot(2, (-0.1, 0.0), 0.0)
+    f.place_robot(7, (0.1, 0.03), math.pi)
+    f.place_ball((0.0, 0.01), stall_sum=1.0)
+    worst = 0.0
+    for _ in chase(f, [2, 7], 300):
+        if f.ball_pos.any():  # not put on the centre spot by a restart (robots or not)
+            worst = max(worst, overlaps(f)[1])
+    assert worst <= 1e-6
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_ten_robots_at_the_ball_kicking_every_step_keep_every_invariant(seed):
+    """All ten robots driving at the ball and kicking every step (the soak of issue 11): the ball
+    left the field, robots went 11 mm into walls and overlapped each other by up to 8 mm."""
+    f = Field(CFG)
+    f.reset(np.random.default_rng(seed))
+    worst = np.zeros(4)
+    for _ in chase(f, list(range(2 * N)), 4000):
+        placed = not f.ball_pos.any()  # a restart puts the ball on the centre spot, robots or not
+        robots, ball = overlaps(f)
+        worst = np.maximum(worst, [*into_walls(f), robots, 0.0 if placed else ball])
+    assert (worst <= 0.001).all(), worst
