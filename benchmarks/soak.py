@@ -1,10 +1,10 @@
 """The soak: random and adversarial play on both physics, every invariant checked every step.
 
-    python benchmarks/soak.py [--steps 20000] [--physics soccerbots|rigid|both] [--seed 0]
+    python benchmarks/soak.py [--steps 20000] [--physics soccerbots|rigid|both] [--styles a,b] [--seed 0]
 
 Plays ``--steps`` steps per physics through the PettingZoo env in self-play
 (``soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=...))``), in segments of
-``SEGMENT`` steps that cycle through the play styles of ``STYLES``: random actions; all ten robots
+``SEGMENT`` steps that cycle through the play styles of ``STYLES`` (or those ``--styles`` names): random actions; all ten robots
 driving at the ball and kicking every step (the scene that once squeezed the rigid ball out of the
 field); crowding a corner with the ball thrown into it; the goal mouths, with the ball rolling in
 and robots driving into the nets; spinning on the spot; and kicks that flip direction every step.
@@ -230,8 +230,8 @@ class Checker:
         self.score = score
 
 
-def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000) -> dict:
-    """``steps`` steps of the styles in turn on ``physics``; the checker's counts and figures."""
+def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000, styles=STYLES) -> dict:
+    """``steps`` steps of ``styles`` in turn on ``physics``; the checker's counts and figures."""
     env = soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=physics))
     rng = np.random.default_rng(seed)
     player, checker = Player(env, rng), Checker(env)
@@ -244,7 +244,7 @@ def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000) -
             episode += 1
             env.reset(seed=seed + 1000 * episode)
             checker.reset()
-        style = STYLES[(step // SEGMENT) % len(STYLES)]
+        style = styles[(step // SEGMENT) % len(styles)]
         if step % SEGMENT == 0:
             player.start(style)
         obs, rewards, _, _, infos = env.step(player.actions(style, step))
@@ -267,15 +267,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--steps", type=int, default=20_000, help="steps per physics")
     parser.add_argument("--physics", choices=("soccerbots", "rigid", "both"), default="both")
+    parser.add_argument("--styles", default=",".join(STYLES), help=f"comma-separated, of {', '.join(STYLES)}")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     if args.steps < 1:
         parser.error(f"--steps must be a positive number of steps, got {args.steps}")
+    styles = tuple(args.styles.split(","))
+    if not set(styles) <= set(STYLES):
+        parser.error(f"--styles must name some of {', '.join(STYLES)}, got {args.styles!r}")
     names = ("soccerbots", "rigid") if args.physics == "both" else (args.physics,)
     results = {}
     for name in names:
-        print(f"{name}: {args.steps:,} steps of {', '.join(STYLES)} ({SEGMENT} steps each in turn)", flush=True)
-        results[name] = res = soak(name, args.steps, args.seed, report_every=max(args.steps // 10, 1000))
+        print(f"{name}: {args.steps:,} steps of {', '.join(styles)} ({SEGMENT} steps each in turn)", flush=True)
+        results[name] = res = soak(name, args.steps, args.seed, max(args.steps // 10, 1000), styles)
         bad = {k: v for k, v in res["violations"].items() if v}
         print(f"{name}: {res['steps']:,} steps at {res['steps_per_s']:,} steps/s, violations {bad or 'none'}, "
               f"RSS {res['rss_mb_start']} -> {res['rss_mb_end']} MB, worst (mm) {res['worst']}", flush=True)
