@@ -1,13 +1,15 @@
 """The soak: random and adversarial play on both physics, every invariant checked every step.
 
-    python benchmarks/soak.py [--steps 20000] [--physics soccerbots|rigid|both] [--styles a,b] [--seed 0]
+    python benchmarks/soak.py [--steps 20000] [--physics soccerbots|rigid|both] [--styles a,b]
+                              [--seed 0]
 
 Plays ``--steps`` steps per physics through the PettingZoo env in self-play
 (``soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=...))``), in segments of
-``SEGMENT`` steps that cycle through the play styles of ``STYLES`` (or those ``--styles`` names): random actions; all ten robots
-driving at the ball and kicking every step (the scene that once squeezed the rigid ball out of the
-field); crowding a corner with the ball thrown into it; the goal mouths, with the ball rolling in
-and robots driving into the nets; spinning on the spot; and kicks that flip direction every step.
+``SEGMENT`` steps that cycle through the play styles of ``STYLES`` (or those ``--styles`` names):
+random actions; all ten robots driving at the ball and kicking every step (the scene that once
+squeezed the rigid ball out of the field); crowding a corner with the ball thrown into it; the goal
+mouths, with the ball rolling in and robots driving into the nets; spinning on the spot; and kicks
+that flip direction every step.
 After every step it checks (``Checker``):
 
 - ``nan``: every observation, reward, ``state()`` and the field's state finite;
@@ -135,7 +137,8 @@ class Checker:
         c = self.config = env.config
         self.rigid = c.physics == "rigid"
         self.violations = dict.fromkeys(KINDS, 0)
-        self.worst = {"robot_wall_mm": 0.0, "ball_wall_mm": 0.0, "robot_overlap_mm": 0.0, "ball_in_robot_mm": 0.0}
+        kinds = ("robot_wall_mm", "ball_wall_mm", "robot_overlap_mm", "ball_in_robot_mm")
+        self.worst = dict.fromkeys(kinds, 0.0)
         self.first = {}
         agent = env.possible_agents[0]
         space = env.observation_space(agent)
@@ -159,10 +162,11 @@ class Checker:
         self.score[:] = 0
 
     def check(self, step: int, obs: dict, rewards: dict, infos: dict) -> None:
-        env, c, f = self.env, self.config, self.env.field
+        env, f = self.env, self.env.field
         batch = np.stack([obs[a] for a in env.possible_agents])
         state = env.state()
-        values = [batch, state, np.array(list(rewards.values())), f.robot_pos, f.ball_pos, f.ball_vel, f.heading]
+        rewards = np.array(list(rewards.values()))
+        values = [batch, state, rewards, f.robot_pos, f.ball_pos, f.ball_vel, f.heading]
         if not all(np.isfinite(v).all() for v in values):
             self.flag("nan", step, "a non-finite observation, reward, state or field value")
             return
@@ -217,7 +221,8 @@ class Checker:
         x, y = f.ball_pos
         x_limit = L + (r if c.west_end_slip and x < 0 else 0.0)
         if abs(y) > W + eps or abs(x) > x_limit + eps:
-            self.flag("ball_out", step, f"the ball's centre at {f.ball_pos} past |x| <= {x_limit}, |y| <= {W}")
+            self.flag("ball_out", step, f"the ball's centre at {f.ball_pos} past |x| <= {x_limit}, "
+                      f"|y| <= {W}")
 
     def _score(self, step: int, infos: dict) -> None:
         info = infos[self.env.possible_agents[0]]
@@ -226,7 +231,8 @@ class Checker:
         if info["goal"] is not None:
             expected[("blue", "red").index(info["goal"])] += 1
         if (score != expected).any():
-            self.flag("score", step, f"score {score.tolist()} after {self.score.tolist()} with goal {info['goal']}")
+            self.flag("score", step, f"score {score.tolist()} after {self.score.tolist()}, "
+                      f"goal {info['goal']}")
         self.score = score
 
 
@@ -252,13 +258,15 @@ def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000, s
         if step + 1 == min(WARMUP, steps):
             rss_start = rss_mb()
         if (step + 1) % report_every == 0:
+            rate = (step + 1) / (time.perf_counter() - t0)
             print(f"  {physics}: {step + 1:,} steps, {sum(checker.violations.values())} violations, "
-                  f"RSS {rss_mb():.0f} MB, {(step + 1) / (time.perf_counter() - t0):,.0f} steps/s", flush=True)
+                  f"RSS {rss_mb():.0f} MB, {rate:,.0f} steps/s", flush=True)
     rss_end = rss_mb()
     if rss_end - rss_start > RSS_GROWTH_MB:
         checker.flag("memory", steps, f"RSS grew from {rss_start:.0f} to {rss_end:.0f} MB")
+    worst = {k: round(float(v), 3) for k, v in checker.worst.items()}
     return {"steps": steps, "violations": checker.violations, "rss_mb_start": round(rss_start, 1),
-            "rss_mb_end": round(rss_end, 1), "worst": {k: round(float(v), 3) for k, v in checker.worst.items()},
+            "rss_mb_end": round(rss_end, 1), "worst": worst,
             "steps_per_s": round(steps / (time.perf_counter() - t0)), "first": checker.first,
             "episodes": episode + 1}
 
@@ -278,10 +286,12 @@ def main() -> None:
     names = ("soccerbots", "rigid") if args.physics == "both" else (args.physics,)
     results = {}
     for name in names:
-        print(f"{name}: {args.steps:,} steps of {', '.join(styles)} ({SEGMENT} steps each in turn)", flush=True)
+        print(f"{name}: {args.steps:,} steps of {', '.join(styles)} ({SEGMENT} steps each in turn)",
+              flush=True)
         results[name] = res = soak(name, args.steps, args.seed, max(args.steps // 10, 1000), styles)
         bad = {k: v for k, v in res["violations"].items() if v}
-        print(f"{name}: {res['steps']:,} steps at {res['steps_per_s']:,} steps/s, violations {bad or 'none'}, "
+        print(f"{name}: {res['steps']:,} steps at {res['steps_per_s']:,} steps/s, "
+              f"violations {bad or 'none'}, "
               f"RSS {res['rss_mb_start']} -> {res['rss_mb_end']} MB, worst (mm) {res['worst']}", flush=True)
     keys = ("steps", "violations", "rss_mb_start", "rss_mb_end", "worst", "steps_per_s")
     print(json.dumps({k: {name: results[name][k] for name in names} for k in keys}))

@@ -42,7 +42,7 @@ def outline(config) -> np.ndarray:
     playing area with each corner cut by ``corner_segments`` chords of its arc, and the two nets
     behind the goal mouths. Everything on the field stays inside it by its radius."""
     c = config
-    L, W, g, d = c.half_length, c.half_width, c.goal_half_width, c.goal_depth
+    L, g, d = c.half_length, c.goal_half_width, c.goal_depth
     arc = _corner_arc(c)
     east_net = [(L, -g), (L + d, -g), (L + d, g), (L, g)]
     ne, nw = arc, [(-x, y) for x, y in reversed(arc)]
@@ -94,6 +94,7 @@ def _segment_normal(px, py, walls, k):
 
 @njit(cache=True)
 def _feasible(wx, wy, nrm, gaps, m):
+    """The ball's move (wx, wy) crosses none of the first ``m`` tangents (normal, gap)."""
     for k in range(m):
         if wx * nrm[k, 0] + wy * nrm[k, 1] > gaps[k] + 1e-12:
             return False
@@ -133,11 +134,11 @@ def ball_room(ball, ux, uy, pos, skip, walls, radius, ball_radius, reach, with_r
         wx, wy = g * nx + s * tx, g * ny + s * ty
         if _feasible(wx, wy, nrm, gaps, m):
             best = max(best, wx * ux + wy * uy)
-        for l in range(k + 1, m):  # where two tangents meet
-            det = nx * nrm[l, 1] - ny * nrm[l, 0]
+        for q in range(k + 1, m):  # where two tangents meet
+            det = nx * nrm[q, 1] - ny * nrm[q, 0]
             if abs(det) > 1e-9:
-                wx = (g * nrm[l, 1] - ny * gaps[l]) / det
-                wy = (nx * gaps[l] - g * nrm[l, 0]) / det
+                wx = (g * nrm[q, 1] - ny * gaps[q]) / det
+                wy = (nx * gaps[q] - g * nrm[q, 0]) / det
                 if wx * wx + wy * wy <= reach * reach and _feasible(wx, wy, nrm, gaps, m):
                     best = max(best, wx * ux + wy * uy)
     return best
@@ -217,7 +218,8 @@ def ball_neighbours(ball, pos, present, walls, radius, ball_radius, reach, out):
     any wall is within reach."""
     count = 0
     for j in range(pos.shape[0]):
-        if present[j] and math.hypot(ball[0] - pos[j, 0], ball[1] - pos[j, 1]) < radius + ball_radius + 2 * reach:
+        near = math.hypot(ball[0] - pos[j, 0], ball[1] - pos[j, 1]) < radius + ball_radius + 2 * reach
+        if present[j] and near:
             out[count] = j
             count += 1
     for k in range(walls.shape[0]):
@@ -301,6 +303,7 @@ def first_contact(p0, p1, starts, ends, walls, radius, ball_radius):
 
 @njit(cache=True)
 def _clear(x, y, robots, walls, radius, ball_radius):
+    """A ball centred at (x, y) overlaps none of the ``robots`` and no wall."""
     for j in range(robots.shape[0]):
         if math.hypot(x - robots[j, 0], y - robots[j, 1]) < radius + ball_radius - 1e-9:
             return False
@@ -321,10 +324,10 @@ def _try(x, y, ball, best, robots, walls, radius, ball_radius):
 @njit(cache=True)
 def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
     """Move ``ball`` to the nearest point clear of the ``robots`` ((k, 2) centres) and the walls,
-    if it overlaps one and there is such a point within ``limit``; returns whether it is clear. Its centre must keep ``radius +
-    ball_radius`` from each robot's centre (circles) and ``ball_radius`` from each wall within
-    ``near`` of it (lines, the field on their left), and the nearest such point is where it
-    stands, or on one of those boundaries, or where two of them meet: those are the candidates."""
+    if it overlaps one and there is such a point within ``limit``; returns whether it is clear.
+    Its centre must keep ``radius + ball_radius`` from each robot's centre (circles) and
+    ``ball_radius`` from each wall within ``near`` of it (lines, the field on their left), and the
+    nearest such point is on one of those boundaries or where two of them meet: the candidates."""
     if _clear(ball[0], ball[1], robots, walls, radius, ball_radius):
         return True
     reach = radius + ball_radius
@@ -345,8 +348,8 @@ def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
         if d > 0.0:
             _try(cx + reach * (ball[0] - cx) / d, cy + reach * (ball[1] - cy) / d, ball, best, robots,
                  walls, radius, ball_radius)
-        for l in range(j + 1, k):  # touching robots j and l
-            ex, ey = robots[l, 0] - cx, robots[l, 1] - cy
+        for q in range(j + 1, k):  # touching robots j and q
+            ex, ey = robots[q, 0] - cx, robots[q, 1] - cy
             d = math.hypot(ex, ey)
             if 0.0 < d < 2.0 * reach:
                 h = math.sqrt(reach * reach - 0.25 * d * d)

@@ -1,4 +1,5 @@
-"""The rigid-body physics, ``FieldConfig(physics="rigid")``: SoccerBots' numbers in real pymunk, and its invariants."""
+"""The rigid-body physics, ``FieldConfig(physics="rigid")``: SoccerBots' numbers in real pymunk,
+and its invariants."""
 
 import math
 
@@ -274,7 +275,8 @@ def chase(f, robots, steps, kick=True):
 def test_the_outline_is_the_free_region_of_the_field():
     c = CFG
     inside = [(0.0, 0.0), (c.half_length + 0.5 * c.goal_depth, 0.0), (1.0, c.half_width - 0.001)]
-    outside = [(0.0, c.half_width + 0.01), (c.half_length + 0.01, 0.5), (c.half_length - 0.001, c.half_width - 0.001)]
+    outside = [(0.0, c.half_width + 0.01), (c.half_length + 0.01, 0.5),
+               (c.half_length - 0.001, c.half_width - 0.001)]
     assert (penetration(OUTLINE, np.array(inside), 0.0) < 0).all()  # the net is inside, the corner not
     assert (penetration(OUTLINE, np.array(outside), 0.0) > 0).all()
     assert penetration(OUTLINE, np.array([(0.0, c.half_width - 0.05)]), 0.06)[0] == pytest.approx(0.01)
@@ -297,8 +299,8 @@ def test_a_robot_driving_into_a_wall_stops_at_it(start, heading):
 
 
 def test_a_robot_kicking_the_ball_into_the_corner_never_squeezes_it_out():
-    """The issue's scene in small: a robot drove the ball into the north-east corner, kicking it
-    every step, and squeezed it 60 mm into the wall, from where it slid out of the field."""
+    """A robot driving the ball into the north-east corner, kicking it every step: with nowhere to
+    go the ball sank 9 mm into the robot (with ten robots, below, 57 mm into the wall and out)."""
     f = open_field()
     f.place_ball((1.30, 0.70))
     f.place_robot(6, (1.22, 0.64), math.atan2(0.06, 0.08))
