@@ -3,13 +3,14 @@
 - ``MarketTeam`` (registered in soccer_env's team registry as ``"market"``);
 - ``MarketCoordinator``: the home team's field players blue_1..blue_4 choose roles, the market
   runs the goalie and the primary attacker; ``parallel_env``, ``env`` (AEC) and ``raw_env``, and
-  ``marketsoccer/MarketSoccer-v0`` in PettingZoo's registry.
+  ``marketsoccer/MarketSoccer-v1`` in PettingZoo's registry.
 """
 
 from __future__ import annotations
 
 import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec
+
 from soccer_env import register_team
 
 from market.comm import Award, Message, Radio
@@ -35,14 +36,33 @@ def env(**kwargs):
 
 register_team("market", MarketTeam, "the paper's market-driven team: cost-based roles and a pass auction")
 
-ENV_ID = "marketsoccer/MarketSoccer-v0"
+ENV_ID = "marketsoccer/MarketSoccer-v1"
 if ENV_ID not in pettingzoo.parallel_registry:
     pettingzoo.register("parallel", ENV_ID, entry_point="market:parallel_env")
     pettingzoo.register("aec", ENV_ID, entry_point="market:env")
 
 __all__ = [
-    "Award", "CommConfig", "CostEngine", "Decision", "ENV_ID", "Market", "MarketConfig",
-    "MarketCoordinator", "MarketTeam", "Message", "N_ACTIONS", "PlaysConfig", "Radio", "Role", "TeamCosts",
-    "assign_roles", "auction", "env", "lane_obstruction", "parallel_env", "raw_env", "t_align",
+    "Award",
+    "CommConfig",
+    "CostEngine",
+    "Decision",
+    "ENV_ID",
+    "Market",
+    "MarketConfig",
+    "MarketCoordinator",
+    "MarketTeam",
+    "Message",
+    "N_ACTIONS",
+    "PlaysConfig",
+    "Radio",
+    "Role",
+    "TeamCosts",
+    "assign_roles",
+    "auction",
+    "env",
+    "lane_obstruction",
+    "parallel_env",
+    "raw_env",
+    "t_align",
     "t_dist",
 ]
