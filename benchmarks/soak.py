@@ -228,7 +228,7 @@ class Checker:
         info = infos[self.env.possible_agents[0]]
         score = np.array([info["score"]["blue"], info["score"]["red"]])
         expected = self.score.copy()
-        if info["goal"] is not None:
+        if info["goal"]:  # "blue", "red", or "" in a step without a goal
             expected[("blue", "red").index(info["goal"])] += 1
         if (score != expected).any():
             self.flag("score", step, f"score {score.tolist()} after {self.score.tolist()}, "
