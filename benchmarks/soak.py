@@ -54,8 +54,17 @@ RIGID_TOLERANCE = 0.005
 RSS_GROWTH_MB = 32.0
 WARMUP = 2_000
 """Steps before the resident set is first measured: compiled kernels and caches in place."""
-KINDS = ("nan", "obs_space", "state_space", "robot_out", "ball_out", "robot_overlap", "ball_in_robot",
-         "score", "memory")
+KINDS = (
+    "nan",
+    "obs_space",
+    "state_space",
+    "robot_out",
+    "ball_out",
+    "robot_overlap",
+    "ball_in_robot",
+    "score",
+    "memory",
+)
 
 
 def rss_mb() -> float:
@@ -74,8 +83,13 @@ class Player:
         self.env, self.rng = env, rng
         c = env.config
         self.corners = np.array([(sx * c.half_length, sy * c.half_width) for sx in (1, -1) for sy in (1, -1)])
-        self.mouths = np.array([(sx * (c.half_length + c.goal_depth), sy * 0.8 * c.goal_half_width)
-                                for sx in (1, -1) for sy in (1, -1)])
+        self.mouths = np.array(
+            [
+                (sx * (c.half_length + c.goal_depth), sy * 0.8 * c.goal_half_width)
+                for sx in (1, -1)
+                for sy in (1, -1)
+            ]
+        )
 
     def start(self, style: str) -> None:
         """A new segment: some styles throw the ball into the place they test."""
@@ -84,8 +98,11 @@ class Player:
         if style in ("corners", "goal_mouths"):
             targets = self.corners if style == "corners" else self.mouths
             target = targets[rng.integers(len(targets))]
-            start = np.clip(0.6 * target, [-c.half_length + 0.3, -c.half_width + 0.3],
-                            [c.half_length - 0.3, c.half_width - 0.3])
+            start = np.clip(
+                0.6 * target,
+                [-c.half_length + 0.3, -c.half_width + 0.3],
+                [c.half_length - 0.3, c.half_width - 0.3],
+            )
             clear = np.hypot(*(f.robot_pos - start).T).min() > c.robot_radius + c.ball_radius + 0.01
             if clear:  # never throw the ball into a robot: that would test the thrower, not the physics
                 heading = math.atan2(*(target - start)[::-1])
@@ -111,12 +128,18 @@ class Player:
                 aim = to_ball
             elif style == "corners":
                 corner = self.corners[np.argmin(np.hypot(*(self.corners - view.ball).T))]
-                aim = np.where(np.arange(len(pos)) % 2 == 0, to_ball,
-                               np.arctan2(corner[1] - pos[:, 1], corner[0] - pos[:, 0]))
+                aim = np.where(
+                    np.arange(len(pos)) % 2 == 0,
+                    to_ball,
+                    np.arctan2(corner[1] - pos[:, 1], corner[0] - pos[:, 0]),
+                )
             elif style == "goal_mouths":
                 mouth = self.mouths[(np.arange(len(pos)) + step // 50) % len(self.mouths)]
-                aim = np.where(np.arange(len(pos)) < 2, to_ball,
-                               np.arctan2(mouth[:, 1] - pos[:, 1], mouth[:, 0] - pos[:, 0]))
+                aim = np.where(
+                    np.arange(len(pos)) < 2,
+                    to_ball,
+                    np.arctan2(mouth[:, 1] - pos[:, 1], mouth[:, 0] - pos[:, 0]),
+                )
             elif style == "spinning":
                 aim = heading + np.pi * 0.9 * (1 if step % 2 else -1)
                 kick = np.full(len(pos), step % 2)
@@ -170,8 +193,11 @@ class Checker:
         if not all(np.isfinite(v).all() for v in values):
             self.flag("nan", step, "a non-finite observation, reward, state or field value")
             return
-        if batch.dtype != np.float32 or batch.shape[1:] != self.obs_low.shape or (
-                (batch < self.obs_low).any() or (batch > self.obs_high).any()):
+        if (
+            batch.dtype != np.float32
+            or batch.shape[1:] != self.obs_low.shape
+            or ((batch < self.obs_low).any() or (batch > self.obs_high).any())
+        ):
             bad = np.argwhere((batch < self.obs_low) | (batch > self.obs_high))
             self.flag("obs_space", step, f"observation (agent, index) {bad[:3].tolist()} outside its space")
         if not env.state_space.contains(state):
@@ -209,10 +235,12 @@ class Checker:
                 self.flag("ball_in_robot", step, f"the ball {1000 * ball_in:.1f} mm inside a robot")
             return
         eps = 1e-9
-        corner = np.hypot(np.abs(pos[:, :1]) - self.corner_centres[0, 0],
-                          np.abs(pos[:, 1:]) - self.corner_centres[0, 1]).min()
-        wall = max(np.abs(pos[:, 0]).max() - (L - R), np.abs(pos[:, 1]).max() - (W - R),
-                   c.corner_radius + R - corner)
+        corner = np.hypot(
+            np.abs(pos[:, :1]) - self.corner_centres[0, 0], np.abs(pos[:, 1:]) - self.corner_centres[0, 1]
+        ).min()
+        wall = max(
+            np.abs(pos[:, 0]).max() - (L - R), np.abs(pos[:, 1]).max() - (W - R), c.corner_radius + R - corner
+        )
         self.worst["robot_wall_mm"] = max(self.worst["robot_wall_mm"], 1000 * wall)
         if wall > eps:
             self.flag("robot_out", step, f"a robot centre {1000 * wall:.3f} mm past its limits")
@@ -221,8 +249,9 @@ class Checker:
         x, y = f.ball_pos
         x_limit = L + (r if c.west_end_slip and x < 0 else 0.0)
         if abs(y) > W + eps or abs(x) > x_limit + eps:
-            self.flag("ball_out", step, f"the ball's centre at {f.ball_pos} past |x| <= {x_limit}, "
-                      f"|y| <= {W}")
+            self.flag(
+                "ball_out", step, f"the ball's centre at {f.ball_pos} past |x| <= {x_limit}, |y| <= {W}"
+            )
 
     def _score(self, step: int, infos: dict) -> None:
         info = infos[self.env.possible_agents[0]]
@@ -231,8 +260,9 @@ class Checker:
         if info["goal"]:  # "blue", "red", or "" in a step without a goal
             expected[("blue", "red").index(info["goal"])] += 1
         if (score != expected).any():
-            self.flag("score", step, f"score {score.tolist()} after {self.score.tolist()}, "
-                      f"goal {info['goal']}")
+            self.flag(
+                "score", step, f"score {score.tolist()} after {self.score.tolist()}, goal {info['goal']}"
+            )
         self.score = score
 
 
@@ -259,16 +289,25 @@ def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000, s
             rss_start = rss_mb()
         if (step + 1) % report_every == 0:
             rate = (step + 1) / (time.perf_counter() - t0)
-            print(f"  {physics}: {step + 1:,} steps, {sum(checker.violations.values())} violations, "
-                  f"RSS {rss_mb():.0f} MB, {rate:,.0f} steps/s", flush=True)
+            print(
+                f"  {physics}: {step + 1:,} steps, {sum(checker.violations.values())} violations, "
+                f"RSS {rss_mb():.0f} MB, {rate:,.0f} steps/s",
+                flush=True,
+            )
     rss_end = rss_mb()
     if rss_end - rss_start > RSS_GROWTH_MB:
         checker.flag("memory", steps, f"RSS grew from {rss_start:.0f} to {rss_end:.0f} MB")
     worst = {k: round(float(v), 3) for k, v in checker.worst.items()}
-    return {"steps": steps, "violations": checker.violations, "rss_mb_start": round(rss_start, 1),
-            "rss_mb_end": round(rss_end, 1), "worst": worst,
-            "steps_per_s": round(steps / (time.perf_counter() - t0)), "first": checker.first,
-            "episodes": episode + 1}
+    return {
+        "steps": steps,
+        "violations": checker.violations,
+        "rss_mb_start": round(rss_start, 1),
+        "rss_mb_end": round(rss_end, 1),
+        "worst": worst,
+        "steps_per_s": round(steps / (time.perf_counter() - t0)),
+        "first": checker.first,
+        "episodes": episode + 1,
+    }
 
 
 def main() -> None:
@@ -286,13 +325,17 @@ def main() -> None:
     names = ("soccerbots", "rigid") if args.physics == "both" else (args.physics,)
     results = {}
     for name in names:
-        print(f"{name}: {args.steps:,} steps of {', '.join(styles)} ({SEGMENT} steps each in turn)",
-              flush=True)
+        print(
+            f"{name}: {args.steps:,} steps of {', '.join(styles)} ({SEGMENT} steps each in turn)", flush=True
+        )
         results[name] = res = soak(name, args.steps, args.seed, max(args.steps // 10, 1000), styles)
         bad = {k: v for k, v in res["violations"].items() if v}
-        print(f"{name}: {res['steps']:,} steps at {res['steps_per_s']:,} steps/s, "
-              f"violations {bad or 'none'}, "
-              f"RSS {res['rss_mb_start']} -> {res['rss_mb_end']} MB, worst (mm) {res['worst']}", flush=True)
+        print(
+            f"{name}: {res['steps']:,} steps at {res['steps_per_s']:,} steps/s, "
+            f"violations {bad or 'none'}, "
+            f"RSS {res['rss_mb_start']} -> {res['rss_mb_end']} MB, worst (mm) {res['worst']}",
+            flush=True,
+        )
     keys = ("steps", "violations", "rss_mb_start", "rss_mb_end", "worst", "steps_per_s")
     print(json.dumps({k: {name: results[name][k] for name in names} for k in keys}))
 

@@ -58,8 +58,10 @@ def _corner_arc(c) -> list[tuple[float, float]]:
     cx, cy = c.corner_centre
     r = c.corner_radius
     if r * r < (L - cx) ** 2 or r * r < (W - cy) ** 2:
-        raise ValueError(f"FieldConfig: corner_centre={c.corner_centre} with corner_radius={r} "
-                         f"does not cut the corners of a {2 * L} x {2 * W} m field")
+        raise ValueError(
+            f"FieldConfig: corner_centre={c.corner_centre} with corner_radius={r} "
+            f"does not cut the corners of a {2 * L} x {2 * W} m field"
+        )
     a0 = math.atan2(-math.sqrt(r * r - (L - cx) ** 2), L - cx)
     a1 = math.atan2(W - cy, -math.sqrt(r * r - (W - cy) ** 2))
     return [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in np.linspace(a0, a1, c.corner_segments + 1)]
@@ -145,8 +147,22 @@ def ball_room(ball, ux, uy, pos, skip, walls, radius, ball_radius, reach, with_r
 
 
 @njit(cache=True)
-def drive(pos, heading, speed, active, cmd_heading, cmd_speed, ball, walls, radius, ball_radius,
-          slew, max_speed, dt, vel):
+def drive(
+    pos,
+    heading,
+    speed,
+    active,
+    cmd_heading,
+    cmd_speed,
+    ball,
+    walls,
+    radius,
+    ball_radius,
+    slew,
+    max_speed,
+    dt,
+    vel,
+):
     """Slew headings towards their commands (at most ``slew`` rad), set speeds and velocities,
     then keep robots from pushing into anything that cannot give way. pymunk moves a body by the
     velocity it is given before it solves contacts, so a velocity-driven robot would sink into
@@ -279,8 +295,15 @@ def first_contact(p0, p1, starts, ends, walls, radius, ball_radius):
     t, hit = 1.0, -1
     for j in range(starts.shape[0]):
         rx, ry = p0[0] - starts[j, 0], p0[1] - starts[j, 1]  # the ball seen from robot j
-        tj = _entering(rx, ry, dx - (ends[j, 0] - starts[j, 0]), dy - (ends[j, 1] - starts[j, 1]),
-                       0.0, 0.0, radius + ball_radius)
+        tj = _entering(
+            rx,
+            ry,
+            dx - (ends[j, 0] - starts[j, 0]),
+            dy - (ends[j, 1] - starts[j, 1]),
+            0.0,
+            0.0,
+            radius + ball_radius,
+        )
         if tj < t:
             t, hit = tj, j
     for k in range(walls.shape[0]):
@@ -346,16 +369,32 @@ def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
         cx, cy = robots[j, 0], robots[j, 1]
         d = math.hypot(ball[0] - cx, ball[1] - cy)
         if d > 0.0:
-            _try(cx + reach * (ball[0] - cx) / d, cy + reach * (ball[1] - cy) / d, ball, best, robots,
-                 walls, radius, ball_radius)
+            _try(
+                cx + reach * (ball[0] - cx) / d,
+                cy + reach * (ball[1] - cy) / d,
+                ball,
+                best,
+                robots,
+                walls,
+                radius,
+                ball_radius,
+            )
         for q in range(j + 1, k):  # touching robots j and q
             ex, ey = robots[q, 0] - cx, robots[q, 1] - cy
             d = math.hypot(ex, ey)
             if 0.0 < d < 2.0 * reach:
                 h = math.sqrt(reach * reach - 0.25 * d * d)
                 for sgn in (-1.0, 1.0):
-                    _try(cx + 0.5 * ex - sgn * h * ey / d, cy + 0.5 * ey + sgn * h * ex / d, ball, best,
-                         robots, walls, radius, ball_radius)
+                    _try(
+                        cx + 0.5 * ex - sgn * h * ey / d,
+                        cy + 0.5 * ey + sgn * h * ex / d,
+                        ball,
+                        best,
+                        robots,
+                        walls,
+                        radius,
+                        ball_radius,
+                    )
         for w in range(m):  # touching robot j and a wall
             px, py, ux, uy = lines[w]
             along = (cx - px) * ux + (cy - py) * uy
@@ -363,8 +402,16 @@ def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
             if abs(off) < reach:
                 h = math.sqrt(reach * reach - off * off)
                 for sgn in (-1.0, 1.0):
-                    _try(px + (along + sgn * h) * ux, py + (along + sgn * h) * uy, ball, best, robots,
-                         walls, radius, ball_radius)
+                    _try(
+                        px + (along + sgn * h) * ux,
+                        py + (along + sgn * h) * uy,
+                        ball,
+                        best,
+                        robots,
+                        walls,
+                        radius,
+                        ball_radius,
+                    )
     for w in range(m):
         px, py, ux, uy = lines[w]
         along = (ball[0] - px) * ux + (ball[1] - py) * uy
@@ -477,8 +524,12 @@ class RigidField(Field):
                 [(x0, -W), (x1, -W), (x1, -g), (x0, -g)],
                 [(x0, g), (s * (L + d), g), (s * (L + d), g + t), (x0, g + t)],  # net sides
                 [(x0, -g - t), (s * (L + d), -g - t), (s * (L + d), -g), (x0, -g)],
-                [(s * (L + d), -g - t), (s * (L + d + t), -g - t),
-                 (s * (L + d + t), g + t), (s * (L + d), g + t)],  # net back
+                [
+                    (s * (L + d), -g - t),
+                    (s * (L + d + t), -g - t),
+                    (s * (L + d + t), g + t),
+                    (s * (L + d), g + t),
+                ],  # net back
             ]
         boxes += self._corner_triangles()
         for verts in boxes:
@@ -520,12 +571,29 @@ class RigidField(Field):
         """``unsink`` on the ball and the robots ``near`` it, the result written to their bodies;
         True if the ball was pinched and went further, so every robot is near it from now on."""
         c = self.config
-        pinched = not unsink(before, xy, starts, ends, self._walls, c.robot_radius, c.ball_radius,
-                             c.ball_radius + c.robot_radius, reach, pushed)
+        pinched = not unsink(
+            before,
+            xy,
+            starts,
+            ends,
+            self._walls,
+            c.robot_radius,
+            c.ball_radius,
+            c.ball_radius + c.robot_radius,
+            reach,
+            pushed,
+        )
         if pinched:  # squeezed out between the robots, as a pinched ball is, to the nearest free spot
             everyone = np.array([body.position for body in self.robots])[~self.removed]
-            free_spot(xy, everyone, self._walls, c.robot_radius, c.ball_radius,
-                      c.ball_radius + c.robot_radius, math.inf)
+            free_spot(
+                xy,
+                everyone,
+                self._walls,
+                c.robot_radius,
+                c.ball_radius,
+                c.ball_radius + c.robot_radius,
+                math.inf,
+            )
         self.ball.position = tuple(xy)
         for body, moved, p in zip(near, pushed, ends.tolist()):
             if moved:
@@ -541,15 +609,34 @@ class RigidField(Field):
         kick_heading = self.heading.copy()
         # out of any robot a placement put the ball in (a restart), before pymunk throws it out
         xy = self.ball_pos.copy()
-        free_spot(self.ball_pos, self.robot_pos[~self.removed], self._walls, c.robot_radius, c.ball_radius,
-                  c.ball_radius + c.robot_radius, math.inf)
+        free_spot(
+            self.ball_pos,
+            self.robot_pos[~self.removed],
+            self._walls,
+            c.robot_radius,
+            c.ball_radius,
+            c.ball_radius + c.robot_radius,
+            math.inf,
+        )
         if (xy != self.ball_pos).any():
             self.ball.position = tuple(self.ball_pos)
         velocities = self._velocities
-        drive(self.robot_pos, self.heading, self.speed, self.active,
-              np.asarray(heading_cmd, dtype=np.float64), np.asarray(speed_cmd, dtype=np.float64),
-              self.ball_pos, self._walls, c.robot_radius, c.ball_radius, c.max_turn_rate * c.dt,
-              c.max_speed, c.dt, velocities)
+        drive(
+            self.robot_pos,
+            self.heading,
+            self.speed,
+            self.active,
+            np.asarray(heading_cmd, dtype=np.float64),
+            np.asarray(speed_cmd, dtype=np.float64),
+            self.ball_pos,
+            self._walls,
+            c.robot_radius,
+            c.ball_radius,
+            c.max_turn_rate * c.dt,
+            c.max_speed,
+            c.dt,
+            velocities,
+        )
         for i in kickers:  # each overwrites the last
             a = kick_heading[i] + c.kick_noise * self.rng.random()
             self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
@@ -568,8 +655,16 @@ class RigidField(Field):
         before = self.ball_pos.copy()
         speed = math.hypot(*ball.velocity)
         reach = max(speed, c.max_speed) * c.dt
-        count, walls_near = ball_neighbours(self.ball_pos, self.robot_pos, ~self.removed, self._walls,
-                                            c.robot_radius, c.ball_radius, reach, self._near)
+        count, walls_near = ball_neighbours(
+            self.ball_pos,
+            self.robot_pos,
+            ~self.removed,
+            self._walls,
+            c.robot_radius,
+            c.ball_radius,
+            reach,
+            self._near,
+        )
         near = [self.robots[j] for j in self._near[:count]]
         pushed = np.zeros(count, dtype=np.bool_)
         guard = bool(near) or walls_near  # the ball might run into something this step

@@ -164,7 +164,9 @@ def test_corner_arcs_keep_the_ball_out_of_the_corner():
     for _ in range(60):
         still(f, 1)
         cx, cy = CFG.corner_centre
-        assert math.hypot(f.ball_pos[0] - cx, f.ball_pos[1] - cy) >= CFG.corner_radius + CFG.ball_radius - 0.003
+        assert (
+            math.hypot(f.ball_pos[0] - cx, f.ball_pos[1] - cy) >= CFG.corner_radius + CFG.ball_radius - 0.003
+        )
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -185,7 +187,9 @@ def test_invariants_over_random_play(seed):
             speed = rng.uniform(0, 1, 2 * N)
         if step % 250 == 0:  # and fire the ball about, into walls, corners and goal mouths
             angle = rng.uniform(-np.pi, np.pi)
-            f.place_ball(rng.uniform([-1.0, -0.5], [1.0, 0.5]), 0.5 * np.array([np.cos(angle), np.sin(angle)]))
+            f.place_ball(
+                rng.uniform([-1.0, -0.5], [1.0, 0.5]), 0.5 * np.array([np.cos(angle), np.sin(angle)])
+            )
         f.step(heading, speed, rng.uniform(size=2 * N) < 0.3)
         assert np.all(np.isfinite(f.robot_pos)) and np.all(np.isfinite(f.ball_pos))
         x, y = f.ball_pos
@@ -250,8 +254,10 @@ OUTLINE = outline(CFG)
 
 def into_walls(f):
     """How far (m) the deepest robot and the ball reach into the walls of the field's outline."""
-    return (penetration(OUTLINE, f.robot_pos, CFG.robot_radius).max(),
-            penetration(OUTLINE, f.ball_pos[None], CFG.ball_radius)[0])
+    return (
+        penetration(OUTLINE, f.robot_pos, CFG.robot_radius).max(),
+        penetration(OUTLINE, f.ball_pos[None], CFG.ball_radius)[0],
+    )
 
 
 def overlaps(f):
@@ -275,8 +281,11 @@ def chase(f, robots, steps, kick=True):
 def test_the_outline_is_the_free_region_of_the_field():
     c = CFG
     inside = [(0.0, 0.0), (c.half_length + 0.5 * c.goal_depth, 0.0), (1.0, c.half_width - 0.001)]
-    outside = [(0.0, c.half_width + 0.01), (c.half_length + 0.01, 0.5),
-               (c.half_length - 0.001, c.half_width - 0.001)]
+    outside = [
+        (0.0, c.half_width + 0.01),
+        (c.half_length + 0.01, 0.5),
+        (c.half_length - 0.001, c.half_width - 0.001),
+    ]
     assert (penetration(OUTLINE, np.array(inside), 0.0) < 0).all()  # the net is inside, the corner not
     assert (penetration(OUTLINE, np.array(outside), 0.0) > 0).all()
     assert penetration(OUTLINE, np.array([(0.0, c.half_width - 0.05)]), 0.06)[0] == pytest.approx(0.01)
