@@ -50,7 +50,7 @@ SEGMENT = 400
 """Steps each play style lasts before the next takes over."""
 STYLES = ("random", "chase", "corners", "goal_mouths", "spinning", "flipping_kicks")
 RIGID_TOLERANCE = 0.005
-"""How far (m) the rigid physics may let a body into a wall, a robot or the ball (docs/rigid.md)."""
+"""How far (m) the rigid physics may let a body into a wall, a robot or the ball (docs/env.md, the rigid physics and the soak)."""
 RSS_GROWTH_MB = 32.0
 WARMUP = 2_000
 """Steps before the resident set is first measured: compiled kernels and caches in place."""

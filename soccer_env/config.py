@@ -96,8 +96,6 @@ class FieldConfig:
     push_noise: float = 0.1
     """The same for every push of the ball by a robot (soccerbots; the rigid physics' contacts
     have no noise)."""
-    robot_mass: float = 20.0
-    """Heavy compared to the ball, so a robot is never knocked about by it (rigid)."""
     bench_gap: float = 0.3
     """A robot removed from the game waits this far outside the south wall, out of every robot's
     reach (ours: the observations' y range extends down to it)."""
@@ -187,7 +185,6 @@ class FieldConfig:
         real("kick_speed", 0.0, 10.0)
         real("kick_noise", 0.0, math.pi, lo_open=False)
         real("push_noise", 0.0, math.pi, lo_open=False)
-        real("robot_mass", 0.0, 1e4)
         real("bench_gap", 0.0, 10.0)
         real("ball_radius", 0.0, 0.2)
         real("ball_friction", 0.0, 100.0, lo_open=False)

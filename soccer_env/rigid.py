@@ -21,7 +21,7 @@ One step of 50 ms:
 6. the rules: kick-off after a goal, the shot clock, the stall average of the ball's movement
    (here every movement counts: contact and the ball's own roll are one in a dynamics engine).
 
-Invariants (docs/rigid.md, benchmarks/soak.py): the ball stays inside the field's outline
+Invariants (docs/env.md, benchmarks/soak.py): the ball stays inside the field's outline
 (``outline``) and no robot reaches more than 5 mm into a wall, another robot or the ball.
 """
 

@@ -247,7 +247,7 @@ def test_a_failed_robot_stands_as_an_obstacle_or_leaves_the_field(remove):
 
 
 # ---------------------------------------------------------------- invariants under adversarial play
-# Each scene below broke an invariant before the fix named in its docstring (docs/rigid.md).
+# Each scene below broke an invariant before the fix named in its docstring (docs/env.md, the rigid physics and the soak).
 
 OUTLINE = outline(CFG)
 
