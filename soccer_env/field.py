@@ -235,6 +235,20 @@ class Field:
         ``update_order="alternate"`` the east team first on odd steps."""
         return self._orders[self.config.update_order == "alternate" and self.cycle % 2 == 1]
 
+    def _kick(self, order: np.ndarray, kick_cmd: np.ndarray, noise: np.ndarray, events: StepEvents) -> bool:
+        """The controllers' kicks, in update order: each robot that asked to kick and can kick sets
+        the ball's velocity to ``kick_speed`` along its heading, turned counter-clockwise by
+        ``noise[i] * kick_noise``; each overwrites the last. True if any robot kicked."""
+        c = self.config
+        kickers = [i for i in order if kick_cmd[i] and self.kickable[i]]
+        for i in kickers:
+            a = self.heading[i] + c.kick_noise * noise[i]
+            self.ball_vel[:] = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
+        if kickers:
+            events.kicker = self.last_toucher = int(kickers[-1])
+            events.kicks = len(kickers)
+        return bool(kickers)
+
     def _restart(self, events: StepEvents, before: np.ndarray) -> None:
         """The rules at the end of the ball's own update, in SoccerBots' order: a goal (already
         in ``events``) or the shot clock put the ball at the centre; then the stall average takes

@@ -605,8 +605,8 @@ class RigidField(Field):
         events = StepEvents()
         order = self.order()
         # a robot kicks with what it sensed: the kick zone and the heading of the step's start
-        kickers = [i for i in order if kick_cmd[i] and self.kickable[i]]
-        kick_heading = self.heading.copy()
+        if self._kick(order, kick_cmd, self.rng.random(2 * self.n), events):
+            self.ball.velocity = tuple(self.ball_vel)
         # out of any robot a placement put the ball in (a restart), before pymunk throws it out
         xy = self.ball_pos.copy()
         free_spot(
@@ -637,13 +637,6 @@ class RigidField(Field):
             c.dt,
             velocities,
         )
-        for i in kickers:  # each overwrites the last
-            a = kick_heading[i] + c.kick_noise * self.rng.random()
-            self.ball.velocity = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
-        if kickers:
-            events.kicker = self.last_toucher = int(kickers[-1])
-            events.kicks = len(kickers)
-
         # circles are rotation-invariant, so the heading lives here and the bodies never turn
         for body, v in zip(self.robots, velocities.tolist()):
             body.velocity = v

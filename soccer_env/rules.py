@@ -206,13 +206,7 @@ class RulesField(Field):
         events = StepEvents()
         order = self.order()
         noise = self.rng.random(4 * self.n)  # one draw per kick and per push, in a fixed layout
-        kickers = [i for i in order if kick_cmd[i] and self.kickable[i]]
-        for i in kickers:
-            a = self.heading[i] + c.kick_noise * noise[self.n * 2 + i]
-            self.ball_vel[:] = (c.kick_speed * math.cos(a), c.kick_speed * math.sin(a))
-        if kickers:
-            events.kicker = self.last_toucher = int(kickers[-1])
-            events.kicks = len(kickers)
+        self._kick(order, kick_cmd, noise[2 * self.n :], events)
 
         before = self.ball_pos.copy()
         present = ~self.removed
