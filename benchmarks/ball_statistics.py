@@ -101,6 +101,15 @@ def summary(games: list[dict]) -> dict:
     }
 
 
+def spread(games: list[dict], key: str) -> dict:
+    """Median a game and a 95% percentile-bootstrap interval of the mean (5,000 resamples,
+    seeded): a few jammed games dominate a mean of counts, so the median is printed beside it."""
+    x = np.array([g[key] for g in games], dtype=float)
+    means = np.random.default_rng(0).choice(x, (5000, len(x))).mean(axis=1)
+    low, high = np.percentile(means, [2.5, 97.5])
+    return {"median": float(np.median(x)), "mean_ci95": [round(float(low), 2), round(float(high), 2)]}
+
+
 def total_variation(p, q) -> float:
     return 0.5 * float(np.abs(np.asarray(p) - np.asarray(q)).sum())
 
@@ -161,6 +170,9 @@ def main() -> None:
         "still_share",
     ):
         print(f"  {key:28s} {out[key]:9.3f} {SOCCERBOTS[key]:9.3f}")
+    for key in ("goals", "kicks", "stall_resets"):
+        out[f"{key}_spread"] = s = spread(pairing_games, key)
+        print(f"  {key + ' a game':28s} median {s['median']:.1f}, mean's 95% CI {s['mean_ci95']}")
     print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
     print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
     print("    SoccerBots " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS["speed_hist"]))
