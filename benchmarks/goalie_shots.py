@@ -23,8 +23,6 @@ from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
 from soccer_env.teams.aikhomog import goalie_spot
 
-from market.costs import touching
-
 CONFIG = FieldConfig()
 SPOTS = [(x, y) for x in (0.8, 0.95, 1.1) for y in (0.0, 0.2, 0.4)]
 AIMS = np.linspace(-0.24, 0.24, 9)
@@ -37,7 +35,7 @@ def shot(bx: float, by: float, aim_y: float, seed: int, screen: bool) -> bool:
     aikhomog.reset(CONFIG, np.random.default_rng(seed))
     L, R = CONFIG.half_length, CONFIG.robot_radius
     aim = math.atan2(aim_y - by, L - bx)
-    back = touching(CONFIG) + 0.001  # the ball on its kicker
+    back = CONFIG.touching + 0.001  # the ball on its kicker
     west = [
         (-1.3, 0.0),
         (bx - back * math.cos(aim), by - back * math.sin(aim)),

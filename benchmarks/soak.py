@@ -167,8 +167,6 @@ class Checker:
         space = env.observation_space(agent)
         self.obs_low, self.obs_high = space.low, space.high
         self.i, self.j = np.triu_indices(2 * c.n_players, 1)
-        cx, cy = c.corner_centre
-        self.corner_centres = np.array([(cx, cy), (-cx, cy), (cx, -cy), (-cx, -cy)])
         if self.rigid:
             from soccer_env.rigid import outline, penetration
 
@@ -235,9 +233,8 @@ class Checker:
                 self.flag("ball_in_robot", step, f"the ball {1000 * ball_in:.1f} mm inside a robot")
             return
         eps = 1e-9
-        corner = np.hypot(
-            np.abs(pos[:, :1]) - self.corner_centres[0, 0], np.abs(pos[:, 1:]) - self.corner_centres[0, 1]
-        ).min()
+        cx, cy = c.corner_centre  # the NE one; |x|, |y| fold the others onto it
+        corner = np.hypot(np.abs(pos[:, 0]) - cx, np.abs(pos[:, 1]) - cy).min()
         wall = max(
             np.abs(pos[:, 0]).max() - (L - R), np.abs(pos[:, 1]).max() - (W - R), c.corner_radius + R - corner
         )

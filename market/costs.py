@@ -15,7 +15,7 @@ weight of (1) as mu_3 and of (2) as mu_4, which makes seven.
 - A clearance is the obstruction of a straight lane (``lane_obstruction``): the sum over robots
   ahead on it of max(0, 1 - perpendicular distance / lane half-width). 0 is a free lane, 1 a robot
   square in the middle of it. For a ball the half-width is the distance at which a robot touches
-  the ball (``touching``) + margin and widens by kick_noise per metre, as a kicked ball's spread
+  the ball (``FieldConfig.touching``) + margin and widens by kick_noise per metre, as a kicked ball's spread
   does; for a robot it is two robot radii + margin.
 
 What each term measures:
@@ -46,13 +46,6 @@ from soccer_env.sensing import TeamView
 
 from market import kernels
 from market.config import MarketConfig
-
-
-def touching(field: FieldConfig) -> float:
-    """Centre-to-centre distance of a robot and a ball on its rim: the robot's radius under
-    SoccerBots' rules, where the ball is a point to robots, plus the ball's radius on the rigid
-    field, where it is a disc (as ``soccer_env.field.Field.kick_reach``)."""
-    return field.robot_radius + (field.ball_radius if field.physics == "rigid" else 0.0)
 
 
 def t_dist(distance, field: FieldConfig):
@@ -118,10 +111,10 @@ class CostEngine:
         offsets = np.where(k % 2, 1.0, -1.0) * ((k + 1) // 2)
         scale = market.aim_span * field.goal_half_width / max(market.aim_points // 2, 1)
         self.aims = np.column_stack([np.full(market.aim_points, field.half_length), offsets * scale])
-        self.ball_lane = touching(field) + market.lane_margin
+        self.ball_lane = field.touching + market.lane_margin
         self.robot_lane = 2 * field.robot_radius + market.lane_margin
         self.spread = field.kick_noise
-        self.kick_offset = touching(field)  # the kicker's centre behind the ball
+        self.kick_offset = field.touching  # the kicker's centre behind the ball
         self._w_es = np.array([market.mu_1, market.mu_2, market.mu_3])
         self._w_def = np.array([market.mu_5, market.mu_6, market.mu_7])
         self._own_goal = field.own_goal
@@ -198,4 +191,4 @@ class CostEngine:
         return out
 
 
-__all__ = ["CostEngine", "TeamCosts", "lane_obstruction", "t_align", "t_dist", "touching"]
+__all__ = ["CostEngine", "TeamCosts", "lane_obstruction", "t_align", "t_dist"]

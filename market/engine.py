@@ -25,7 +25,7 @@ from soccer_env.sensing import TeamView
 
 from market.comm import Award, Radio
 from market.config import MarketConfig
-from market.costs import CostEngine, TeamCosts, touching
+from market.costs import CostEngine, TeamCosts
 from market.plays import Plays
 from market.roles import Role, assign_roles, auction
 
@@ -72,7 +72,7 @@ class Market:
         self.costs = CostEngine(field, self.config)
         self.plays = Plays(field, self.config)
         self.radio = Radio(field.n_players, self.config.comm)
-        self.at_ball = touching(field) + REACH
+        self.at_ball = field.touching + REACH
         """A receiver this close to the ball (centre to centre) has it, m."""
         self.reset(np.random.default_rng(0))
 

@@ -28,7 +28,6 @@ from soccer_env.sensing import TeamView
 
 from market import kernels
 from market.config import MarketConfig
-from market.costs import touching
 from market.roles import Role
 
 
@@ -43,7 +42,7 @@ class Plays:
         self.opp_gains = np.full((n, n), self.config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
-        self.restart_back = touching(field) + self.config.restart_gap  # SECOND, behind the centre
+        self.restart_back = field.touching + self.config.restart_gap  # SECOND, behind the centre
 
     def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""

@@ -232,6 +232,20 @@ class FieldConfig:
         return N_PLAYERS
 
     @property
+    def touching(self) -> float:
+        """Centre-to-centre distance of a robot and a ball on its rim, which is also how far ahead
+        of the robot's centre its kick spot lies: the robot's radius under SoccerBots' rules,
+        where the ball is a point to robots, plus the ball's radius on the rigid field, where it
+        is a disc."""
+        return self.robot_radius + (self.ball_radius if self.physics == "rigid" else 0.0)
+
+    @property
+    def corner_centres(self) -> np.ndarray:
+        """(4, 2) the four corner circles' centres in SoccerBots' object order: NE, NW, SE, SW."""
+        cx, cy = self.corner_centre
+        return np.array([(cx, cy), (-cx, cy), (cx, -cy), (-cx, -cy)], dtype=np.float64)
+
+    @property
     def length(self) -> float:
         return 2 * self.half_length
 

@@ -148,10 +148,14 @@ class Field:
 
     def centre_ball(self) -> None:
         """The ball to the centre at rest and the shot clock restarted; the stall average stays."""
+        self._centre()
+        self._sync()
+
+    def _centre(self) -> None:
+        """``centre_ball`` inside a step, whose end brings the engine and the sensing up to date."""
         self.ball_pos[:] = 0.0
         self.ball_vel[:] = 0.0
         self.clock_steps = 0
-        self._sync()
 
     def place_robot(self, robot: int, position, heading: float) -> None:
         """Put a robot somewhere at rest (for set pieces, tests and pictures)."""
@@ -189,12 +193,9 @@ class Field:
         self.kickable = self.can_kick()
 
     # ------------------------------------------------------------------ sensing helpers
-    #: How far ahead of a robot's centre the centre of a kickable ball lies, beyond its radius:
-    #: 0 where the ball is a point to robots (soccerbots), the ball's radius where it is a disc.
-    kick_reach = 0.0
-
     def can_kick(self) -> np.ndarray:
-        """(10,) bool: the ball's centre is within the kick zone of each robot's kick spot."""
+        """(10,) bool: the ball's centre is within the kick zone of each robot's kick spot, the
+        point ``FieldConfig.touching`` straight ahead of its centre."""
         c = self.config
         out = np.empty(2 * self.n, dtype=bool)
         kernels.kickable(
@@ -202,7 +203,7 @@ class Field:
             self.heading,
             self.ball_pos,
             self.active,
-            c.robot_radius + self.kick_reach,
+            c.touching,
             c.kick_zone,
             out,
         )
@@ -211,7 +212,7 @@ class Field:
     def toucher(self) -> int | None:
         """The robot touching the ball now (its rim within 2 mm of the ball; the nearest), or None."""
         c = self.config
-        reach = c.robot_radius + self.kick_reach + 0.002
+        reach = c.touching + 0.002
         i = kernels.nearest_within(self.robot_pos, self.ball_pos, reach, self.removed)
         return int(i) if i >= 0 else None
 
@@ -258,15 +259,15 @@ class Field:
         c = self.config
         if events.goal is not None:
             self.score[events.goal] += 1
-            self.centre_ball()
+            self._centre()
         elif self.clock_steps > self._shot_clock_steps:
             events.ball_reset = "shot_clock"
-            self.centre_ball()
+            self._centre()
         self.stall_sum = c.stall_decay * self.stall_sum + math.hypot(*(self.ball_pos - before))
         if self.stall_sum < c.stall_threshold:
             if events.goal is None and events.ball_reset is None and self.ball_pos.any():
                 events.ball_reset = "stalled"
-            self.centre_ball()
+            self._centre()
 
     # ------------------------------------------------------------------ branching a game
     def snapshot(self) -> dict:

@@ -66,11 +66,8 @@ class Renderer:
             )
             pygame.draw.line(bg, COLOURS["line"], self.px(s * L, g), self.px(s * L, -g), 2)
         # the corner arcs, filled with wall colour
-        cx, cy = c.corner_centre
-        for sx in (1, -1):
-            for sy in (1, -1):
-                centre = self.px(sx * cx, sy * cy)
-                pygame.draw.circle(bg, COLOURS["wall"], centre, int(c.corner_radius * SCALE))
+        for cx, cy in c.corner_centres:
+            pygame.draw.circle(bg, COLOURS["wall"], self.px(cx, cy), int(c.corner_radius * SCALE))
         pygame.draw.rect(bg, COLOURS["wall"], pygame.Rect(0, 0, self.size[0], int(MARGIN * SCALE)))
         pygame.draw.rect(
             bg,

@@ -473,7 +473,6 @@ class RigidField(Field):
     """The rigid-body field (module docstring). ``reset`` builds a fresh pymunk space."""
 
     physics = "rigid"
-    kick_reach = property(lambda self: self.config.ball_radius)  # the ball is a disc here
 
     def __init__(self, config=None):
         super().__init__(config)

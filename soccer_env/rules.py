@@ -196,10 +196,7 @@ class RulesField(Field):
 
     def __init__(self, config=None):
         super().__init__(config)
-        c = self.config
-        cx, cy = c.corner_centre
-        # SoccerBots' object order: NE, NW, SE, SW
-        self.corners = np.array([(cx, cy), (-cx, cy), (cx, -cy), (-cx, -cy)], dtype=np.float64)
+        self.corners = self.config.corner_centres
 
     def step(self, heading_cmd, speed_cmd, kick_cmd) -> StepEvents:
         c = self.config

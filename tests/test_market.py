@@ -12,10 +12,10 @@ from soccer_env import Field, FieldConfig, TeamView
 import market
 from market import CommConfig, Market, MarketConfig, Role, assign_roles, auction
 from market.comm import Message, Radio
-from market.costs import CostEngine, lane_obstruction, t_align, t_dist, touching
+from market.costs import CostEngine, lane_obstruction, t_align, t_dist
 
 FIELD = FieldConfig()
-TOUCHING = touching(FIELD)  # a ball on a robot's rim: 0.06 m from its centre (a point to robots)
+TOUCHING = FIELD.touching  # a ball on a robot's rim: 0.06 m from its centre (a point to robots)
 FIELD_ROLES = {Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD}
 
 

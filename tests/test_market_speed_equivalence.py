@@ -25,7 +25,6 @@ from soccer_env import FieldConfig, TeamView
 
 import market
 from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role, kernels
-from market.costs import touching
 
 FIELD = FieldConfig()
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
@@ -67,7 +66,7 @@ def score_cost(engine, view: TeamView, j: int, ball) -> tuple[float, np.ndarray,
     lanes = [obstruction(me, a, others, engine.ball_lane, engine.spread) for a in engine.aims]
     k = int(np.argmin(lanes))
     shot = bearing(engine.aims[k] - ball)
-    spot = ball - touching(f) * np.array([math.cos(shot), math.sin(shot)])
+    spot = ball - f.touching * np.array([math.cos(shot), math.sin(shot)])
     to_ball = bearing(ball - me)
     t_dist = math.hypot(*(spot - me)) / f.max_speed
     t_align = (abs(wrapped(to_ball - view.own_heading[j])) + abs(wrapped(shot - to_ball))) / f.max_turn_rate
@@ -119,7 +118,7 @@ def random_views(seed: int, steps: int):
         heading = (heading + rng.normal(0.0, 0.3, n) + np.pi) % (2 * np.pi) - np.pi
         if rng.random() < 0.5:
             k = int(rng.integers(n))
-            ball = own[k] + touching(FIELD) * np.array([np.cos(heading[k]), np.sin(heading[k])])
+            ball = own[k] + FIELD.touching * np.array([np.cos(heading[k]), np.sin(heading[k])])
         else:
             ball = np.clip(ball + rng.normal(0.0, 0.03, 2), -box, box)
         yield TeamView(
@@ -180,7 +179,7 @@ def test_the_auction_on_random_scenes_follows_its_rule_and_awards_live_until_the
             if d.receiver is not None and engine.step % 2:  # now and then the auctioneer lines up its pass
                 a, u = d.auctioneer, d.aims[d.auctioneer] - view.ball
                 u /= math.hypot(*u)
-                view.own_pos[a], view.own_heading[a] = view.ball - touching(FIELD) * u, bearing(u)
+                view.own_pos[a], view.own_heading[a] = view.ball - FIELD.touching * u, bearing(u)
                 view.can_kick[a] = True
             motors = engine.act(view, d, d.roles)
             assert motors.shape == (FIELD.n_players, 3) and np.all(np.abs(motors[:, 0]) <= 1.0)

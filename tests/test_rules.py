@@ -357,8 +357,7 @@ def test_robots_never_overlap_never_enter_a_corner_and_never_pass_x_131_in_rando
     f = Field(CFG)
     f.reset(np.random.default_rng(5))
     rng = np.random.default_rng(6)
-    cx, cy = CFG.corner_centre
-    corners = np.array([(cx, cy), (-cx, cy), (cx, -cy), (-cx, -cy)])
+    corners = CFG.corner_centres
     heading = rng.uniform(-math.pi, math.pi, 2 * N)
     for t in range(3000):
         if t % 20 == 0:  # hold each command a second, so robots reach walls, corners and each other
