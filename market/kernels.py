@@ -246,7 +246,7 @@ def motors(
     mate_gains,
     opp_gains,
     radius,
-    ball_radius,
+    cover,
     kick_zone,
     half_length,
     half_width,
@@ -285,7 +285,7 @@ def motors(
         + inverse_square(pos, robots[n:], opp_gains, radius)
         + _wall_forces(pos, half_length, half_width, walls)
     )
-    free = _free_direction(pos, opp_goal, robots, radius, ball_radius, radius + kick_zone, near)
+    free = _free_direction(pos, opp_goal, robots, radius, cover, radius + kick_zone, near)
     ball = complex(ball_xy[0], ball_xy[1])
     headings, reach = np.empty(n), np.empty(n)
     for k in range(n):

@@ -60,7 +60,7 @@ class Plays:
             self.mate_gains,
             self.opp_gains,
             f.robot_radius,
-            f.ball_radius,
+            f.touching,  # how close to a robot's centre a ball passing it hits it
             f.kick_zone,
             f.half_length,
             f.half_width,

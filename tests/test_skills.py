@@ -26,15 +26,8 @@ def test_kick_spot_lies_behind_the_ball_on_the_line_from_the_aim():
     assert S.kick_spot(np.array([0.2, 0.0]), C.opponents_goal, 0.06) == pytest.approx([0.14, 0.0])
 
 
-def test_behind_the_ball_cone_and_x_tests():
+def test_behind_the_ball_x_test():
     ball = 0j
-    assert S.behind_ball(-0.2 + 0j, ball, GOAL, math.cos(math.radians(30)))
-    assert not S.behind_ball(0.2 + 0j, ball, GOAL, math.cos(math.radians(30)))
-    diagonal = -0.2 - 0.2j  # 45 degrees off the line
-    assert not S.behind_ball(diagonal, ball, GOAL, math.cos(math.radians(30)))
-    assert S.behind_ball(diagonal, ball, GOAL, math.cos(math.radians(60)))
-    pos = np.array([[-0.2, 0.0], [0.2, 0.0]])
-    assert S.behind_ball(pos, np.zeros(2), C.opponents_goal, 0.9).tolist() == [True, False]
     assert S.behind_ball_in_x(-0.05 + 0.3j, ball, R / 2)  # 5 cm behind in x, wherever in y
     assert not S.behind_ball_in_x(-0.02 + 0j, ball, R / 2)  # less than R/2
 
@@ -71,10 +64,10 @@ def test_free_direction_is_straight_when_nothing_blocks():
 
 
 def test_free_direction_passes_the_edge_of_a_blocking_robot():
-    half = math.degrees(math.asin((R + C.ball_radius) / 0.2))  # 23.6 degrees
+    half = math.degrees(math.asin(C.touching / 0.2))  # 17.5 degrees: the ball is a point to robots
     assert abs(_free([0.2 + 0j])) == pytest.approx(half)
     # a second robot covering the left edge: the free direction is the right one
-    second = 0.2 * complex(math.cos(math.radians(40)), math.sin(math.radians(40)))
+    second = 0.2 * complex(math.cos(math.radians(30)), math.sin(math.radians(30)))
     assert _free([0.2 + 0j, second]) == pytest.approx(-half)
 
 
@@ -83,12 +76,12 @@ def _at(degrees, d=0.2):
 
 
 def test_free_direction_counts_touching_robots_even_behind():
-    half = math.degrees(math.asin((R + C.ball_radius) / 0.2))
-    ahead = [_at(0), _at(40), _at(-40), _at(-80)]  # blocked from -80 - half to 40 + half
-    assert _free(ahead) == pytest.approx(40 + half)
-    assert _free(ahead + [_at(100, 0.25)]) == pytest.approx(40 + half)  # behind, not touching
-    touching = _at(100, 2 * R)  # behind but touching: covers 100 +- 41.8 degrees
-    assert _free(ahead + [touching]) == pytest.approx(-80 - half)
+    half = math.degrees(math.asin(C.touching / 0.2))
+    ahead = [_at(a) for a in (0, 30, 60, -30, -60, -85)]  # blocked from -85 - half to 60 + half
+    assert _free(ahead) == pytest.approx(60 + half)
+    assert _free(ahead + [_at(100, 0.25)]) == pytest.approx(60 + half)  # behind, not touching
+    touching = _at(100, 2 * R)  # behind but touching: covers 100 +- 30 degrees
+    assert _free(ahead + [touching]) == pytest.approx(-85 - half)
 
 
 def test_steer_clear_turns_to_the_tangent_of_the_robot_in_the_way():
@@ -123,13 +116,6 @@ def test_back_away_from_the_nearest_robot_too_close():
     )
     assert crowded.tolist() == [True, False]
     assert away[0] == pytest.approx(math.pi)
-
-
-def test_clear_shot_sees_robots_on_the_line_only():
-    pos = np.array([0j])
-    assert S.clear_shot(pos, 1 + 0j, np.array([0.5 + 0.05j]), C).tolist() == [False]
-    assert S.clear_shot(pos, 1 + 0j, np.array([0.5 + 0.09j]), C).tolist() == [True]
-    assert S.clear_shot(pos, 1 + 0j, np.array([-0.5 + 0j, 1.5 + 0j]), C).tolist() == [True]
 
 
 def test_inverse_square_and_wall_forces():

@@ -10,6 +10,8 @@ import math
 import numpy as np
 from numba import njit
 
+from soccer_env.kernels import wrap
+
 TAU = 2 * math.pi
 
 
@@ -71,14 +73,9 @@ def nearest(me, pts, count):
 
 
 @njit(cache=True)
-def wrap0(a):
-    """An angle into [-pi, pi), as the originals' normalize_zero does it (but for pi itself)."""
-    return (a + math.pi) % TAU - math.pi
-
-
-@njit(cache=True)
 def between_posts(bearing, top, bottom):
     """Whether ``bearing`` lies inside the angle between the two post bearings (the originals'
     "0 between the wrapped differences", ends included)."""
-    a, b = wrap0(top - bearing), wrap0(bottom - bearing)
+    # the originals' normalize_zero, but for pi itself
+    a, b = wrap(top - bearing), wrap(bottom - bearing)
     return min(a, b) <= 0.0 <= max(a, b)

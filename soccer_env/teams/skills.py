@@ -137,17 +137,6 @@ def kick_spot(ball, aim, offset: float):
     return ball - offset * unit(np.asarray(aim) - ball)
 
 
-def behind_ball(pos, ball, aim, cos_cone: float):
-    """Whether the ball lies ahead of each player within the cone around the ball-to-aim line
-    whose half-angle has cosine ``cos_cone`` (one point, or (n,) or (n, 2) players)."""
-    if isinstance(pos, complex):
-        to_ball, along = ball - pos, aim - ball
-        return (to_ball * along.conjugate()).real >= cos_cone * abs(to_ball) * abs(along)
-    if not np.iscomplexobj(pos):
-        pos, ball, aim = points(pos), complex(*ball), complex(*aim)
-    return (unit(ball - pos) * np.conj(unit(aim - ball))).real >= cos_cone
-
-
 def behind_ball_in_x(pos, ball: complex, margin: float):
     """Whether the ball and the opponents' goal (at +x) lie on the same side of the player, by at
     least ``margin`` in x (one point or (n,) points)."""
@@ -245,7 +234,7 @@ class BallWatch:
 
 # ------------------------------------------------------------------ robots in the way
 @njit(cache=True)
-def _free_direction(pos, target, robots, R, ball_radius, touching, reach):
+def _free_direction(pos, target, robots, R, cover, touching, reach):
     n, m = pos.shape[0], robots.shape[0]
     out = np.empty(n)
     centre = np.empty(m)
@@ -261,7 +250,7 @@ def _free_direction(pos, target, robots, R, ball_radius, touching, reach):
             gap = d - R
             if gap > 0 and (gap <= touching or (gap < reach and v.real > 0)):
                 centre[k] = math.atan2(v.imag, v.real)
-                half[k] = math.asin(min((R + ball_radius) / max(d, R), 1.0))
+                half[k] = math.asin(min(cover / max(d, R), 1.0))
                 k += 1
         best = 0.0
         best_cost = math.inf
@@ -287,13 +276,14 @@ def _free_direction(pos, target, robots, R, ball_radius, touching, reach):
 
 def free_direction(pos, target: complex, robots, config: FieldConfig, reach: float) -> np.ndarray:
     """(n,) headings: for each player the direction nearest the one towards ``target`` in which a
-    ball it sends off hits no robot (a robot covers its radius plus the ball's).
+    ball it sends off hits no robot (a robot covers ``FieldConfig.touching`` round its centre:
+    its radius where the ball is a point to robots).
 
     The robots that count are those touching the player and those within ``reach`` and ahead,
     towards the target. With every direction blocked, the target's own direction.
     """
     R = config.robot_radius
-    return _free_direction(pos, complex(target), robots, R, config.ball_radius, R + config.kick_zone, reach)
+    return _free_direction(pos, complex(target), robots, R, config.touching, R + config.kick_zone, reach)
 
 
 @njit(cache=True)
@@ -371,27 +361,6 @@ def back_away(pos, robots, config: FieldConfig, gaps) -> tuple[np.ndarray, np.nd
     """(n,) bool and (n,) headings: the players with a robot whose rim is closer than its entry in
     ``gaps`` (m,), and for each the heading straight away from the nearest such robot."""
     return _back_away(pos, robots, config.robot_radius, gaps)
-
-
-@njit(cache=True)
-def _clear_shot(pos, target, robots, R, ball_radius):
-    n = pos.shape[0]
-    clear = np.ones(n, dtype=np.bool_)
-    for i in range(n):
-        ahead = target - pos[i]
-        length = abs(ahead)
-        ahead /= max(length, 1e-12)
-        for j in range(robots.shape[0]):
-            v = (robots[j] - pos[i]) * ahead.conjugate()
-            if abs(v) > R and 0.0 < v.real < length and abs(v.imag) < R + ball_radius:
-                clear[i] = False
-                break
-    return clear
-
-
-def clear_shot(pos, target: complex, robots, config: FieldConfig) -> np.ndarray:
-    """(n,) bool: a ball sent straight from each player at ``target`` passes every robot."""
-    return _clear_shot(pos, complex(target), robots, config.robot_radius, config.ball_radius)
 
 
 # ------------------------------------------------------------------ potential fields
