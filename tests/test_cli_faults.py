@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import typer
+from stops import Interrupted, stop_after
 from typer.testing import CliRunner
 
 from cli.main import app
@@ -17,22 +18,6 @@ from cli.train import TrainConfig, train
 runner = CliRunner()
 TINY = 0.05  # minutes: 60 field steps, the command is under test here
 EVAL = ["eval", "--team", "chaser", "--opponent", "idle", "--minutes", "0.25", "--games", "2"]
-
-
-class Interrupted(Exception):
-    pass
-
-
-def stop_after(n):
-    """on_game hook: the run stops (as if killed) once its ``n``-th game is checkpointed."""
-    seen = []
-
-    def on_game(record):
-        seen.append(record)
-        if len(seen) == n:
-            raise Interrupted
-
-    return on_game
 
 
 def interrupted_run(out: Path, games: int = 3, after: int = 2, **options) -> TrainConfig:

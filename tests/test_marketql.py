@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from stops import Interrupted, stop_after
 from typer.testing import CliRunner
 
 import soccer_env
@@ -226,21 +227,6 @@ def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
         market_team.stalled_resets,
     )
     assert games[0.0].kicks != market_team.kicks
-
-
-class Interrupted(Exception):
-    pass
-
-
-def stop_after(n):
-    seen = []
-
-    def on_game(record):
-        seen.append(record)
-        if len(seen) == n:
-            raise Interrupted
-
-    return on_game
 
 
 def test_train_command_then_resume_continues_without_replaying(tmp_path):

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from fields import parked_field, run
 
 from soccer_env import FieldConfig
 from soccer_env.field import EAST, WEST, Field
@@ -15,23 +16,7 @@ N = CFG.n_players
 
 
 def open_field(config=CFG, seed=0):
-    """A field with every robot parked along the south wall, out of the way."""
-    f = Field(config)
-    f.reset(np.random.default_rng(seed))
-    for i in range(2 * N):
-        f.place_robot(i, (-1.2 + 0.25 * i, -0.68), 0.0)
-    return f
-
-
-def still(f, steps, heading=None, speed=None, kick=None):
-    """Step with everyone holding their heading and standing, unless told otherwise."""
-    events = []
-    for _ in range(steps):
-        h = f.heading.copy() if heading is None else heading
-        s = np.zeros(2 * N) if speed is None else speed
-        k = np.zeros(2 * N, bool) if kick is None else kick
-        events.append(f.step(h, s, k))
-    return events
+    return parked_field(config, seed)
 
 
 def test_kick_rolls_1_25_m_and_stops_after_5_s():
@@ -41,13 +26,13 @@ def test_kick_rolls_1_25_m_and_stops_after_5_s():
     kick = np.zeros(2 * N, bool)
     kick[0] = True
     start = f.ball_pos[0]
-    events = still(f, 1, kick=kick)
+    events = run(f, 1, kick=kick)
     assert events[0].kicker == 0
     assert math.hypot(*f.ball_vel) == pytest.approx(CFG.kick_speed, rel=0.02)
     f.place_robot(0, (-1.2, 0.4), 0.0)  # out of the ball's way
     steps = 1
     while np.any(f.ball_vel != 0) and steps < 400:
-        still(f, 1)
+        run(f, 1)
         steps += 1
     assert f.ball_pos[0] - start == pytest.approx(1.25, rel=0.10)
     assert steps * CFG.dt == pytest.approx(5.0, rel=0.10)
@@ -59,7 +44,7 @@ def test_robot_covers_1_m_in_3_33_s_at_full_speed():
     f.place_robot(3, (-0.6, 0.3), 0.0)
     speed = np.zeros(2 * N)
     speed[3] = 1.0
-    still(f, round(1.0 / CFG.max_speed / CFG.dt), speed=speed)
+    run(f, round(1.0 / CFG.max_speed / CFG.dt), speed=speed)
     assert f.robot_pos[3, 0] - (-0.6) == pytest.approx(1.0, rel=0.05)
 
 
@@ -69,7 +54,7 @@ def test_half_turn_takes_at_least_half_a_second():
     heading[2] = math.pi - 1e-9
     steps = 0
     while abs(f.heading[2]) < math.pi - 1e-6:
-        still(f, 1, heading=heading)
+        run(f, 1, heading=heading)
         steps += 1
     assert steps * CFG.dt >= 0.5 - 1e-9
     assert steps * CFG.dt == pytest.approx(0.5, abs=CFG.dt)
@@ -80,7 +65,7 @@ def test_robot_moves_only_along_its_heading():
     f.place_robot(4, (0.0, 0.2), math.radians(30))
     speed = np.zeros(2 * N)
     speed[4] = 1.0
-    still(f, 10, speed=speed)
+    run(f, 10, speed=speed)
     d = f.robot_pos[4] - np.array([0.0, 0.2])
     assert math.degrees(math.atan2(d[1], d[0])) == pytest.approx(30, abs=0.5)
 
@@ -89,7 +74,7 @@ def test_robot_moves_only_along_its_heading():
 def test_goal_counts_only_inside_the_mouth(y, scores):
     f = open_field(CFG.replace(kick_noise=0.0))
     f.place_ball((1.1, y), (0.5, 0.0))
-    events = still(f, 30)
+    events = run(f, 30)
     goals = [e.goal for e in events if e.goal is not None]
     assert goals == ([WEST] if scores else [])
     if not scores:
@@ -100,7 +85,7 @@ def test_goal_counts_only_inside_the_mouth(y, scores):
 def test_kick_off_after_a_goal_the_conceding_team_kicking_off():
     f = open_field()
     f.place_ball((-1.2, 0.0), (-0.5, 0.0))  # into the west goal: east scores, west kicks off
-    events = still(f, 20)
+    events = run(f, 20)
     assert [e.goal for e in events if e.goal is not None] == [EAST]
     assert f.score.tolist() == [0, 1]
     west = f.robot_pos[:N]
@@ -117,7 +102,7 @@ def test_shot_clock_puts_the_ball_back_at_the_centre():
     cfg = CFG.replace(shot_clock=2.0, ball_friction=0.0)
     f = open_field(cfg)
     f.place_ball((0.3, 0.0), (0.0, 0.2))  # bounces between the side walls forever
-    events = still(f, 60)
+    events = run(f, 60)
     resets = [i for i, e in enumerate(events) if e.ball_reset == "shot_clock"]
     # SoccerBots: the ball goes back in the first update after more than shot_clock seconds of them
     assert resets and resets[0] + 1 == round(cfg.shot_clock / cfg.dt) + 1
@@ -127,7 +112,7 @@ def test_shot_clock_puts_the_ball_back_at_the_centre():
 def test_stalled_ball_is_put_back_at_the_centre():
     f = open_field()
     f.place_ball((0.6, 0.3), stall_sum=0.1)  # as if it had just rolled 1 cm a step
-    events = still(f, 40)
+    events = run(f, 40)
     stalled = [i for i, e in enumerate(events) if e.ball_reset == "stalled"]
     # a still ball adds nothing, so the average decays until it is under the threshold
     decays = math.ceil(math.log(CFG.stall_threshold / 0.1) / math.log(CFG.stall_decay))
@@ -143,7 +128,7 @@ def test_a_moving_robot_pushes_the_ball_no_faster_than_itself():
     speed[1] = 1.0
     peak = 0.0
     for _ in range(40):
-        still(f, 1, speed=speed)
+        run(f, 1, speed=speed)
         peak = max(peak, math.hypot(*f.ball_vel))
     assert f.ball_pos[0] > 0.0  # it was pushed along
     assert peak <= CFG.max_speed * 1.02
@@ -153,7 +138,7 @@ def test_a_standing_robot_stops_the_ball_dead():
     f = open_field(CFG.replace(kick_noise=0.0))
     f.place_robot(2, (0.5, 0.0), math.pi)
     f.place_ball((0.0, 0.0), (0.4, 0.0))
-    still(f, 40)
+    run(f, 40)
     assert abs(f.ball_vel[0]) < 0.02
     assert f.ball_pos[0] < 0.5
 
@@ -162,7 +147,7 @@ def test_corner_arcs_keep_the_ball_out_of_the_corner():
     f = open_field(CFG.replace(ball_friction=0.0))
     f.place_ball((1.0, 0.4), (0.3, 0.3))  # straight at the north-east corner
     for _ in range(60):
-        still(f, 1)
+        run(f, 1)
         cx, cy = CFG.corner_centre
         assert (
             math.hypot(f.ball_pos[0] - cx, f.ball_pos[1] - cy) >= CFG.corner_radius + CFG.ball_radius - 0.003
@@ -211,7 +196,7 @@ def test_a_ball_squeezed_into_a_corner_never_outruns_its_pusher():
     top = 0.0
     for _ in range(40):
         heading[3] = math.atan2(0.70 - f.robot_pos[3, 1], 1.40 - f.robot_pos[3, 0])
-        still(f, 1, heading=heading, speed=speed)
+        run(f, 1, heading=heading, speed=speed)
         top = max(top, math.hypot(*f.ball_vel))
     assert top <= CFG.max_speed + 1e-9
 
@@ -224,7 +209,7 @@ def test_a_kick_uses_the_heading_the_robot_sensed_with():
     f.place_ball((-0.5 + CFG.robot_radius + 0.01, 0.0))
     heading, kick = f.heading.copy(), np.zeros(2 * N, bool)
     heading[0], kick[0] = 1.0, True  # turn a full slew's worth left while kicking
-    events = still(f, 1, heading=heading, kick=kick)
+    events = run(f, 1, heading=heading, kick=kick)
     assert events[0].kicker == 0
     assert math.atan2(f.ball_vel[1], f.ball_vel[0]) == pytest.approx(0.0, abs=1e-9)
 
@@ -235,7 +220,7 @@ def test_a_failed_robot_stands_as_an_obstacle_or_leaves_the_field(remove):
     f.place_robot(2, (0.5, 0.0), math.pi)
     f.disable(2, remove=remove)
     f.place_ball((0.0, 0.0), (0.4, 0.0))
-    still(f, 40, speed=np.ones(2 * N))  # a disabled robot ignores its commands
+    run(f, 40, speed=np.ones(2 * N))  # a disabled robot ignores its commands
     assert not f.active[2] and f.removed[2] == remove
     if remove:
         assert f.ball_pos[0] > 0.6  # rolled through where it stood
@@ -301,7 +286,7 @@ def test_a_robot_driving_into_a_wall_stops_at_it(start, heading):
     speed[3] = 1.0
     deepest = 0.0
     for _ in range(60):
-        still(f, 1, speed=speed)
+        run(f, 1, speed=speed)
         deepest = max(deepest, penetration(OUTLINE, f.robot_pos[3:4], CFG.robot_radius)[0])
     assert deepest <= 1e-6
     assert penetration(OUTLINE, f.robot_pos[3:4], CFG.robot_radius)[0] > -0.002  # it got there
@@ -328,7 +313,7 @@ def test_a_fast_ball_never_ends_a_step_inside_a_wall(offset):
     f.place_ball((0.3 + offset, 0.2 + offset), (0.0, CFG.kick_speed))
     deepest = 0.0
     for _ in range(40):
-        still(f, 1)
+        run(f, 1)
         deepest = max(deepest, into_walls(f)[1])
     assert deepest <= 1e-6
     assert f.ball_vel[1] == pytest.approx(-CFG.kick_speed) or f.ball_vel[1] == pytest.approx(CFG.kick_speed)

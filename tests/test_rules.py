@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from fields import parked_field, run
 
 from soccer_env import FieldConfig, play_match
 from soccer_env.field import EAST, WEST, Field
@@ -16,29 +17,14 @@ from soccer_env.rules import RulesField, ball_update, robots_update
 CFG = FieldConfig()
 QUIET = CFG.replace(kick_noise=0.0, push_noise=0.0)
 N = CFG.n_players
-PARKED_Y = -0.68
 
 
 def open_field(config=QUIET, seed=0, stall_sum=1.0):
-    """A field with every robot parked along the south wall, out of the way, and a stall average
-    high enough that the ball is not put back while a test sets up (unless a test asks)."""
-    f = Field(config)
-    f.reset(np.random.default_rng(seed))
-    for i in range(2 * N):
-        f.place_robot(i, (-1.2 + 0.25 * i, PARKED_Y), 0.0)
+    """A field with the robots parked, and a stall average high enough that the ball is not put
+    back while a test sets up (unless a test asks)."""
+    f = parked_field(config, seed)
     f.place_ball((0.0, 0.3), stall_sum=stall_sum)
     return f
-
-
-def run(f, steps, heading=None, speed=None, kick=None):
-    """Step with everyone holding their heading and standing, unless told otherwise."""
-    events = []
-    for _ in range(steps):
-        h = f.heading.copy() if heading is None else heading
-        s = np.zeros(2 * N) if speed is None else speed
-        k = np.zeros(2 * N, bool) if kick is None else kick
-        events.append(f.step(h, s, k))
-    return events
 
 
 def one(robot, value, default=0.0, dtype=float):
