@@ -95,6 +95,7 @@ class Field:
         self.kickable = np.zeros(2 * n, dtype=bool)
         self.stall_sum = 0.0
         self.clock_steps = 0
+        self.statics: dict = {}  # the teams' per-game shared memory (TeamView.statics)
         self.rng = np.random.default_rng(0)
         self._shot_clock_steps = round(config.shot_clock / config.dt)
         west = np.array(TEAM_ORDER)
@@ -111,6 +112,7 @@ class Field:
         self.removed[:] = False
         self.last_toucher = None
         self.stall_sum = 0.0
+        self.statics = {}
         self._build()
         self.kickoff(kickoff_side)
 

@@ -22,6 +22,7 @@ team's +x axis (the line towards the opponents' goal, the paper's "normal line")
 from __future__ import annotations
 
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 
 import numpy as np
 
@@ -67,6 +68,9 @@ class TeamView:
     side: int = 0
     """The end the team plays: 0 west (its frame is the absolute one), 1 east (mirrored). A few
     classic teams' rules depend on it in ways the mirror cannot hide (docs/teams.md)."""
+    statics: dict = dataclass_field(default_factory=dict)
+    """The game's shared memory, one dict per game (the field's), for what the original's robots
+    share through Java static fields: every team in the game sees the same dict (DTeam's SIDE)."""
 
 
 def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:
@@ -95,6 +99,7 @@ def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
         score=(int(field.score[side]), int(field.score[1 - side])),
         just_scored=just_scored,
         side=side,
+        statics=field.statics,
     )
 
 

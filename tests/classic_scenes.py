@@ -17,9 +17,10 @@ FAR_OWN = [(-1.3, -0.65), (-1.3, 0.65), (-0.9, -0.65), (-0.9, 0.65), (-0.6, -0.6
 FAR_OPP = [(1.3, 0.65), (1.3, -0.65), (0.9, 0.65), (0.9, -0.65), (0.6, 0.65)]
 
 
-def view(own, ball, opp=None, side=0, heading=None, time=1.0, can_kick=None) -> TeamView:
+def view(own, ball, opp=None, side=0, heading=None, time=1.0, can_kick=None, statics=None) -> TeamView:
     """One team's view; ``own``, ``opp`` and ``ball`` absolute, ``heading`` absolute (default:
-    each player faces the goal it attacks)."""
+    each player faces the goal it attacks); ``statics`` the game's shared memory (default: a
+    game of its own)."""
     n = len(own)
     own = np.array([(pt(p).real, pt(p).imag) for p in own])
     opp = np.array([(pt(p).real, pt(p).imag) for p in (FAR_OPP if opp is None else opp)])
@@ -38,6 +39,7 @@ def view(own, ball, opp=None, side=0, heading=None, time=1.0, can_kick=None) -> 
         score=(0, 0),
         just_scored=False,
         side=side,
+        statics={} if statics is None else statics,
     )
 
 

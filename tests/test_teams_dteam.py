@@ -23,12 +23,6 @@ L, R = FIELD.half_length, FIELD.robot_radius
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
 
 
-@pytest.fixture(autouse=True)
-def fresh_static_side(monkeypatch):
-    """Every test starts as a new simulator would: no DTeam configured yet."""
-    monkeypatch.setattr(DTeam, "shared_side", None)
-
-
 def team() -> DTeam:
     t = DTeam()
     t.reset(FIELD, np.random.default_rng(0))
@@ -271,12 +265,35 @@ def test_against_itself_the_west_team_plays_with_the_east_teams_side():
     west, east = team(), team()
     own_w = players(goalie=(-1.30, 0.0))
     own_e = [(-x, y) for x, y in FAR_OWN]
-    ball = (0.5, 0.3)
-    west.act(view(own_w, ball, time=0.0))
-    east.act(view(own_e, ball, side=1, time=0.0))
-    h, s, _ = decode(west.act(view(own_w, ball, time=0.05)))
+    ball, game = (0.5, 0.3), {}
+    west.act(view(own_w, ball, time=0.0, statics=game))
+    east.act(view(own_e, ball, side=1, time=0.0, statics=game))
+    h, s, _ = decode(west.act(view(own_w, ball, time=0.05, statics=game)))
     assert same_angle(h[GOALIE], angle_to((-1.30, 0.0), ball)) and s[GOALIE] == 1.0  # "behind" it
     alone = team()
     alone.act(view(own_w, ball, time=0.0))
     h, _, _ = decode(alone.act(view(own_w, ball, time=0.05)))
     assert same_angle(h[GOALIE], math.atan2(7, -1))  # against another team: its own side
+
+
+def test_games_interleaved_in_one_process_keep_their_own_side():
+    """SIDE is shared within a game, not across games: two games with DTeam at opposite ends,
+    stepped in turn (as vectorised envs are), play as each does alone."""
+    from soccer_env import Field, make_team
+    from soccer_env.sensing import team_view
+
+    def game(dteam_side: int):
+        teams = {dteam_side: make_team("dteam"), 1 - dteam_side: make_team("kechze")}
+        for t in teams.values():
+            t.reset(FIELD, np.random.default_rng(1))
+        pitch = Field(FIELD)
+        pitch.reset(np.random.default_rng(2))
+        for _ in range(300):
+            west, east = (teams[s].act(team_view(pitch, s)) for s in (0, 1))
+            pitch.step_teams(west, east)
+            yield pitch.robot_pos.copy()
+
+    alone = [list(game(0)), list(game(1))]
+    interleaved = list(zip(game(0), game(1)))
+    assert np.array_equal(np.array(alone[0]), np.array([w for w, _ in interleaved]))
+    assert np.array_equal(np.array(alone[1]), np.array([e for _, e in interleaved]))

@@ -14,7 +14,7 @@ kernel (classic.py).
 from __future__ import annotations
 
 import math
-from typing import ClassVar, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -148,14 +148,6 @@ def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R,
 class DTeam(Team):
     name = "dteam"
 
-    shared_side: ClassVar[float | None] = None
-    """The original keeps SIDE in a static field, which every DTeam robot in the simulator shares,
-    set by each robot's configure: all use the value of the last one configured. Against itself
-    both teams therefore play with the east team's +1, which turns the west goalie into a chaser
-    that kicks whenever it can and puts the west backup on the wrong side of the ball. Like the
-    original's, it is shared by the whole process: DTeam games run interleaved in one process, on
-    different ends, would disturb each other's (games one after another do not)."""
-
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
         R = config.robot_radius
@@ -171,12 +163,16 @@ class DTeam(Team):
         )
 
     def side_constant(self, view: TeamView) -> float:
-        """The original's SIDE: -1 for the west team, +1 for the east, set at the start of a game
-        (time 0) in a field shared by every DTeam, as the original's static one is (see
-        ``shared_side``)."""
-        if view.time == 0 or DTeam.shared_side is None:
-            DTeam.shared_side = 1.0 if view.side else -1.0
-        return DTeam.shared_side
+        """The original's SIDE: -1 for the west team, +1 for the east. The original keeps it in a
+        static field, which every DTeam robot in the simulator shares, set by each robot's
+        configure: all use the value of the last one configured. Against itself both teams
+        therefore play with the east team's +1, which turns the west goalie into a chaser that
+        kicks whenever it can and puts the west backup on the wrong side of the ball. Here it lives
+        in the game's ``view.statics``, set at the game's first step (time 0), so games run
+        interleaved in one process keep their own."""
+        if view.time == 0 or "dteam.side" not in view.statics:
+            view.statics["dteam.side"] = 1.0 if view.side else -1.0
+        return view.statics["dteam.side"]
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
