@@ -1,14 +1,23 @@
 """How the ball moves on our field, beside SoccerBots' own figures (ball-statistics.md).
 
-    python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--seeds 1,2]
+    python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--seeds 1-16]
         [--update-order west_first] [--west-end-slip] [--minutes 10] [--workers 2]
 
-Plays the five pairings of classic teams of the reference measurement (seeds 1 and 2, each from
-both ends: 4 ten-minute games a pairing, 20 in all) and, with ``--mirror``, each classic team
-against itself (seeds 1 and 2), on the field of ``--physics``, and prints per game: goals, kicks,
-stall and shot-clock resets, push steps, the share of steps with the ball nearly still (under
-0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds
-are not the same random streams in the two simulators, so compare distributions, not games.
+Plays the five pairings of classic teams of the reference measurement, each seed from both ends
+(SoccerBots measured seeds 1 and 2: 20 ten-minute games), and, with ``--mirror``, each classic team
+against itself, on the field of ``--physics``, and prints per game: goals, kicks, stall and
+shot-clock resets, push steps, the share of steps with the ball nearly still (under 0.05 m/s) and
+the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds are not the same
+random streams in the two simulators, so compare distributions, not games; the default plays 16
+seeds (160 pairing games), since a game's kicks and stall resets are heavy-tailed (below) and a
+20-game mean of ours swings by more than the 30% being judged.
+
+Two states of SoccerBots' rules last long and dominate a mean of counts: a ball trapped among
+robots and kicked or pushed every step, which only the shot clock ends, and a *deadlock*, two
+robots nose to nose over the centre spot with the ball between them, put back by the stall rule
+at every step; each stall reset restarts the shot clock, so nothing ends it. A game is counted as
+deadlocked when the stall rule puts the ball back on more consecutive steps than the shot clock
+lasts; the stall resets of the other games are printed beside all games'.
 The last line is one JSON object over the five pairings' games (``mirror`` holds the mirror games).
 """
 
@@ -65,11 +74,13 @@ def game(args: tuple) -> dict:
     """One game's ball statistics: counts and the (BINS,) speed histogram of its steps."""
     home, away, seed, side, config, cycles = args
     hist = np.zeros(BINS)
-    counts = {"kicks": 0, "push_steps": 0}
+    counts = {"kicks": 0, "push_steps": 0, "stall_run": 0, "longest_stall_run": 0}
 
     def on_step(field, events):
         counts["kicks"] += events.kicks
         counts["push_steps"] += events.pusher is not None
+        counts["stall_run"] = counts["stall_run"] + 1 if events.ball_reset == "stalled" else 0
+        counts["longest_stall_run"] = max(counts["longest_stall_run"], counts["stall_run"])
         speed = float(np.hypot(*field.ball_vel))
         hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
 
@@ -80,6 +91,7 @@ def game(args: tuple) -> dict:
         "stall_resets": r.stalled_resets,
         "clock_resets": r.shot_clock_resets,
         "push_steps": counts["push_steps"],
+        "deadlocked": counts["longest_stall_run"] > round(config.shot_clock / config.dt),
         "steps": r.steps,
         "hist": hist.tolist(),
     }
@@ -95,6 +107,7 @@ def summary(games: list[dict]) -> dict:
         "kicks_per_game": sum(g["kicks"] for g in games) / n,
         "stall_resets_per_game": sum(g["stall_resets"] for g in games) / n,
         "clock_resets_per_game": sum(g["clock_resets"] for g in games) / n,
+        "deadlocked_games": sum(g["deadlocked"] for g in games),
         "push_share": sum(g["push_steps"] for g in games) / steps,
         "still_share": float(hist[0]),
         "speed_hist": [round(float(h), 4) for h in hist],
@@ -110,6 +123,15 @@ def spread(games: list[dict], key: str) -> dict:
     return {"median": float(np.median(x)), "mean_ci95": [round(float(low), 2), round(float(high), 2)]}
 
 
+def parse_seeds(text: str) -> list[int]:
+    """ "1-3,7" -> [1, 2, 3, 7]."""
+    seeds = []
+    for part in text.split(","):
+        first, _, last = part.partition("-")
+        seeds += range(int(first), int(last or first) + 1)
+    return seeds
+
+
 def total_variation(p, q) -> float:
     return 0.5 * float(np.abs(np.asarray(p) - np.asarray(q)).sum())
 
@@ -118,14 +140,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--physics", default="soccerbots", choices=["soccerbots", "rigid"])
     parser.add_argument("--mirror", action="store_true", help="also each classic team against itself")
-    parser.add_argument("--seeds", default="1,2", help="comma-separated game seeds (SoccerBots': 1,2)")
+    parser.add_argument(
+        "--seeds", default="1-16", help="game seeds, comma-separated, ranges as a-b (SoccerBots': 1,2)"
+    )
     parser.add_argument("--update-order", default="west_first", choices=["west_first", "alternate"])
     parser.add_argument("--west-end-slip", action="store_true", help="SoccerBots' west end wall slip")
     parser.add_argument("--minutes", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     cycles = FieldConfig().max_cycles if args.minutes == 10.0 else FieldConfig().cycles(args.minutes)
-    seeds = [int(s) for s in args.seeds.split(",")]
+    seeds = parse_seeds(args.seeds)
     config = FieldConfig(
         physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip
     )
@@ -145,7 +169,7 @@ def main() -> None:
     )
     print(
         f"{'pairing':18s} {'goals':>6s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
-        f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)"
+        f"{'still':>11s} {'push':>11s} {'deadlocked':>10s}   (ours / SoccerBots)"
     )
     for k, (h, a) in enumerate(PAIRINGS):
         s = summary(pairing_games[per_pairing * k : per_pairing * (k + 1)])
@@ -154,6 +178,7 @@ def main() -> None:
             f"{h + ' v ' + a:18s} {s['goals_per_game']:6.1f} {s['kicks_per_game']:5.0f}/{ref[0]:<5.0f}"
             f" {s['stall_resets_per_game']:5.1f}/{ref[1]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[2]:<4.2f}"
             f" {s['still_share']:5.1%}/{ref[3]:<5.1%} {s['push_share']:5.1%}/{ref[4]:<5.1%}"
+            f" {s['deadlocked_games']:4d}/{s['games']:<5d}"
         )
     out = summary(pairing_games)
     out.update(
@@ -173,6 +198,14 @@ def main() -> None:
     for key in ("goals", "kicks", "stall_resets"):
         out[f"{key}_spread"] = s = spread(pairing_games, key)
         print(f"  {key + ' a game':28s} median {s['median']:.1f}, mean's 95% CI {s['mean_ci95']}")
+    free = [g for g in pairing_games if not g["deadlocked"]]
+    out["stall_resets_per_game_undeadlocked"] = summary(free)["stall_resets_per_game"] if free else None
+    share = out["deadlocked_games"] / len(pairing_games)
+    print(
+        f"  deadlocked games             {out['deadlocked_games']} of {len(pairing_games)}; stall resets a game"
+        f" in the others {out['stall_resets_per_game_undeadlocked']:.1f}; at that rate SoccerBots' 20"
+        f" games hold none with probability {(1 - share) ** 20:.2f}"
+    )
     print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
     print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
     print("    SoccerBots " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS["speed_hist"]))

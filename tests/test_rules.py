@@ -480,3 +480,22 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
         assert pushers[0] == pushers[1]
         for a, b in zip(*states):
             np.testing.assert_allclose(a, b, atol=1e-14)
+
+
+@pytest.mark.parametrize("config", [CFG, QUIET], ids=["noise", "quiet"])
+def test_two_robots_nose_to_nose_over_the_centre_spot_hold_the_ball_there_for_good(config):
+    """Sections 3.4, 4.1, 4.2, 6.7, 6.8 together: robots pressing at full speed at each other over a
+    stalled ball cancel their moves (3.4) but push from their intended centres (4.1), the east one
+    last; the ball's own move runs into the west robot and is dropped (4.2), so the stall average
+    stays under 0.01 and the ball goes back to the spot at every step, which restarts the shot
+    clock (6.7): a deadlock that lasts as long as the robots keep pressing."""
+    f = open_field(config, stall_sum=0.0)
+    f.place_robot(0, (-0.0605, 0.0), 0.0)
+    f.place_robot(N, (0.0605, 0.002), math.pi)
+    f.place_ball((0.0, 0.0))
+    heading, speed = f.heading.copy(), one(0, 1.0) + one(N, 1.0)
+    events = run(f, 1500, heading=heading, speed=speed)
+    np.testing.assert_allclose(f.robot_pos[[0, N]], [[-0.0605, 0.0], [0.0605, 0.002]])
+    assert all(e.ball_reset == "stalled" for e in events[1:])
+    assert f.clock_steps <= 1 and f.stall_sum < CFG.stall_threshold
+    assert np.linalg.norm(f.ball_pos - [0.0605 - 0.015, 0.002]) == pytest.approx(CFG.robot_radius)
