@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from scenes import CONFIG, GOAL, R, bearing, decide, same_heading, unit, view
+from scenes import CONFIG, FAR_OPPONENTS, GOAL, R, bearing, decide, same_heading, unit, view
 
 from soccer_env.teams.aikhomog import free_direction, goalie_spot, kick_position
 
@@ -229,3 +229,24 @@ def test_the_two_ends_play_the_same_scene_differently():
     west = decide("aikhomog", view(own, ball, opp=opp, can_kick={4}))[4]
     east = decide("aikhomog", view(own, ball, opp=opp, can_kick={4}, side=1))[4]
     assert west[2] and not east[2]  # west kicks along the line; east's free direction turned away
+
+
+def test_robots_are_sensed_in_file_order_players_1_to_4_then_0():
+    # the sensors list each team's robots in description-file order, players 1, 2, 3, 4, then 0
+    # (soccerbots.md section 7), and the free direction's list depends on the order: two touching
+    # opponents, 0 just south of me and 3 just north, block 99 degrees either side of each. Their
+    # arcs overlap so that each covers both edges of the other, and merging the later-sensed arc
+    # into the first hands the first all the later one's edges: the list holds player 0's arc,
+    # -187 (i.e. 173) to 11 degrees, whose nearer edge to the straight line is 11 degrees.
+    # Sensed in number order, player 3's arc, -6 to 192 degrees, would win and send me to -6.
+    own = list(SPREAD)
+    me = own[4] = 0.4 + 0j
+    p0 = 0.125 * complex(math.cos(math.radians(-88)), math.sin(math.radians(-88)))
+    p3 = 0.13 * complex(math.cos(math.radians(93)), math.sin(math.radians(93)))
+    opp = [me + p0, FAR_OPPONENTS[1], FAR_OPPONENTS[2], me + p3, FAR_OPPONENTS[4]]
+    ball = me + 0.25 + 0.02j
+    for side in (0, 1):  # the mirror image at the east end merges the same way
+        out = decide("aikhomog", view(own, ball, opp=opp, side=side))
+        assert chasers(out) == [4]
+        heading, speed, kick = out[4]
+        assert same_heading(heading, math.radians(-88 + 99)) and speed == 1.0 and not kick

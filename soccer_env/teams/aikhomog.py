@@ -194,10 +194,13 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
         me = pos[i]
         b = ball - me
         k = 0
-        for j in range(n_opp):
-            others[k] = opp[j] - me
+        # as the original senses them: in description-file order, players 1, 2, 3, 4, then 0
+        # (field.TEAM_ORDER); the free direction's obstacle list depends on the order
+        for jj in range(n_opp):
+            others[k] = opp[(jj + 1) % n_opp] - me
             k += 1
-        for j in range(n):
+        for jj in range(n):
+            j = (jj + 1) % n
             if j != i and not alone:
                 others[k] = pos[j] - me
                 k += 1
