@@ -123,6 +123,17 @@ def spread(games: list[dict], key: str) -> dict:
     return {"median": float(np.median(x)), "mean_ci95": [round(float(low), 2), round(float(high), 2)]}
 
 
+def sample_chance(games: list[dict], key: str, target: float, within: float = 0.3) -> float:
+    """The chance that a sample the size of SoccerBots' (each pairing from both ends on two
+    seeds: 20 games) drawn from ``games`` (the pairings' games, in job order) has a mean within
+    ``within`` of ``target``: whether SoccerBots' figure is a likely draw from our distribution.
+    5,000 seeded resamples, stratified by pairing and end like the reference measurement."""
+    x = np.array([g[key] for g in games], dtype=float).reshape(len(PAIRINGS), -1, 2)  # pairing, seed, end
+    seeds = np.random.default_rng(0).integers(0, x.shape[1], (5000, len(PAIRINGS), 2, 2))
+    draws = x[np.arange(len(PAIRINGS))[None, :, None, None], seeds, np.arange(2)[None, None, None, :]]
+    return float(np.mean(np.abs(draws.mean(axis=(1, 2, 3)) - target) <= within * target))
+
+
 def parse_seeds(text: str) -> list[int]:
     """ "1-3,7" -> [1, 2, 3, 7]."""
     seeds = []
@@ -205,6 +216,15 @@ def main() -> None:
         f"  deadlocked games             {out['deadlocked_games']} of {len(pairing_games)}; stall resets a game"
         f" in the others {out['stall_resets_per_game_undeadlocked']:.1f}; at that rate SoccerBots' 20"
         f" games hold none with probability {(1 - share) ** 20:.2f}"
+    )
+    out["soccerbots_sized_sample_within_30pct"] = chance = {
+        key: sample_chance(pairing_games, key, SOCCERBOTS[f"{key}_per_game"])
+        for key in ("goals", "kicks", "stall_resets")
+    }
+    print(
+        "  a 20-game sample like SoccerBots' (each pairing, two seeds, both ends) drawn from these games"
+        " has its mean within 30% of SoccerBots' figure with probability: "
+        + ", ".join(f"{key} {p:.2f}" for key, p in chance.items())
     )
     print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
     print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
