@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from scenes import CONFIG, FAR_OPPONENTS, GOAL, R, bearing, decide, same_heading, unit, view
+from scenes import CONFIG, FAR_OPPONENTS, GOAL, R, bearing, decide, same_angle, unit, view
 
 from soccer_env.teams.aikhomog import free_direction, goalie_spot, kick_position
 
@@ -130,7 +130,7 @@ def test_a_chaser_that_cannot_kick_drives_to_the_kick_position():
     own = list(SPREAD)
     me = own[4] = 0.1 + 0.0j
     heading, speed, kick = decide("aikhomog", view(own, ball))[4]
-    assert same_heading(heading, bearing(kp(ball - me, GOAL - me)))
+    assert same_angle(heading, bearing(kp(ball - me, GOAL - me)), tol=1e-6)
     assert speed == 1.0 and not kick
 
 
@@ -143,9 +143,9 @@ def test_a_chaser_kicks_only_with_the_ball_within_15_degrees_of_the_free_directi
         heading, speed, kick = decide("aikhomog", view(own, me + b, can_kick={4}))[4]
         assert kick == kicks and speed == 1.0
         if kicks:
-            assert same_heading(heading, bearing(kp(b, GOAL - me)), 1e-5)
+            assert same_angle(heading, bearing(kp(b, GOAL - me)))
         else:
-            assert same_heading(heading, -free)  # the free direction reflected in the x-axis
+            assert same_angle(heading, -free, tol=1e-6)  # the free direction reflected in the x-axis
 
 
 def test_the_kick_aims_along_the_free_direction_even_when_the_aim_fell_back_to_the_goal():
@@ -159,10 +159,10 @@ def test_the_kick_aims_along_the_free_direction_even_when_the_aim_fell_back_to_t
     heading, _, kick = decide("aikhomog", view(own, me + b, opp=opp, can_kick={4}))[4]
     assert kick
     f = abs(g) * complex(math.cos(free), math.sin(free))
-    assert same_heading(heading, bearing(kp(b, f)), 1e-5)
+    assert same_angle(heading, bearing(kp(b, f)))
     # without the kick, it drives to the kick position for the goal centre, 139 degrees off f
     heading, _, _ = decide("aikhomog", view(own, me + b, opp=opp))[4]
-    assert same_heading(heading, fd(kp(b, g), touching, *(o - me for o in opp[1:])), 1e-5)
+    assert same_angle(heading, fd(kp(b, g), touching, *(o - me for o in opp[1:])))
 
 
 def force(me: complex, mates: list[complex], ball: complex) -> complex:
@@ -190,7 +190,7 @@ def test_a_field_player_moves_at_half_speed_along_its_force():
     f = force(own[0], own[1:], ball)
     assert abs(f) > 1.0
     heading, speed, kick = out[0]
-    assert same_heading(heading, bearing(f), 1e-5) and speed == 0.5 and not kick
+    assert same_angle(heading, bearing(f)) and speed == 0.5 and not kick
 
 
 def test_a_field_player_on_a_spot_or_under_a_weak_force_stands_facing_the_ball():
@@ -202,14 +202,14 @@ def test_a_field_player_on_a_spot_or_under_a_weak_force_stands_facing_the_ball()
     assert chasers(out) == [1]
     for i in (0, 2, 3):  # each holds a spot
         heading, speed, _ = out[i]
-        assert speed == 0.0 and same_heading(heading, bearing(ball - own[i]))
+        assert speed == 0.0 and same_angle(heading, bearing(ball - own[i]), tol=1e-6)
     # player 4 where the teammates' and the walls' forces balance under 1.0 (every spot is held)
     grid = [complex(x, y) for x in np.linspace(-0.5, 0.8, 27) for y in np.linspace(-0.6, 0.1, 15)]
     weak = [z for z in grid if abs(force(z, own[:4], ball)) < 0.9 and abs(z - ball) > 0.4]
     assert weak
     own[4] = weak[0]
     heading, speed, _ = decide("aikhomog", view(own, ball))[4]
-    assert speed == 0.0 and same_heading(heading, bearing(ball - own[4]))
+    assert speed == 0.0 and same_angle(heading, bearing(ball - own[4]), tol=1e-6)
 
 
 def test_the_first_step_everyone_chases():
@@ -227,7 +227,7 @@ def test_the_two_ends_play_the_same_scene_differently():
     opp = [me + 0.2 - 0.05j, me + 0.1 + 0.27j, -1.25 + 0.65j, -1.25 - 0.65j, -1.1 + 0.65j]
     ball = me + 0.5 + 0.0j
     west = decide("aikhomog", view(own, ball, opp=opp, can_kick={4}))[4]
-    east = decide("aikhomog", view(own, ball, opp=opp, can_kick={4}, side=1))[4]
+    east = decide("aikhomog", view(own, ball, opp=opp, can_kick={4}, side=1, frame="own"))[4]
     assert west[2] and not east[2]  # west kicks along the line; east's free direction turned away
 
 
@@ -246,7 +246,7 @@ def test_robots_are_sensed_in_file_order_players_1_to_4_then_0():
     opp = [me + p0, FAR_OPPONENTS[1], FAR_OPPONENTS[2], me + p3, FAR_OPPONENTS[4]]
     ball = me + 0.25 + 0.02j
     for side in (0, 1):  # the mirror image at the east end merges the same way
-        out = decide("aikhomog", view(own, ball, opp=opp, side=side))
+        out = decide("aikhomog", view(own, ball, opp=opp, side=side, frame="own"))
         assert chasers(out) == [4]
         heading, speed, kick = out[4]
-        assert same_heading(heading, math.radians(-88 + 99)) and speed == 1.0 and not kick
+        assert same_angle(heading, math.radians(-88 + 99), tol=1e-6) and speed == 1.0 and not kick

@@ -3,7 +3,7 @@ distance, the teammate turn-away, full speed, kick whenever it can."""
 
 import math
 
-from scenes import GOAL, OWN_GOAL, R, bearing, decide, same_heading, unit, view
+from scenes import GOAL, OWN_GOAL, R, bearing, decide, same_angle, unit, view
 
 BALL = 0.2 + 0.4j
 K = BALL + R * unit(BALL - GOAL)  # the kick spot
@@ -18,7 +18,7 @@ def test_far_from_the_ball_each_keeps_its_post_and_the_wings_leave_the_field():
     assert north.imag > 0.7625  # the original does not clip the posts to the field
     expected = [(OWN_GOAL + BALL) / 2, P, north, K, south]  # player 3 goes for the kick spot
     for (heading, speed, kick), me, target in zip(out, own, expected):
-        assert same_heading(heading, bearing(target - me))
+        assert same_angle(heading, bearing(target - me), tol=1e-6)
         assert speed == 1.0 and kick
 
 
@@ -27,7 +27,7 @@ def test_near_the_ball_it_drives_straight_at_the_kick_spot_from_either_side():
     # towards the spot behind it, pushing the ball back at its own goal (no curling round)
     own = [-1.2 + 0j, BALL + 0.4, -0.9 - 0.6j, -0.6 - 0.2j, 0.8 - 0.7j]
     heading, speed, kick = decide("basic", view(own, BALL))[1]
-    assert same_heading(heading, bearing(K - own[1]))
+    assert same_angle(heading, bearing(K - own[1]), tol=1e-6)
     assert abs(math.remainder(heading - math.pi, 2 * math.pi)) < 0.05  # back towards its own goal
     assert speed == 1.0 and kick
 
@@ -50,7 +50,7 @@ def test_distance_thresholds_by_player():
         own = [-1.25 + 0.6j, 0.9 + 0.6j, 0.9 - 0.6j, -1.25 + 0.2j, 0.3 + 0.7j]  # out of the way
         own[player] = -d * complex(math.cos(0.6), math.sin(0.6))  # south-west of the ball
         heading, _, _ = decide("basic", view(own, ball))[player]
-        assert same_heading(heading, bearing(target - own[player])), (player, d)
+        assert same_angle(heading, bearing(target - own[player]), tol=1e-6), (player, d)
 
 
 def test_a_teammate_within_0_3_turns_every_player_but_the_lead_forward_away():
@@ -58,8 +58,8 @@ def test_a_teammate_within_0_3_turns_every_player_but_the_lead_forward_away():
     own = [-1.2 + 0j, 0.1 - 0.05j, 0.7 + 0.7j, -0.1 + 0.05j, 0.7 - 0.7j]
     ball = -0.1 + 0.13j
     out = decide("basic", view(own, ball))
-    assert same_heading(out[1][0], bearing(own[1] - own[3]))  # away, even at the ball
-    assert same_heading(out[3][0], bearing(ball - own[3]))  # the lead forward: at the ball
+    assert same_angle(out[1][0], bearing(own[1] - own[3]), tol=1e-6)  # away, even at the ball
+    assert same_angle(out[3][0], bearing(ball - own[3]), tol=1e-6)  # the lead forward: at the ball
     assert out[1][1] == 1.0
 
 
@@ -70,5 +70,5 @@ def test_the_first_step_sees_no_teammates():
     k = ball + R * unit(ball - GOAL)
     first = decide("basic", view(own, ball, time=0.0))[1]
     later = decide("basic", view(own, ball, time=0.05))[1]
-    assert same_heading(first[0], bearing(k - own[1]))
-    assert same_heading(later[0], math.pi)  # away from player 3, straight back
+    assert same_angle(first[0], bearing(k - own[1]), tol=1e-6)
+    assert same_angle(later[0], math.pi, tol=1e-6)  # away from player 3, straight back

@@ -2,7 +2,7 @@
 
 import math
 
-from scenes import GOAL, OWN_GOAL, R, bearing, decide, same_heading, unit, view
+from scenes import GOAL, OWN_GOAL, R, bearing, decide, same_angle, unit, view
 
 #: Teammates parked at the west end, beyond the avoidance sphere (rim 1.0) of a player east of
 #: x = 0 (a test moves the players it looks at).
@@ -15,7 +15,7 @@ def clip(v: complex) -> complex:
 
 def check(out, expected: complex):
     heading, speed, kick = out
-    assert same_heading(heading, bearing(expected))
+    assert same_angle(heading, bearing(expected), tol=1e-6)
     assert math.isclose(speed, abs(expected), rel_tol=1e-6)
     assert kick
 
@@ -60,8 +60,8 @@ def test_a_teammate_inside_the_safety_zone_makes_a_player_flee_at_full_speed():
     own = list(PARKED)
     own[1], own[2] = 0.1 + 0j, 0.1 + 0.2j  # rims 0.08 apart, under the safety distance 0.16
     out = decide("schema", view(own, ball))
-    assert same_heading(out[1][0], -math.pi / 2)  # straight away from player 2
-    assert same_heading(out[2][0], math.pi / 2)
+    assert same_angle(out[1][0], -math.pi / 2, tol=1e-6)  # straight away from player 2
+    assert same_angle(out[2][0], math.pi / 2, tol=1e-6)
     assert out[1][1] == 1.0 and out[2][1] == 1.0
 
 
@@ -106,5 +106,5 @@ def test_a_forward_behind_the_ball_makes_for_the_kick_spot_at_full_length_to_the
 def test_the_first_step_every_robot_drives_east_at_full_speed():
     own = [-1.2 + 0j, -0.5 + 0j, -0.15 + 0.5j, -0.15 + 0j, -0.15 - 0.5j]
     for side, east in ((0, 0.0), (1, math.pi)):  # absolute east, in the team's own frame
-        for heading, speed, _ in decide("schema", view(own, 0j, time=0.0, side=side)):
-            assert same_heading(heading, east) and speed == 1.0
+        for heading, speed, _ in decide("schema", view(own, 0j, time=0.0, side=side, frame="own")):
+            assert same_angle(heading, east, tol=1e-6) and speed == 1.0
