@@ -4,10 +4,10 @@ import math
 
 import numpy as np
 import pytest
-from classic_scenes import (
+from scenes import (
+    CONFIG,
     FAR_OPP,
     FAR_OWN,
-    FIELD,
     angle_to,
     decode,
     pt,
@@ -18,18 +18,18 @@ from classic_scenes import (
 
 from soccer_env.teams.brian import BrianTeam
 
-L, R = FIELD.half_length, FIELD.robot_radius
+L, R = CONFIG.half_length, CONFIG.robot_radius
 ME = 1  # the player each scene is about; the others are parked far away unless placed
 
 
-def act(me, ball, others=None, opp=None, side=0, **kw):
+def act(me, ball, others=None, opp=FAR_OPP, side=0, **kw):
     """Player 1 at ``me``, the others at FAR_OWN or ``others`` {player: position}."""
     own = list(FAR_OWN)
     own[ME] = me
     for i, p in (others or {}).items():
         own[i] = p
     team = BrianTeam()
-    team.reset(FIELD, np.random.default_rng(0))
+    team.reset(CONFIG, np.random.default_rng(0))
     h, s, k = decode(team.act(view(own, ball, opp=opp, side=side, **kw)), side)
     assert list(s) == [1.0] * 5  # always full speed
     return h[ME], k[ME]
@@ -43,7 +43,7 @@ def approach(me, ball) -> float:
 # ------------------------------------------------------------------ having the ball
 def test_with_the_ball_inside_its_post_wedge_it_drives_at_the_ball_not_the_goal():
     me, ball = (0.0, 0.0), (0.1, 0.01)  # bearing 0.0997; posts at +-0.152
-    h, k = act(me, ball, can_kick=[True] * 5)
+    h, k = act(me, ball, can_kick=range(5))
     assert same_angle(h, angle_to(me, ball)) and not k
 
 
@@ -57,7 +57,7 @@ def test_a_near_ball_outside_the_post_wedge_is_not_had_and_the_chaser_swerves():
 def test_it_shoots_only_inside_the_disc_of_0_15_round_half_the_goal(me, shoots):
     """The code tests |G - 2M| < 0.3: from 0.27 in front of the goal it does not shoot."""
     ball = (me[0] + 0.1, 0.0)
-    h, k = act(me, ball, can_kick=[True] * 5)
+    h, k = act(me, ball, can_kick=range(5))
     assert same_angle(h, 0.0) and k == shoots
 
 
@@ -65,14 +65,14 @@ def test_it_shoots_only_inside_the_disc_of_0_15_round_half_the_goal(me, shoots):
 def test_it_clears_only_from_its_own_goal_box(x, clears):
     me = (x, 0.3)
     ball = (x + 0.1, 0.3 - 0.1 * math.tan(0.12))  # bearing -0.12, inside the post wedge
-    h, k = act(me, ball, can_kick=[True] * 5)
+    h, k = act(me, ball, can_kick=range(5))
     assert same_angle(h, angle_to(me, ball)) and k == clears
 
 
 # ------------------------------------------------------------------ the chaser
 def test_chaser_runs_to_0_08_behind_the_ball_in_x():
     me, ball = (-0.5, 0.3), (0.0, 0.0)
-    h, k = act(me, ball, can_kick=[True] * 5)
+    h, k = act(me, ball, can_kick=range(5))
     assert same_angle(h, angle_to(me, (-0.08, 0.0))) and not k
 
 
@@ -143,13 +143,11 @@ def test_the_east_team_plays_the_mirror_image():
     opp = [(1.2, 0.0), (0.75, 0.05), (0.2, 0.5), (-0.3, -0.3), (0.12, -0.05)]
     ball = (0.7, 0.0)
     team = BrianTeam()
-    team.reset(FIELD, np.random.default_rng(0))
-    west = decode(team.act(view(own, ball, opp=opp, can_kick=[True] * 5)))
+    team.reset(CONFIG, np.random.default_rng(0))
+    west = decode(team.act(view(own, ball, opp=opp, can_kick=range(5))))
     mirror = [(-x, y) for x, y in own], [(-x, y) for x, y in opp], (-ball[0], ball[1])
     east = decode(
-        team.act(
-            view(mirror[0], mirror[2], opp=mirror[1], side=1, heading=[math.pi] * 5, can_kick=[True] * 5)
-        ),
+        team.act(view(mirror[0], mirror[2], opp=mirror[1], side=1, heading=[math.pi] * 5, can_kick=range(5))),
         1,
     )
     assert all(same_angle(e, math.pi - w) for w, e in zip(west[0], east[0]))

@@ -5,10 +5,10 @@ import math
 
 import numpy as np
 import pytest
-from classic_scenes import (
+from scenes import (
+    CONFIG,
     FAR_OPP,
     FAR_OWN,
-    FIELD,
     angle_to,
     decode,
     pt,
@@ -19,13 +19,13 @@ from classic_scenes import (
 
 from soccer_env.teams.dteam import DTeam
 
-L, R = FIELD.half_length, FIELD.robot_radius
+L, R = CONFIG.half_length, CONFIG.robot_radius
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
 
 
 def team() -> DTeam:
     t = DTeam()
-    t.reset(FIELD, np.random.default_rng(0))
+    t.reset(CONFIG, np.random.default_rng(0))
     return t
 
 
@@ -37,8 +37,8 @@ def players(**at):
     return own
 
 
-def act(own, ball, side=0, **kw):
-    return decode(team().act(view(own, ball, side=side, **kw)), side)
+def act(own, ball, side=0, opp=FAR_OPP, **kw):
+    return decode(team().act(view(own, ball, opp=opp, side=side, **kw)), side)
 
 
 def beside(ball, turn: int, side: int = 0) -> complex:
@@ -51,14 +51,14 @@ def beside(ball, turn: int, side: int = 0) -> complex:
 # ------------------------------------------------------------------ the goalie
 def test_goalie_charges_a_ball_behind_it_and_kicks_whatever_way_it_faces():
     own = players(goalie=(-1.25, 0.0))
-    h, s, k = act(own, (-1.3, 0.1), heading=[math.pi / 2] * 5, can_kick=[True] * 5)
+    h, s, k = act(own, (-1.3, 0.1), heading=[math.pi / 2] * 5, can_kick=range(5))
     assert same_angle(h[GOALIE], angle_to((-1.25, 0.0), (-1.3, 0.1))) and s[GOALIE] == 1.0
     assert k[GOALIE]
 
 
 def test_goalie_out_of_its_box_heads_for_the_goal_centre_without_kicking():
     own = players(goalie=(-1.0, 0.3))
-    h, s, k = act(own, (0.5, 0.0), can_kick=[True] * 5)
+    h, s, k = act(own, (0.5, 0.0), can_kick=range(5))
     assert same_angle(h[GOALIE], angle_to((-1.0, 0.3), (-L, 0.0))) and s[GOALIE] == 1.0
     assert not k[GOALIE]
 
@@ -89,7 +89,7 @@ def test_goalie_stands_when_level_with_the_ball_within_0_009():
 # ------------------------------------------------------------------ the driver's charge and kick
 def test_west_driver_charges_and_kicks_from_south_of_the_goal_line():
     me = (0.7, -0.1)
-    h, s, k = act(players(driver=me), (0.8, -0.085), heading=[0.1] * 5, can_kick=[True] * 5)
+    h, s, k = act(players(driver=me), (0.8, -0.085), heading=[0.1] * 5, can_kick=range(5))
     assert same_angle(h[DRIVER], angle_to(me, (L, 0))) and s[DRIVER] == 1.0
     assert k[DRIVER]
 
@@ -98,7 +98,7 @@ def test_west_driver_north_of_the_goal_line_charges_but_never_kicks():
     """Its heading lies in [0, 2pi) and the goal's bearing is negative: the raw test fails."""
     me = (0.7, 0.1)
     goal = angle_to(me, (L, 0))
-    h, _, k = act(players(driver=me), (0.8, 0.085), heading=[goal] * 5, can_kick=[True] * 5)
+    h, _, k = act(players(driver=me), (0.8, 0.085), heading=[goal] * 5, can_kick=range(5))
     assert same_angle(h[DRIVER], goal)
     assert not k[DRIVER]
 
@@ -106,11 +106,11 @@ def test_west_driver_north_of_the_goal_line_charges_but_never_kicks():
 def test_east_driver_charges_only_from_north_and_never_kicks():
     me = (-0.7, 0.1)
     goal = angle_to(me, (-L, 0))
-    h, _, k = act(players(driver=me), (-0.8, 0.085), side=1, heading=[goal] * 5, can_kick=[True] * 5)
+    h, _, k = act(players(driver=me), (-0.8, 0.085), side=1, heading=[goal] * 5, can_kick=range(5))
     assert same_angle(h[DRIVER], goal) and not k[DRIVER]
     # the mirror image south of the line does not charge: it gets behind the ball instead
     me, ball = (-0.7, -0.1), (-0.8, -0.085)
-    h, _, k = act(players(driver=me), ball, side=1, heading=[math.pi] * 5, can_kick=[True] * 5)
+    h, _, k = act(players(driver=me), ball, side=1, heading=[math.pi] * 5, can_kick=range(5))
     assert not same_angle(h[DRIVER], angle_to(me, (-L, 0)), tol=1e-2) and not k[DRIVER]
 
 
@@ -266,13 +266,13 @@ def test_against_itself_the_west_team_plays_with_the_east_teams_side():
     own_w = players(goalie=(-1.30, 0.0))
     own_e = [(-x, y) for x, y in FAR_OWN]
     ball, game = (0.5, 0.3), {}
-    west.act(view(own_w, ball, time=0.0, statics=game))
-    east.act(view(own_e, ball, side=1, time=0.0, statics=game))
-    h, s, _ = decode(west.act(view(own_w, ball, time=0.05, statics=game)))
+    west.act(view(own_w, ball, opp=FAR_OPP, time=0.0, statics=game))
+    east.act(view(own_e, ball, opp=FAR_OPP, side=1, time=0.0, statics=game))
+    h, s, _ = decode(west.act(view(own_w, ball, opp=FAR_OPP, time=0.05, statics=game)))
     assert same_angle(h[GOALIE], angle_to((-1.30, 0.0), ball)) and s[GOALIE] == 1.0  # "behind" it
     alone = team()
-    alone.act(view(own_w, ball, time=0.0))
-    h, _, _ = decode(alone.act(view(own_w, ball, time=0.05)))
+    alone.act(view(own_w, ball, opp=FAR_OPP, time=0.0))
+    h, _, _ = decode(alone.act(view(own_w, ball, opp=FAR_OPP, time=0.05)))
     assert same_angle(h[GOALIE], math.atan2(7, -1))  # against another team: its own side
 
 
@@ -285,8 +285,8 @@ def test_games_interleaved_in_one_process_keep_their_own_side():
     def game(dteam_side: int):
         teams = {dteam_side: make_team("dteam"), 1 - dteam_side: make_team("kechze")}
         for t in teams.values():
-            t.reset(FIELD, np.random.default_rng(1))
-        pitch = Field(FIELD)
+            t.reset(CONFIG, np.random.default_rng(1))
+        pitch = Field(CONFIG)
         pitch.reset(np.random.default_rng(2))
         for _ in range(300):
             west, east = (teams[s].act(team_view(pitch, s)) for s in (0, 1))

@@ -5,10 +5,10 @@ import math
 
 import numpy as np
 import pytest
-from classic_scenes import (
+from scenes import (
+    CONFIG,
     FAR_OPP,
     FAR_OWN,
-    FIELD,
     angle_to,
     decode,
     pt,
@@ -19,7 +19,7 @@ from classic_scenes import (
 
 from soccer_env.teams.kechze import Kechze
 
-L, R = FIELD.half_length, FIELD.robot_radius
+L, R = CONFIG.half_length, CONFIG.robot_radius
 GOALIE, ME, BLOCKER = 0, 1, 4
 AIM = complex(L, -0.12)  # GoBehindBall's line runs from here through the ball
 NO_KEEPER = [(0.9, 0.65), (0.9, -0.65), (0.6, 0.65), (0.6, -0.65), (0.3, 0.65)]
@@ -27,7 +27,7 @@ NO_KEEPER = [(0.9, 0.65), (0.9, -0.65), (0.6, 0.65), (0.6, -0.65), (0.3, 0.65)]
 
 def team() -> Kechze:
     t = Kechze()
-    t.reset(FIELD, np.random.default_rng(0))
+    t.reset(CONFIG, np.random.default_rng(0))
     return t
 
 
@@ -41,8 +41,8 @@ def placed(me=None, **others):
     return own
 
 
-def act(own, ball, t=None, side=0, **kw):
-    return decode((t or team()).act(view(own, ball, side=side, **kw)), side)
+def act(own, ball, t=None, side=0, opp=FAR_OPP, **kw):
+    return decode((t or team()).act(view(own, ball, opp=opp, side=side, **kw)), side)
 
 
 def line(ball) -> complex:
@@ -102,7 +102,7 @@ def test_behind_the_ball_on_the_wing_it_does_not_have_it_the_polar_angle_test():
 def test_near_their_goal_it_shoots_only_from_the_strip_of_y_within_0_1(y, shoots):
     me, ball = (1.1, y), (1.18, y)
     assert abs(complex(L, 0) - pt(me)) < 0.35
-    h, _, k = act(placed(me), ball, can_kick=[True] * 5)
+    h, _, k = act(placed(me), ball, can_kick=range(5))
     assert k[ME] == shoots
     assert same_angle(h[ME], 0.0) == shoots  # shooting: straight at the ball; else GoBehindBall
 
@@ -110,9 +110,9 @@ def test_near_their_goal_it_shoots_only_from_the_strip_of_y_within_0_1(y, shoots
 def test_the_player_with_the_ball_closest_to_its_own_goal_clears_it():
     """The polar test also holds for a ball whose line through the centre points backwards."""
     me, ball = (-1.0, 0.1), (-0.92, 0.1)
-    h, _, k = act(placed(me, p0=(-0.5, 0.5)), ball, can_kick=[True] * 5)
+    h, _, k = act(placed(me, p0=(-0.5, 0.5)), ball, can_kick=range(5))
     assert k[ME] and same_angle(h[ME], 0.0)
-    h, _, k = act(placed(me, p0=(-1.25, 0.0)), ball, can_kick=[True] * 5)
+    h, _, k = act(placed(me, p0=(-1.25, 0.0)), ball, can_kick=range(5))
     assert not k[ME]  # the goalie is nearer the goal: it keeps the ball instead
 
 
@@ -253,6 +253,6 @@ def test_reset_forgets_the_goalie_average_and_the_ball():
     own = placed(None, p4=me)
     for step in range(1, 6):
         act(own, (-0.5, 0.3), t, time=0.05 * step, opp=keeper)
-    t.reset(FIELD, np.random.default_rng(0))
+    t.reset(CONFIG, np.random.default_rng(0))
     assert t.ratio == 0.0 and t.steps == 0 and t.last_time == 0.0
     assert not t.last_ball.any()
