@@ -18,7 +18,8 @@ R = CONFIG.robot_radius
 #: The goal the team attacks and its own, in its own frame.
 GOAL = complex(CONFIG.half_length, 0.0)
 OWN_GOAL = -GOAL
-#: Default opponents of a scene: in the corners by the team's own goal, out of the way.
+#: Default opponents of a scene, out of the way in the corners by the team's own goal (read in
+#: the scene's frame: so for side 0, or side 1 with frame="own").
 FAR_OPPONENTS = [-1.25 + 0.65j, -1.25 - 0.65j, -1.1 + 0.65j, -1.1 - 0.65j, -1.25 + 0.5j]
 #: Robots parked where no rule of a classic team's scene sees them (absolute): far from each
 #: other and from the action, own players in the west corners, opponents in the east ones.
