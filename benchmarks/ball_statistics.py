@@ -17,7 +17,10 @@ robots and kicked or pushed every step, which only the shot clock ends, and a *d
 robots nose to nose over the centre spot with the ball between them, put back by the stall rule
 at every step; each stall reset restarts the shot clock, so nothing ends it. A game is counted as
 deadlocked when the stall rule puts the ball back on more consecutive steps than the shot clock
-lasts; the stall resets of the other games are printed beside all games'.
+lasts; the stall resets of the other games are printed beside all games', and so are the stall
+*runs* (resets on consecutive steps counted once), which tell a held ball from many stopped ones.
+A 20-game sample as small as SoccerBots' is drawn from ours, stratified like it, to say how likely
+SoccerBots' figure is under our distribution.
 The last line is one JSON object over the five pairings' games (``mirror`` holds the mirror games).
 """
 
@@ -74,12 +77,13 @@ def game(args: tuple) -> dict:
     """One game's ball statistics: counts and the (BINS,) speed histogram of its steps."""
     home, away, seed, side, config, cycles = args
     hist = np.zeros(BINS)
-    counts = {"kicks": 0, "push_steps": 0, "stall_run": 0, "longest_stall_run": 0}
+    counts = {"kicks": 0, "push_steps": 0, "stall_run": 0, "longest_stall_run": 0, "stall_runs": 0}
 
     def on_step(field, events):
         counts["kicks"] += events.kicks
         counts["push_steps"] += events.pusher is not None
         counts["stall_run"] = counts["stall_run"] + 1 if events.ball_reset == "stalled" else 0
+        counts["stall_runs"] += counts["stall_run"] == 1
         counts["longest_stall_run"] = max(counts["longest_stall_run"], counts["stall_run"])
         speed = float(np.hypot(*field.ball_vel))
         hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
@@ -89,6 +93,7 @@ def game(args: tuple) -> dict:
         "goals": sum(r.score),
         "kicks": counts["kicks"],
         "stall_resets": r.stalled_resets,
+        "stall_runs": counts["stall_runs"],
         "clock_resets": r.shot_clock_resets,
         "push_steps": counts["push_steps"],
         "deadlocked": counts["longest_stall_run"] > round(config.shot_clock / config.dt),
@@ -106,6 +111,7 @@ def summary(games: list[dict]) -> dict:
         "goals_per_game": sum(g["goals"] for g in games) / n,
         "kicks_per_game": sum(g["kicks"] for g in games) / n,
         "stall_resets_per_game": sum(g["stall_resets"] for g in games) / n,
+        "stall_runs_per_game": sum(g["stall_runs"] for g in games) / n,
         "clock_resets_per_game": sum(g["clock_resets"] for g in games) / n,
         "deadlocked_games": sum(g["deadlocked"] for g in games),
         "push_share": sum(g["push_steps"] for g in games) / steps,
@@ -216,6 +222,10 @@ def main() -> None:
         f"  deadlocked games             {out['deadlocked_games']} of {len(pairing_games)}; stall resets a game"
         f" in the others {out['stall_resets_per_game_undeadlocked']:.1f}; at that rate SoccerBots' 20"
         f" games hold none with probability {(1 - share) ** 20:.2f}"
+    )
+    print(
+        f"  stall runs a game            {out['stall_runs_per_game']:.1f} (resets on consecutive steps"
+        f" counted once: the ball held on the centre spot, put back every step)"
     )
     out["soccerbots_sized_sample_within_30pct"] = chance = {
         key: sample_chance(pairing_games, key, SOCCERBOTS[f"{key}_per_game"])
