@@ -209,3 +209,33 @@ def test_round_robin_in_processes_matches_serial():
     assert sum(r.goals_for for r in serial.table) == sum(r.goals_against for r in serial.table)
     h2h = serial.head_to_head
     assert h2h["aikhomog"]["idle"].goals_for == h2h["idle"]["aikhomog"].goals_against
+
+
+def test_the_chasers_kernel_gives_the_commands_of_its_skills():
+    """ChaserTeam decides in one numba kernel; its readable form is the skills' composition."""
+    from soccer_env.field import wrap_angle
+    from soccer_env.teams.base import motor
+    from soccer_env.teams.skills import approach, bearing, points, slide
+
+    config = FieldConfig()
+    team = make_team("chaser")
+    team.reset(config, np.random.default_rng(0))
+    field = Field(config)
+    field.reset(np.random.default_rng(0))
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        # crowd the robots round the ball so approach's branches and the slide all come up
+        field.robot_pos[:] = rng.uniform(-0.3, 0.3, (10, 2))
+        field.heading[:] = rng.uniform(-np.pi, np.pi, 10)
+        field.ball_pos[:] = rng.uniform(-0.1, 0.1, 2)
+        for side in (WEST, EAST):
+            view = team_view(field, side)
+            view.can_kick[:] = rng.random(5) < 0.5
+            goal = config.opponents_goal
+            target = approach(view.own_pos, view.ball, goal, config.robot_radius)
+            pos = points(view.own_pos)
+            robots = np.concatenate([pos, points(view.opp_pos)])
+            heading = slide(pos, bearing(view.own_pos, target), robots, config)
+            facing_goal = np.abs(wrap_angle(view.own_heading - bearing(view.own_pos, goal)))
+            expected = motor(heading, np.ones(5), view.can_kick & (facing_goal < np.pi / 4))
+            np.testing.assert_allclose(team.act(view), expected, atol=1e-6)

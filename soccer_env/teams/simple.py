@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
-import numpy as np
+import math
 
-from soccer_env.field import wrap_angle
+import numpy as np
+from numba import njit
+
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
+from soccer_env.teams.classic import angle, motor_row, to_points
 from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import approach, bearing, points, slide
+from soccer_env.teams.skills import BEHIND, _approach, _slide
 
 
 class IdleTeam(Team):
@@ -30,15 +33,37 @@ class ChaserTeam(Team):
     name = "chaser"
 
     def act(self, view: TeamView) -> np.ndarray:
-        goal = view.config.opponents_goal
-        target = approach(view.own_pos, view.ball, goal, view.config.robot_radius)
-        pos = points(view.own_pos)
-        heading = slide(
-            pos, bearing(view.own_pos, target), np.concatenate([pos, points(view.opp_pos)]), view.config
+        c = view.config
+        out = np.empty((len(view.own_pos), 3), dtype=np.float32)
+        _chase(
+            view.own_pos,
+            view.opp_pos,
+            view.ball,
+            c.half_length,
+            view.own_heading,
+            view.can_kick,
+            c.robot_radius,
+            c.max_speed * c.dt,
+            out,
         )
-        facing_goal = np.abs(wrap_angle(view.own_heading - bearing(view.own_pos, goal)))
-        kick = view.can_kick & (facing_goal < np.pi / 4)
-        return motor(heading, np.ones(len(heading)), kick)
+        return out
+
+
+@njit(cache=True)
+def _chase(own_pos, opp_pos, ball_xy, goal_x, own_heading, can_kick, R, gap, out):
+    """The chaser's decision in one kernel: ``skills.approach``, then ``skills.slide`` along the
+    robots it touches, and the kick when it can and faces the goal within 45 degrees (the skills'
+    composition is the readable form; tests/test_teams.py checks the two agree)."""
+    own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
+    ball, goal = complex(ball_xy[0], ball_xy[1]), complex(goal_x, 0.0)
+    targets = _approach(own, ball, goal, R, math.cos(BEHIND))
+    headings = np.empty(own.shape[0])
+    for i in range(own.shape[0]):
+        headings[i] = angle(targets[i] - own[i])
+    headings = _slide(own, headings, np.concatenate((own, opp)), R, gap)
+    for i in range(own.shape[0]):
+        facing = abs((own_heading[i] - angle(goal - own[i]) + math.pi) % (2 * math.pi) - math.pi)
+        motor_row(out, i, headings[i], 1.0, can_kick[i] and facing < math.pi / 4)
 
 
 register_team("idle", IdleTeam, "stands still: the floor of every comparison")

@@ -143,6 +143,10 @@ def behind_ball_in_x(pos, ball: complex, margin: float):
     return pos.real <= ball.real - margin
 
 
+BEHIND = math.pi / 6
+"""``approach`` runs straight at the ball from within this angle of straight behind it."""
+
+
 @njit(cache=True)
 def _approach(pos, ball, aim, radius, cos_behind):
     d = (aim - ball) / max(abs(aim - ball), 1e-12)
@@ -170,7 +174,7 @@ def approach(pos, ball, aim, radius: float):
     """
     if not np.iscomplexobj(pos):
         return coordinates(approach(points(pos), complex(*ball), complex(*aim), radius))
-    return _approach(pos, complex(ball), complex(aim), radius, math.cos(math.pi / 6))
+    return _approach(pos, complex(ball), complex(aim), radius, math.cos(BEHIND))
 
 
 def curl_behind(
