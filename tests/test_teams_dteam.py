@@ -17,7 +17,7 @@ from scenes import (
     view,
 )
 
-from soccer_env.teams.dteam import DTeam
+from soccer_env.teams.dteam import DTeam, get_behind
 
 L, R = CONFIG.half_length, CONFIG.robot_radius
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
@@ -152,6 +152,14 @@ def test_west_mirror_image_of_that_scene_goes_round_on_its_own_side():
     target = beside(ball, +1)  # anticlockwise from the goal's line, which here is south
     assert target.imag < ball[1]
     assert same_angle(h[DRIVER], angle_to(me, target))
+
+
+def test_get_behind_a_point_exactly_on_the_goal_centre_does_not_divide_by_zero():
+    """The original's zero vector (point minus goal) keeps the goal's angle, flipped: the spot
+    1.8R from the point towards me."""
+    g = complex(0.87, -0.2)  # the goal seen from me
+    spot = get_behind(g, cmath.phase(g), g, 1.8 * R)
+    assert abs(spot - (g - 1.8 * R * g / abs(g))) < 1e-12
 
 
 # ------------------------------------------------------------------ who drives

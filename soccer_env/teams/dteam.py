@@ -58,7 +58,9 @@ def get_behind(p, a, g, beside):
     """The move to the point ``beside`` from ``p`` on the far side from the goal, turned by +-90
     degrees when I am on the goal's side of ``p``; ``a`` is the original's angle of ``p``. The side
     comes from a raw, unwrapped angle difference, which differs at each end."""
-    back = (p - g) / abs(p - g)
+    d = p - g
+    # p exactly on the goal centre: the original's zero vector keeps the goal's angle, flipped
+    back = d / abs(d) if d != 0 else -g / abs(g)
     delta = abs(a - clip_rad(angle(back)))
     if math.cos(delta) > 0:
         back *= 1j if math.sin(delta) > 0 else -1j
