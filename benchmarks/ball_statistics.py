@@ -5,9 +5,9 @@
 
 Plays the five pairings of classic teams of the reference measurement, each seed from both ends
 (SoccerBots measured seeds 1 and 2: 20 ten-minute games), and, with ``--mirror``, each classic team
-against itself, on the field of ``--physics``, and prints per game: goals, kicks, stall and
-shot-clock resets, push steps, the share of steps with the ball nearly still (under 0.05 m/s) and
-the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds are not the same
+against itself (with the bound of issue 12 on its goals), on the field of ``--physics``, and prints
+per game: goals, kicks, stall and shot-clock resets, push steps, the share of steps with the ball
+nearly still (under 0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds are not the same
 random streams in the two simulators, so compare distributions, not games; the default plays 16
 seeds (160 pairing games), since a game's kicks and stall resets are heavy-tailed (below) and a
 20-game mean of ours swings by more than the 30% being judged.
@@ -149,6 +149,12 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
+def goals_bound(reference: float) -> tuple[float, float]:
+    """Issue 12's bound on a mirror game's goals: within a factor of 1.5 of SoccerBots' or within
+    2 goals, whichever is wider."""
+    return min(reference / 1.5, reference - 2), max(reference * 1.5, reference + 2)
+
+
 def total_variation(p, q) -> float:
     return 0.5 * float(np.abs(np.asarray(p) - np.asarray(q)).sum())
 
@@ -245,7 +251,7 @@ def main() -> None:
         out["mirror"] = {}
         print(
             f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
-            f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)"
+            f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)   goals' bound"
         )
         for k, team in enumerate(MIRRORS):
             base = len(pairing_games) + len(seeds) * k
@@ -262,10 +268,14 @@ def main() -> None:
                     "push_share",
                 )
             }
+            low, high = goals_bound(ref[0])
+            within = low <= s["goals_per_game"] <= high
+            out["mirror"][team].update(goals_bound=[round(low, 3), round(high, 3)], goals_within_bound=within)
             print(
                 f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
                 f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
                 f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}"
+                f"   {low:.2f}-{high:.2f} {'within' if within else 'OUTSIDE'}"
             )
     out["wall_s"] = round(wall, 1)
     print(json.dumps(out))
