@@ -7,10 +7,11 @@ Plays the five pairings of classic teams of the reference measurement, each seed
 (SoccerBots measured seeds 1 and 2: 20 ten-minute games), and, with ``--mirror``, each classic team
 against itself (with the bound of issue 12 on its goals), on the field of ``--physics``, and prints
 per game: goals, kicks, stall and shot-clock resets, push steps, the share of steps with the ball
-nearly still (under 0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside SoccerBots'. Seeds are not the same
-random streams in the two simulators, so compare distributions, not games; the default plays 16
-seeds (160 pairing games), since a game's kicks and stall resets are heavy-tailed (below) and a
-20-game mean of ours swings by more than the 30% being judged.
+nearly still (under 0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside
+SoccerBots'. Seeds are not the same random streams in the two simulators, so compare
+distributions, not games; the default plays 16 seeds (160 pairing games), since a game's kicks and
+stall resets are heavy-tailed (below) and a 20-game mean of ours swings by more than the 30% being
+judged.
 
 Two states of SoccerBots' rules last long and dominate a mean of counts: a ball trapped among
 robots and kicked or pushed every step, which only the shot clock ends, and a *deadlock*, two
