@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 
 from soccer_env import Field, FieldConfig
-from soccer_env.field import EAST, WEST
+from soccer_env.field import EAST, WEST, wrap_angle
 from soccer_env.match import play_match
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, list_teams, make_team
+from soccer_env.teams.base import motor
 from soccer_env.teams.riy import RIYTeam, RIYWeights
+from soccer_env.teams.skills import approach, bearing, points, slide
 from soccer_env.tournament import round_robin
 
 CLASSIC = ["aikhomog", "riy", "basic", "schema", "dteam", "brian", "kechze"]
@@ -213,10 +215,6 @@ def test_round_robin_in_processes_matches_serial():
 
 def test_the_chasers_kernel_gives_the_commands_of_its_skills():
     """ChaserTeam decides in one numba kernel; its readable form is the skills' composition."""
-    from soccer_env.field import wrap_angle
-    from soccer_env.teams.base import motor
-    from soccer_env.teams.skills import approach, bearing, points, slide
-
     config = FieldConfig()
     team = make_team("chaser")
     team.reset(config, np.random.default_rng(0))

@@ -17,6 +17,8 @@ from scenes import (
     view,
 )
 
+from soccer_env import Field, make_team
+from soccer_env.sensing import team_view
 from soccer_env.teams.dteam import DTeam, get_behind
 
 L, R = CONFIG.half_length, CONFIG.robot_radius
@@ -287,8 +289,6 @@ def test_against_itself_the_west_team_plays_with_the_east_teams_side():
 def test_games_interleaved_in_one_process_keep_their_own_side():
     """SIDE is shared within a game, not across games: two games with DTeam at opposite ends,
     stepped in turn (as vectorised envs are), play as each does alone."""
-    from soccer_env import Field, make_team
-    from soccer_env.sensing import team_view
 
     def game(dteam_side: int):
         teams = {dteam_side: make_team("dteam"), 1 - dteam_side: make_team("kechze")}

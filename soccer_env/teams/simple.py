@@ -7,6 +7,7 @@ import math
 import numpy as np
 from numba import njit
 
+from soccer_env.kernels import wrap
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
 from soccer_env.teams.classic import angle, motor_row, to_points
@@ -62,7 +63,7 @@ def _chase(own_pos, opp_pos, ball_xy, goal_x, own_heading, can_kick, R, gap, out
         headings[i] = angle(targets[i] - own[i])
     headings = _slide(own, headings, np.concatenate((own, opp)), R, gap)
     for i in range(own.shape[0]):
-        facing = abs((own_heading[i] - angle(goal - own[i]) + math.pi) % (2 * math.pi) - math.pi)
+        facing = abs(wrap(own_heading[i] - angle(goal - own[i])))
         motor_row(out, i, headings[i], 1.0, can_kick[i] and facing < math.pi / 4)
 
 
