@@ -8,10 +8,11 @@ Plays the five pairings of classic teams of the reference measurement, each seed
 against itself (with the bound of issue 12 on its goals), on the field of ``--physics``, and prints
 per game: goals, kicks, stall and shot-clock resets, push steps, the share of steps with the ball
 nearly still (under 0.05 m/s) and the ball's speed histogram (ten bins of 0.05 m/s), each beside
-SoccerBots'. Seeds are not the same random streams in the two simulators, so compare
-distributions, not games; the default plays 16 seeds (160 pairing games), since a game's kicks and
-stall resets are heavy-tailed (below) and a 20-game mean of ours swings by more than the 30% being
-judged.
+SoccerBots' 20 games and beside SoccerBots itself on 64 seeds (its own Java run headless on the
+same design: 640 pairing games, whose seeds 1 and 2 are the 20 games exactly). Seeds are not the
+same random streams in the two simulators, so compare distributions, not games; the default plays
+16 seeds (160 pairing games), since a game's kicks and stall resets are heavy-tailed (below) and a
+20-game mean swings by more than the 30% being judged, SoccerBots' own as much as ours.
 
 Two states of SoccerBots' rules last long and dominate a mean of counts: a ball trapped among
 robots and kicked or pushed every step, which only the shot clock ends, and a *deadlock*, two
@@ -21,7 +22,8 @@ deadlocked when the stall rule puts the ball back on more consecutive steps than
 lasts; the stall resets of the other games are printed beside all games', and so are the stall
 *runs* (resets on consecutive steps counted once), which tell a held ball from many stopped ones.
 A 20-game sample as small as SoccerBots' is drawn from ours, stratified like it, to say how likely
-SoccerBots' figure is under our distribution.
+SoccerBots' figure is under our distribution; the same chance under SoccerBots' own 640 games is
+printed beside it, and our deadlocked games are set against SoccerBots' by Fisher's exact test.
 The last line is one JSON object over the five pairings' games (``mirror`` holds the mirror games).
 """
 
@@ -33,6 +35,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
+from scipy.stats import fisher_exact
 
 from soccer_env import FieldConfig, play_match
 
@@ -71,6 +74,35 @@ SOCCERBOTS_MIRRORS = {  # goals, kicks, stall resets, shot-clock resets, still, 
     "kechze": (7.5, 340, 28.5, 0.00, 0.109, 0.155),
     "aikhomog": (4.5, 59, 28.5, 1.50, 0.055, 0.105),
     "schema": (3.0, 557, 57.0, 1.50, 0.173, 0.123),
+}
+#: SoccerBots itself on seeds 1-64: the original's own Java classes (TeamBots 2.0e) run headless
+#: here on the design above, 640 pairing games and 64 mirror games a team (BasicTeam's source is
+#: lost). Its seeds 1 and 2 give the 20 games' figures above exactly, count for count; the harness
+#: is the original's code, so it stays out of the repository (docs/log/field.md, 2026-12-22). Its
+#: histogram is sampled at the end of each step, as ours is.
+SOCCERBOTS_64 = {
+    "games": 640,
+    "goals_per_game": 10.68,
+    "kicks_per_game": 328.7,
+    "stall_resets_per_game": 154.9,
+    "stall_resets_median": 26.0,
+    "stall_resets_per_game_undeadlocked": 35.5,
+    "stall_runs_per_game": 21.3,
+    "deadlocked_games": 10,
+    "clock_resets_per_game": 0.78,
+    "push_share": 0.137,
+    "still_share": 0.085,
+    "speed_hist": [0.0852, 0.0361, 0.0604, 0.0985, 0.1611, 0.3926, 0.0421, 0.0300, 0.0377, 0.0563],
+    # a sample shaped like the 20 games, drawn from these 640, lands within 30% of the 20 games'
+    # figure with this probability (sample_chance): SoccerBots passes the stall check by luck
+    "sample_within_30pct": {"goals": 1.00, "kicks": 0.92, "stall_resets": 0.46},
+}
+SOCCERBOTS_64_MIRRORS = {  # goals, kicks, stall resets, deadlocked games of 64
+    "brian": (18.03, 62.1, 948.3, 11),
+    "dteam": (9.31, 1443.7, 546.9, 5),
+    "kechze": (5.53, 314.3, 571.9, 4),
+    "aikhomog": (3.61, 61.6, 803.8, 7),
+    "schema": (5.61, 522.4, 53.5, 0),
 }
 
 
@@ -209,7 +241,10 @@ def main() -> None:
         physics=args.physics, update_order=args.update_order, west_end_slip=args.west_end_slip, seeds=seeds
     )
     out["speed_hist_tv"] = round(total_variation(out["speed_hist"], SOCCERBOTS["speed_hist"]), 4)
-    print("\nall five pairings, a game:        ours    SoccerBots")
+    out["speed_hist_tv_soccerbots_64"] = round(
+        total_variation(out["speed_hist"], SOCCERBOTS_64["speed_hist"]), 4
+    )
+    print(f"\nall five pairings, a game:         ours  SoccerBots: 20 games  {SOCCERBOTS_64['games']} games")
     for key in (
         "goals_per_game",
         "kicks_per_game",
@@ -218,41 +253,55 @@ def main() -> None:
         "push_share",
         "still_share",
     ):
-        print(f"  {key:28s} {out[key]:9.3f} {SOCCERBOTS[key]:9.3f}")
+        print(f"  {key:28s} {out[key]:9.3f} {SOCCERBOTS[key]:20.3f} {SOCCERBOTS_64[key]:10.3f}")
     for key in ("goals", "kicks", "stall_resets"):
         out[f"{key}_spread"] = s = spread(pairing_games, key)
         print(f"  {key + ' a game':28s} median {s['median']:.1f}, mean's 95% CI {s['mean_ci95']}")
+    print(
+        f"  {'':28s} SoccerBots' {SOCCERBOTS_64['games']} games: stall resets' median {SOCCERBOTS_64['stall_resets_median']:.1f}"
+    )
     free = [g for g in pairing_games if not g["deadlocked"]]
     out["stall_resets_per_game_undeadlocked"] = summary(free)["stall_resets_per_game"] if free else None
-    share = out["deadlocked_games"] / len(pairing_games)
+    dead, n64 = SOCCERBOTS_64["deadlocked_games"], SOCCERBOTS_64["games"]
+    table = [[out["deadlocked_games"], len(pairing_games) - out["deadlocked_games"]], [dead, n64 - dead]]
+    out["deadlocked_fisher_p"] = round(float(fisher_exact(table).pvalue), 3)
     print(
-        f"  deadlocked games             {out['deadlocked_games']} of {len(pairing_games)}; stall resets a game"
-        f" in the others {out['stall_resets_per_game_undeadlocked']:.1f}; at that rate SoccerBots' 20"
-        f" games hold none with probability {(1 - share) ** 20:.2f}"
+        f"  deadlocked games             {out['deadlocked_games']} of {len(pairing_games)} (SoccerBots {dead} of"
+        f" {n64}; Fisher's exact test p = {out['deadlocked_fisher_p']:.2f}); stall resets a game in the others"
+        f" {out['stall_resets_per_game_undeadlocked']:.1f} (SoccerBots"
+        f" {SOCCERBOTS_64['stall_resets_per_game_undeadlocked']:.1f})"
     )
     print(
-        f"  stall runs a game            {out['stall_runs_per_game']:.1f} (resets on consecutive steps"
-        f" counted once: the ball held on the centre spot, put back every step)"
+        f"  stall runs a game            {out['stall_runs_per_game']:.1f} (SoccerBots"
+        f" {SOCCERBOTS_64['stall_runs_per_game']:.1f}; resets on consecutive steps counted once: the ball held"
+        f" on the centre spot, put back every step)"
     )
     out["soccerbots_sized_sample_within_30pct"] = chance = {
         key: sample_chance(pairing_games, key, SOCCERBOTS[f"{key}_per_game"])
         for key in ("goals", "kicks", "stall_resets")
     }
     print(
-        "  a 20-game sample like SoccerBots' (each pairing, two seeds, both ends) drawn from these games"
-        " has its mean within 30% of SoccerBots' figure with probability: "
+        "  a 20-game sample like SoccerBots' (each pairing, two seeds, both ends) has its mean within 30% of"
+        " the 20 games' figure with probability, drawn from these games: "
         + ", ".join(f"{key} {p:.2f}" for key, p in chance.items())
+        + f"; drawn from SoccerBots' {n64}: "
+        + ", ".join(f"{key} {p:.2f}" for key, p in SOCCERBOTS_64["sample_within_30pct"].items())
     )
     print("  speed histogram, % of steps (0-0.05, ..., 0.45-0.50 m/s)")
-    print("    ours       " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
-    print("    SoccerBots " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS["speed_hist"]))
-    print(f"    total variation {out['speed_hist_tv']:.3f}")
+    print("    ours            " + " ".join(f"{100 * h:5.1f}" for h in out["speed_hist"]))
+    print("    SoccerBots, 20  " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS["speed_hist"]))
+    print(f"    SoccerBots, {n64} " + " ".join(f"{100 * h:5.1f}" for h in SOCCERBOTS_64["speed_hist"]))
+    print(
+        f"    total variation {out['speed_hist_tv']:.3f} from the 20 games' (sampled after the ball's own"
+        f" update), {out['speed_hist_tv_soccerbots_64']:.3f} from the {n64} games' (at the end of the step, as ours)"
+    )
 
     if args.mirror:
         out["mirror"] = {}
         print(
             f"\n{'mirror game':12s} {'goals':>11s} {'kicks':>11s} {'stall':>11s} {'clock':>9s} "
-            f"{'still':>11s} {'push':>11s}   (ours / SoccerBots)   goals' bound"
+            f"{'still':>11s} {'push':>11s}   (ours / SoccerBots, 2 games)   goals' bound"
+            f"   SoccerBots, 64 games: goals, their bound"
         )
         for k, team in enumerate(MIRRORS):
             base = len(pairing_games) + len(seeds) * k
@@ -272,12 +321,20 @@ def main() -> None:
             low, high = goals_bound(ref[0])
             within = low <= s["goals_per_game"] <= high
             out["mirror"][team].update(goals_bound=[round(low, 3), round(high, 3)], goals_within_bound=within)
-            print(
+            line = (
                 f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
                 f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
                 f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}"
-                f"   {low:.2f}-{high:.2f} {'within' if within else 'OUTSIDE'}"
+                f"   {low:.2f}-{high:.2f} {'within ' if within else 'OUTSIDE'}"
             )
+            if team in SOCCERBOTS_64_MIRRORS:
+                goals64 = SOCCERBOTS_64_MIRRORS[team][0]
+                low, high = goals_bound(goals64)
+                within = low <= s["goals_per_game"] <= high
+                out["mirror"][team].update(goals_bound_soccerbots_64=[round(low, 3), round(high, 3)])
+                out["mirror"][team]["goals_within_bound_soccerbots_64"] = within
+                line += f"   {goals64:5.2f}, {low:.2f}-{high:.2f} {'within' if within else 'OUTSIDE'}"
+            print(line)
     out["wall_s"] = round(wall, 1)
     print(json.dumps(out))
 
