@@ -245,6 +245,8 @@ def main() -> None:
         total_variation(out["speed_hist"], SOCCERBOTS_64["speed_hist"]), 4
     )
     print(f"\nall five pairings, a game:         ours  SoccerBots: 20 games  {SOCCERBOTS_64['games']} games")
+    if (args.physics, args.update_order, args.minutes) != ("soccerbots", "west_first", 10.0):
+        print("  (SoccerBots' figures are ten-minute games on its own rules and order; this run is not)")
     for key in (
         "goals_per_game",
         "kicks_per_game",
