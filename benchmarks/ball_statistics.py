@@ -97,13 +97,8 @@ SOCCERBOTS_64 = {
     # figure with this probability (sample_chance): SoccerBots passes the stall check by luck
     "sample_within_30pct": {"goals": 1.00, "kicks": 0.92, "stall_resets": 0.46},
 }
-SOCCERBOTS_64_MIRRORS = {  # goals, kicks, stall resets, deadlocked games of 64
-    "brian": (18.03, 62.1, 948.3, 11),
-    "dteam": (9.31, 1443.7, 546.9, 5),
-    "kechze": (5.53, 314.3, 571.9, 4),
-    "aikhomog": (3.61, 61.6, 803.8, 7),
-    "schema": (5.61, 522.4, 53.5, 0),
-}
+SOCCERBOTS_64_MIRRORS = {"brian": 18.03, "dteam": 9.31, "kechze": 5.53, "aikhomog": 3.61, "schema": 5.61}
+"""Goals a game in SoccerBots' own mirror games, 64 each (docs/log/field.md has the rest)."""
 
 
 def game(args: tuple) -> dict:
@@ -186,6 +181,12 @@ def goals_bound(reference: float) -> tuple[float, float]:
     """Issue 12's bound on a mirror game's goals: within a factor of 1.5 of SoccerBots' or within
     2 goals, whichever is wider."""
     return min(reference / 1.5, reference - 2), max(reference * 1.5, reference + 2)
+
+
+def within_goals_bound(goals: float, reference: float) -> tuple[list[float], bool]:
+    """``goals_bound(reference)``, rounded for the JSON, and whether ``goals`` lies in it."""
+    low, high = goals_bound(reference)
+    return [round(low, 3), round(high, 3)], low <= goals <= high
 
 
 def total_variation(p, q) -> float:
@@ -320,22 +321,23 @@ def main() -> None:
                     "push_share",
                 )
             }
-            low, high = goals_bound(ref[0])
-            within = low <= s["goals_per_game"] <= high
-            out["mirror"][team].update(goals_bound=[round(low, 3), round(high, 3)], goals_within_bound=within)
+            bound, within = within_goals_bound(s["goals_per_game"], ref[0])
+            out["mirror"][team].update(goals_bound=bound, goals_within_bound=within)
             line = (
                 f"{team:12s} {s['goals_per_game']:5.1f}/{ref[0]:<5.1f} {s['kicks_per_game']:5.0f}/{ref[1]:<5.0f}"
                 f" {s['stall_resets_per_game']:5.1f}/{ref[2]:<5.1f} {s['clock_resets_per_game']:4.2f}/{ref[3]:<4.2f}"
                 f" {s['still_share']:5.1%}/{ref[4]:<5.1%} {s['push_share']:5.1%}/{ref[5]:<5.1%}"
-                f"   {low:.2f}-{high:.2f} {'within ' if within else 'OUTSIDE'}"
+                f"   {bound[0]:.2f}-{bound[1]:.2f} {'within ' if within else 'OUTSIDE'}"
             )
             if team in SOCCERBOTS_64_MIRRORS:
-                goals64 = SOCCERBOTS_64_MIRRORS[team][0]
-                low, high = goals_bound(goals64)
-                within = low <= s["goals_per_game"] <= high
-                out["mirror"][team].update(goals_bound_soccerbots_64=[round(low, 3), round(high, 3)])
-                out["mirror"][team]["goals_within_bound_soccerbots_64"] = within
-                line += f"   {goals64:5.2f}, {low:.2f}-{high:.2f} {'within' if within else 'OUTSIDE'}"
+                goals64 = SOCCERBOTS_64_MIRRORS[team]
+                bound, within = within_goals_bound(s["goals_per_game"], goals64)
+                out["mirror"][team].update(
+                    goals_bound_soccerbots_64=bound, goals_within_bound_soccerbots_64=within
+                )
+                line += (
+                    f"   {goals64:5.2f}, {bound[0]:.2f}-{bound[1]:.2f} {'within' if within else 'OUTSIDE'}"
+                )
             print(line)
     out["wall_s"] = round(wall, 1)
     print(json.dumps(out))
