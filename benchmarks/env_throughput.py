@@ -16,13 +16,13 @@ import numpy as np
 
 import soccer_env
 from soccer_env import FieldConfig, make_team
-from soccer_env.field import Field
+from soccer_env.engines import make_field
 
 
 def raw_field(steps: int, config: FieldConfig) -> float:
     """The floor: the field's physics and rules alone, from precomputed random commands; no
     teams, observations, rewards or infos."""
-    f = Field(config)
+    f = make_field(config)
     f.reset(np.random.default_rng(0))
     rng = np.random.default_rng(1)
     n = 2 * config.n_players

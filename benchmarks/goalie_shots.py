@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from soccer_env import Field, FieldConfig
+from soccer_env import FieldConfig, make_field
 from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
 from soccer_env.teams.aikhomog import goalie_spot
@@ -29,7 +29,7 @@ AIMS = np.linspace(-0.24, 0.24, 9)
 
 
 def shot(bx: float, by: float, aim_y: float, seed: int, screen: bool) -> bool:
-    field = Field(CONFIG)
+    field = make_field(CONFIG)
     field.reset(np.random.default_rng(seed))
     aikhomog = make_team("aikhomog")
     aikhomog.reset(CONFIG, np.random.default_rng(seed))

@@ -18,7 +18,8 @@ import time
 from soccer_env.teams import list_teams
 from soccer_env.tournament import Standings, round_robin
 
-CLASSIC = ["aikhomog", "riy", "kechze", "brian", "dteam", "schema", "basic", "chaser", "random", "idle"]
+#: Every scripted team: the TeamBots league, the paper's opponents and the baselines.
+CLASSIC = sorted({*list_teams("classic"), *list_teams("paper"), *list_teams("baseline")})
 
 
 def print_standings(s: Standings) -> None:

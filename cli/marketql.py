@@ -21,7 +21,7 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
-from soccer_env.teams import Team, register_team
+from soccer_env.teams import Team
 
 from cli.train import TrainConfig
 from learners import QLambdaAgent, checkpoint
@@ -73,9 +73,11 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
 
 
 class MarketQLTeam(Team):
-    """The market team with its passive players' roles chosen by a trained Q(lambda) agent."""
+    """MarketQL: the market team with its passive players' roles learned by Q(lambda) (needs
+    checkpoint=)."""
 
     name = "marketql"
+    tags = ("market",)
 
     def __init__(self, checkpoint: str):
         self.agent, self.train_config = load_policy(checkpoint)
@@ -162,11 +164,5 @@ def role_summary(stats: list[dict]) -> dict:
         }
     return out
 
-
-register_team(
-    "marketql",
-    MarketQLTeam,
-    "MarketQL: the market team with its passive players' roles learned by Q(lambda) (needs checkpoint=)",
-)
 
 __all__ = ["MarketQLTeam", "load_policy", "role_summary"]

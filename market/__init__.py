@@ -11,8 +11,6 @@ from __future__ import annotations
 import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec
 
-from soccer_env import register_team
-
 from market.comm import Award, Message, Radio
 from market.config import CommConfig, MarketConfig, PlaysConfig
 from market.coordinator import MarketCoordinator
@@ -33,8 +31,6 @@ def env(**kwargs):
     """The market wrapper as a PettingZoo AEC env (``parallel_to_aec``)."""
     return parallel_to_aec(MarketCoordinator(**kwargs))
 
-
-register_team("market", MarketTeam, "the paper's market-driven team: cost-based roles and a pass auction")
 
 ENV_ID = "marketsoccer/MarketSoccer-v1"
 if ENV_ID not in pettingzoo.parallel_registry:

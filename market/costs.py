@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from soccer_env.config import FieldConfig
-from soccer_env.field import wrap_angle
+from soccer_env.geometry import wrap
 from soccer_env.sensing import TeamView
 
 from market import kernels
@@ -55,7 +55,7 @@ def t_dist(distance, field: FieldConfig):
 
 def t_align(angle, field: FieldConfig):
     """Seconds to turn through ``angle`` radians (either sense) at the robot's turn rate."""
-    return np.abs(wrap_angle(np.asarray(angle))) / field.max_turn_rate
+    return np.abs(wrap(np.asarray(angle))) / field.max_turn_rate
 
 
 def lane_obstruction(

@@ -11,22 +11,25 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
-from soccer_env.teams.skills import _free_direction, _steer_clear, _wall_forces, inverse_square
+from soccer_env.geometry import heading_command, wrap
+from soccer_env.jit import njit
+from soccer_env.teams.skills import (
+    angle,
+    attraction,
+    curl_behind,
+    direction,
+    free_direction,
+    goalie_spot,
+    inverse_square,
+    steer_clear,
+    wall_forces,
+)
 
 from market.roles import Role
 
-TWO_PI = 2.0 * math.pi
 
-
-@njit(cache=True)
-def wrap(a: float) -> float:
-    """An angle into [-pi, pi)."""
-    return (a + math.pi) % TWO_PI - math.pi
-
-
-@njit(cache=True)
+@njit
 def block(ux, uy, length, rx, ry, half_width, spread):
     """How much an obstacle at (rx, ry) from a lane's start obstructs the lane of direction
     (ux, uy) and ``length``."""
@@ -37,7 +40,7 @@ def block(ux, uy, length, rx, ry, half_width, spread):
     return b if b > 0.0 else 0.0
 
 
-@njit(cache=True)
+@njit
 def lane(sx, sy, ex, ey, robots, skip_a, skip_b, half_width, spread, bound=np.inf):
     """The obstruction of the lane from (sx, sy) to (ex, ey) by every robot but ``skip_a`` and
     ``skip_b``; its length and direction are worked out once for all the robots. The count stops
@@ -56,7 +59,7 @@ def lane(sx, sy, ex, ey, robots, skip_a, skip_b, half_width, spread, bound=np.in
     return s
 
 
-@njit(cache=True)
+@njit
 def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
     """out[a, b]: obstruction of the lane from start[a] to end[a, b] by the counted obstacles."""
     for a in range(end.shape[0]):
@@ -75,7 +78,7 @@ def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
             out[a, b] = s
 
 
-@njit(cache=True)
+@njit
 def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread, kick_offset, w_es):
     """Eq. (1) for robot ``j`` at (x, y) heading ``h`` with the ball at (bx, by): the cost, the
     index of the clearest aim point and its clearance; every robot but ``j`` is an obstacle."""
@@ -94,7 +97,7 @@ def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane
     return w_es[0] * t_dist + w_es[1] * t_align + w_es[2] * best, best_k, best
 
 
-@njit(cache=True)
+@njit
 def team_costs(
     own_pos,
     opp_pos,
@@ -144,7 +147,7 @@ def team_costs(
         c_def[j] = w_def[0] * t_dist + w_def[1] * t_align + w_def[2] * clear
 
 
-@njit(cache=True)
+@njit
 def bidder_costs(
     own_pos,
     opp_pos,
@@ -198,42 +201,10 @@ def bidder_costs(
 
 
 # ------------------------------------------------------------------ the plays (plays.py)
-# The point skills of soccer_env.teams.skills, compiled with the same complex arithmetic (numba's
-# complex operations round as CPython's), so the motors are bit-identical to the skills'.
 ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = map(int, Role)  # plain ints: numba constants
-TINY = 1e-12
 
 
-@njit(cache=True)
-def angle(v):
-    return math.atan2(v.imag, v.real)
-
-
-@njit(cache=True)
-def direction(heading):
-    return complex(math.cos(heading), math.sin(heading))
-
-
-@njit(cache=True)
-def curl_behind(pos, ball, aim, offset, around, swing):
-    back = ball - aim
-    back /= max(abs(back), TINY)
-    rel = angle((pos - ball) * back.conjugate())
-    if abs(rel) <= swing:
-        return ball + offset * back
-    return ball + around * back * direction(rel - swing if rel > 0 else rel + swing)
-
-
-@njit(cache=True)
-def attraction(pos, target, zero_within, full_beyond):
-    v = target - pos
-    d = abs(v)
-    if d <= zero_within:
-        return 0j
-    return min((d - zero_within) / (full_beyond - zero_within), 1.0) / d * v
-
-
-@njit(cache=True)
+@njit
 def motors(
     own_pos,
     opp_pos,
@@ -269,10 +240,7 @@ def motors(
 ):
     """out (n, 3): the motor commands of plays.py's table for ``roles``.
 
-    It calls the team skills' kernels of soccer_env.teams.skills. numba's cache checks only this
-    file, so after an edit of skills.py delete market/__pycache__ (a test compares this kernel
-    with its Python to catch a stale one).
-    """
+    It calls the skills of soccer_env.teams.skills."""
     n = own_pos.shape[0]
     robots = np.empty(n + opp_pos.shape[0], np.complex128)  # skills.points: own, then opponents
     for i in range(n):
@@ -283,9 +251,9 @@ def motors(
     push = (
         inverse_square(pos, pos, mate_gains, radius)
         + inverse_square(pos, robots[n:], opp_gains, radius)
-        + _wall_forces(pos, half_length, half_width, walls)
+        + wall_forces(pos, half_length, half_width, walls)
     )
-    free = _free_direction(pos, opp_goal, robots, radius, cover, radius + kick_zone, near)
+    free = free_direction(pos, opp_goal, robots, radius, cover, radius + kick_zone, near)
     ball = complex(ball_xy[0], ball_xy[1])
     headings, reach = np.empty(n), np.empty(n)
     for k in range(n):
@@ -309,11 +277,8 @@ def motors(
         if role == OUT:  # a disabled robot stands
             force = 0j
         else:
-            if role == GOALIE:  # skills.goalie_spot
-                to_ball = ball + half_length
-                spot = complex(
-                    goalie_depth - half_length, goal_half_width * to_ball.imag / max(abs(to_ball), TINY)
-                )
+            if role == GOALIE:
+                spot = goalie_spot(ball, half_length, goal_half_width, goalie_depth)
             elif role == DEFENDER:
                 spot = 0.5 * (own_goal + ball)
             elif role == SECOND:  # just behind the centre spot, where a stalled ball is put back
@@ -330,6 +295,6 @@ def motors(
         out[k, 1] = min(abs(force), 1.0)  # within [0, 1], where skills.commands clips it
         out[k, 2] = 0.0
         reach[k] = 0.0
-    headings = _steer_clear(pos, headings, robots, radius, near, reach)
+    headings = steer_clear(pos, headings, robots, radius, near, reach)
     for k in range(n):  # skills.commands
-        out[k, 0] = (headings[k] + math.pi) % TWO_PI / math.pi - 1.0
+        out[k, 0] = heading_command(headings[k])

@@ -13,7 +13,7 @@ import sys
 import imageio.v2 as imageio
 import numpy as np
 
-from soccer_env import Field, FieldConfig
+from soccer_env import FieldConfig, make_field
 from soccer_env.render import Renderer
 from soccer_env.sensing import team_view
 from soccer_env.teams import make_team
@@ -30,7 +30,7 @@ BALL = (0.5, -0.25)
 
 def main(path: str) -> None:
     config = FieldConfig()
-    field = Field(config)
+    field = make_field(config)
     field.reset(np.random.default_rng(0))
     for k, (x, y) in enumerate(OWN):
         field.place_robot(k, (x, y), math.atan2(0.65, 0.3) if k == 1 else 0.0)

@@ -13,10 +13,13 @@ from market.engine import Market
 
 
 class MarketTeam(Team):
-    """Goalie by number, primary attacker by C_ES, defender by C_defender, secondary and third
+    """The paper's market-driven team: cost-based roles and a pass auction.
+
+    Goalie by number, primary attacker by C_ES, defender by C_defender, secondary and third
     attackers by cost order; the primary attacker auctions the ball (docs/market.md)."""
 
     name = "market"
+    tags = ("market",)
 
     def __init__(self, config: MarketConfig | None = None, **weights):
         self.market_config = (config or MarketConfig()).replace(**weights)

@@ -14,8 +14,8 @@ import gymnasium
 import pettingzoo
 from pettingzoo.utils.conversions import parallel_to_aec
 
-from soccer_env import rigid, rules  # noqa: F401  (the two physics register with Field)
 from soccer_env.config import DEFAULT_FIELD, FieldConfig
+from soccer_env.engines import ENGINES, make_field
 from soccer_env.field import Field
 from soccer_env.match import MatchResult, play_match
 from soccer_env.sensing import N_PERCEPTUAL, PERCEPTUAL_NAMES, TeamView, perception, team_view
@@ -46,6 +46,7 @@ if TEAM_ENV_ID not in gymnasium.registry:
 
 __all__ = [
     "DEFAULT_FIELD",
+    "ENGINES",
     "ENV_ID",
     "Field",
     "FieldConfig",
@@ -60,6 +61,7 @@ __all__ = [
     "TeamView",
     "env",
     "list_teams",
+    "make_field",
     "make_team",
     "motor",
     "parallel_env",

@@ -8,8 +8,10 @@ comes from and which ones are our choices.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -38,6 +40,28 @@ N_PLAYERS = 5
 
 PHYSICS = ("soccerbots", "rigid")
 UPDATE_ORDERS = ("west_first", "alternate")
+
+
+class Constants(NamedTuple):
+    """A FieldConfig's numbers as the compiled kernels read them, by name: built once
+    (``FieldConfig.constants``) and passed as one argument, so no two can be swapped."""
+
+    half_length: float
+    half_width: float
+    goal_half_width: float
+    corners: np.ndarray
+    """(4, 2) the corner circles' centres (``FieldConfig.corner_centres``)."""
+    corner_radius: float
+    robot_radius: float
+    ball_radius: float
+    touching: float
+    kick_zone: float
+    max_speed: float
+    max_turn_rate: float
+    dt: float
+    friction: float
+    push_noise: float
+    west_end_slip: bool
 
 
 @dataclass(frozen=True)
@@ -226,6 +250,27 @@ class FieldConfig:
         if problems:
             raise ValueError("FieldConfig: invalid " + "; ".join(problems))
 
+    @functools.cached_property
+    def constants(self) -> Constants:
+        """The numbers the kernels read, as one record."""
+        return Constants(
+            half_length=float(self.half_length),
+            half_width=float(self.half_width),
+            goal_half_width=float(self.goal_half_width),
+            corners=self.corner_centres,
+            corner_radius=float(self.corner_radius),
+            robot_radius=float(self.robot_radius),
+            ball_radius=float(self.ball_radius),
+            touching=float(self.touching),
+            kick_zone=float(self.kick_zone),
+            max_speed=float(self.max_speed),
+            max_turn_rate=float(self.max_turn_rate),
+            dt=float(self.dt),
+            friction=float(self.ball_friction),
+            push_noise=float(self.push_noise),
+            west_end_slip=bool(self.west_end_slip),
+        )
+
     @property
     def n_players(self) -> int:
         """Players per team: always N_PLAYERS; player 0 is the goalie."""
@@ -284,6 +329,7 @@ class FieldConfig:
 
 DEFAULT_FIELD = FieldConfig()
 __all__ = [
+    "Constants",
     "DEFAULT_FIELD",
     "FieldConfig",
     "KICKOFF_SPOTS",

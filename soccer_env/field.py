@@ -1,14 +1,8 @@
 """The field: the state of one game and what every physics shares, with no PettingZoo in sight.
 
-``Field(config)`` is the simulation core of the PettingZoo env and ``play_match``. It builds the
-engine that ``config.physics`` names, so nothing above the field knows which one runs:
-
-| physics | module | what it is |
-| --- | --- | --- |
-| ``"soccerbots"`` (default) | ``soccer_env/rules.py`` | SoccerBots' own kinematic rules, in their order (soccerbots.md) |
-| ``"rigid"`` | ``soccer_env/rigid.py`` | a pymunk rigid-body field, with momentum and restitution |
-
-Both work in the absolute frame (+x east): robots 0..4 defend the west goal, 5..9 the east goal.
+``Field`` is the simulation core of the PettingZoo env and ``play_match``; each physics is a
+subclass, and ``engines.make_field(config)`` builds the one ``config.physics`` names (the table is
+in engines.py), so nothing above the field knows which one runs. Both work in the absolute frame (+x east): robots 0..4 defend the west goal, 5..9 the east goal.
 Teams talk to the field in their own frame through ``sensing.py``. Both keep the same state arrays
 (below), apply the same restart rules (goal, shot clock, stall) and place robots the same way;
 each engine implements ``step`` and its own geometry.
@@ -24,6 +18,7 @@ import numpy as np
 
 from soccer_env import kernels
 from soccer_env.config import N_PLAYERS, FieldConfig
+from soccer_env.geometry import wrap
 
 WEST, EAST = 0, 1
 SIDES = ("west", "east")
@@ -50,14 +45,8 @@ class StepEvents:
     touching it)."""
 
 
-def wrap_angle(a):
-    """Angles into [-pi, pi)."""
-    return (a + np.pi) % (2 * np.pi) - np.pi
-
-
 class Field:
-    """Physics and rules of one game. ``Field(config)`` builds the engine of ``config.physics``;
-    ``reset`` starts a game.
+    """Physics and rules of one game, what every engine shares; ``reset`` starts a game.
 
     State, in the absolute frame: ``robot_pos`` (10, 2), ``heading`` (10,) in [-pi, pi),
     ``speed`` (10,) m/s, ``active`` and ``removed`` (10,) bool, ``ball_pos`` and ``ball_vel``
@@ -66,21 +55,9 @@ class Field:
     last started).
     """
 
-    _engines: dict[str, type[Field]] = {}
-    physics: str = ""
-
-    def __init_subclass__(cls, **kwargs):
-        super().__init_subclass__(**kwargs)
-        if cls.physics:
-            Field._engines[cls.physics] = cls
-
-    def __new__(cls, config: FieldConfig | None = None):
-        if cls is Field:  # the engines register themselves as soccer_env imports them
-            cls = Field._engines[(config or FieldConfig()).physics]
-        return super().__new__(cls)
-
     def __init__(self, config: FieldConfig | None = None):
         self.config = config = config or FieldConfig()
+        self.constants = config.constants
         self.n = n = N_PLAYERS
         self.robot_pos = np.zeros((2 * n, 2))
         self.heading = np.zeros(2 * n)
@@ -164,7 +141,7 @@ class Field:
         if self.removed[robot]:
             raise ValueError(f"robot {robot} was removed from the game; it cannot be placed")
         self.robot_pos[robot] = (float(position[0]), float(position[1]))
-        self.heading[robot] = float(wrap_angle(heading))
+        self.heading[robot] = float(wrap(float(heading)))
         self.speed[robot] = 0.0
         self._sync()
 

@@ -9,18 +9,10 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
-TWO_PI = 2.0 * math.pi
+from soccer_env.jit import njit
 
 
-@njit(cache=True)
-def wrap(a: float) -> float:
-    """An angle into [-pi, pi)."""
-    return (a + math.pi) % TWO_PI - math.pi
-
-
-@njit(cache=True)
+@njit
 def kickable(pos, heading, ball, active, radius, zone, out):
     """``out[i]``: robot i can kick, the ball's centre being within ``zone`` of the point on its
     rim straight ahead."""
@@ -31,7 +23,7 @@ def kickable(pos, heading, ball, active, radius, zone, out):
         out[i] = active[i] and dx * dx + dy * dy <= z2
 
 
-@njit(cache=True)
+@njit
 def nearest_within(pos, point, reach, skip):
     """Index of the robot nearest ``point`` if its centre is within ``reach``, else -1; robots
     with ``skip`` set do not count."""
@@ -45,13 +37,13 @@ def nearest_within(pos, point, reach, skip):
     return best
 
 
-@njit(cache=True)
+@njit
 def _polar(out, i, k, dx, dy, rim):
     out[i, 2 * k] = max(math.hypot(dx, dy) - rim, 0.0)
     out[i, 2 * k + 1] = math.atan2(dy, dx)
 
 
-@njit(cache=True)
+@njit
 def perceive(own, opp, ball, half_length, radius, out):
     """The paper's 24 perceptual variables (r, theta) for every player of a team, in its frame:
     ball, opponents' goal, own goal, teammates in number order skipping oneself, opponents; r to

@@ -8,6 +8,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from soccer_env.config import FieldConfig
+from soccer_env.engines import make_field
 from soccer_env.field import EAST, SIDES, WEST, Field, StepEvents
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, make_team
@@ -86,7 +87,7 @@ def play_match(
     h = SIDES.index(home_side)
     teams = {h: home_team, 1 - h: away_team}
 
-    pitch = Field(config)
+    pitch = make_field(config)
     pitch.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
     kicks = [0, 0]
     result = MatchResult(

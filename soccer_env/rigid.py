@@ -31,10 +31,10 @@ import math
 
 import numpy as np
 import pymunk
-from numba import njit
 
 from soccer_env.field import EAST, WEST, Field, StepEvents
-from soccer_env.kernels import wrap
+from soccer_env.geometry import wrap
+from soccer_env.jit import njit
 
 
 def outline(config) -> np.ndarray:
@@ -84,7 +84,7 @@ def penetration(corners: np.ndarray, centres: np.ndarray, radius: float) -> np.n
     return radius - np.where(inside, dist, -dist)
 
 
-@njit(cache=True)
+@njit
 def _segment_normal(px, py, walls, k):
     """Unit vector from (px, py) to the nearest point of wall segment ``k``, and the distance."""
     ax, ay, ex, ey = walls[k, 0], walls[k, 1], walls[k, 2] - walls[k, 0], walls[k, 3] - walls[k, 1]
@@ -94,7 +94,7 @@ def _segment_normal(px, py, walls, k):
     return nx / dist, ny / dist, dist
 
 
-@njit(cache=True)
+@njit
 def _feasible(wx, wy, nrm, gaps, m):
     """The ball's move (wx, wy) crosses none of the first ``m`` tangents (normal, gap)."""
     for k in range(m):
@@ -103,7 +103,7 @@ def _feasible(wx, wy, nrm, gaps, m):
     return True
 
 
-@njit(cache=True)
+@njit
 def ball_room(ball, ux, uy, pos, skip, walls, radius, ball_radius, reach, with_robots):
     """How far along the unit vector (ux, uy) the ball can go in one step: its move is at most
     ``reach`` (a pusher's step) and may not cross the tangent of any wall, or of any robot but
@@ -146,7 +146,7 @@ def ball_room(ball, ux, uy, pos, skip, walls, radius, ball_radius, reach, with_r
     return best
 
 
-@njit(cache=True)
+@njit
 def drive(
     pos,
     heading,
@@ -227,7 +227,7 @@ def drive(
         speed[i] = math.hypot(vel[i, 0], vel[i, 1])
 
 
-@njit(cache=True)
+@njit
 def ball_neighbours(ball, pos, present, walls, radius, ball_radius, reach, out):
     """What the ball could touch in a step in which it and the robots each move at most
     ``reach``: writes the indices of those robots to ``out`` and returns their count, and whether
@@ -244,7 +244,7 @@ def ball_neighbours(ball, pos, present, walls, radius, ball_radius, reach, out):
     return count, False
 
 
-@njit(cache=True)
+@njit
 def _out_of_walls(p, walls, radius):
     """Move the disc at ``p`` out of every wall it overlaps; returns whether it moved."""
     moved = False
@@ -257,7 +257,7 @@ def _out_of_walls(p, walls, radius):
     return moved
 
 
-@njit(cache=True)
+@njit
 def _apart(p, q, dist_min):
     """Move the disc at ``p`` away from ``q`` to ``dist_min`` if it is closer; returns whether it moved."""
     dx, dy = p[0] - q[0], p[1] - q[1]
@@ -269,7 +269,7 @@ def _apart(p, q, dist_min):
     return True
 
 
-@njit(cache=True)
+@njit
 def _entering(px, py, dx, dy, cx, cy, r):
     """Fraction of the move (dx, dy) from (px, py) at which a point enters the circle (c, r), or 2.0
     if it does not enter it within the move (a point already inside is left to ``_apart``)."""
@@ -284,7 +284,7 @@ def _entering(px, py, dx, dy, cx, cy, r):
     return t if t <= 1.0 else 2.0
 
 
-@njit(cache=True)
+@njit
 def first_contact(p0, p1, starts, ends, walls, radius, ball_radius):
     """Where the ball's straight move in a sub-step from ``p0`` to ``p1`` first touches a robot,
     the robots moving from ``starts`` to ``ends`` ((k, 2) centres), or a wall (``walls``, the
@@ -324,7 +324,7 @@ def first_contact(p0, p1, starts, ends, walls, radius, ball_radius):
     return t, hit
 
 
-@njit(cache=True)
+@njit
 def _clear(x, y, robots, walls, radius, ball_radius):
     """A ball centred at (x, y) overlaps none of the ``robots`` and no wall."""
     for j in range(robots.shape[0]):
@@ -336,7 +336,7 @@ def _clear(x, y, robots, walls, radius, ball_radius):
     return True
 
 
-@njit(cache=True)
+@njit
 def _try(x, y, ball, best, robots, walls, radius, ball_radius):
     """The better of ``best`` (distance, x, y) and the candidate (x, y), if it is clear."""
     d = math.hypot(x - ball[0], y - ball[1])
@@ -344,7 +344,7 @@ def _try(x, y, ball, best, robots, walls, radius, ball_radius):
         best[0], best[1], best[2] = d, x, y
 
 
-@njit(cache=True)
+@njit
 def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
     """Move ``ball`` to the nearest point clear of the ``robots`` ((k, 2) centres) and the walls,
     if it overlaps one and there is such a point within ``limit``; returns whether it is clear.
@@ -428,7 +428,7 @@ def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
     return True
 
 
-@njit(cache=True)
+@njit
 def unsink(before, ball, starts, robots, walls, radius, ball_radius, near, reach, pushed):
     """Keep the ball out of the robots and the walls after a sub-step that moved it from
     ``before`` to ``ball`` and the robots near it from ``starts`` to ``robots``; sets ``pushed``
@@ -471,8 +471,6 @@ ROBOTS = pymunk.ShapeFilter(group=1)
 
 class RigidField(Field):
     """The rigid-body field (module docstring). ``reset`` builds a fresh pymunk space."""
-
-    physics = "rigid"
 
     def __init__(self, config=None):
         super().__init__(config)

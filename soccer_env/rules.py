@@ -30,16 +30,39 @@ order is SoccerBots' (players 1, 2, 3, 4, 0 of the west team, then of the east t
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from soccer_env.field import EAST, WEST, Field, StepEvents
+from soccer_env.geometry import TAU, wrap
+from soccer_env.jit import njit
 
-TWO_PI = 2.0 * math.pi
+
+class Robots(NamedTuple):
+    """The field's robot arrays, as the kernels change them in place (absolute frame)."""
+
+    pos: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    active: np.ndarray
+    present: np.ndarray
+    """Not removed from the game: a disabled robot still present is an obstacle."""
 
 
-@njit(cache=True)
+class Ball(NamedTuple):
+    pos: np.ndarray
+    vel: np.ndarray
+
+
+class Commands(NamedTuple):
+    """Every robot's commanded heading (rad, absolute) and speed fraction."""
+
+    heading: np.ndarray
+    speed: np.ndarray
+
+
+@njit
 def _reflect(vel, qx, qy, cx, cy):
     """Specular reflection of ``vel`` off an obstacle centred at (cx, cy), seen from (qx, qy)."""
     nx, ny = cx - qx, cy - qy
@@ -52,139 +75,107 @@ def _reflect(vel, qx, qy, cx, cy):
     vel[1] -= 2.0 * dot * ny
 
 
-@njit(cache=True)
-def ball_update(
-    ball,
-    vel,
-    robots,
-    present,
-    ids,
-    corners,
-    corner_radius,
-    robot_radius,
-    half_length,
-    half_width,
-    goal_half_width,
-    ball_radius,
-    dt,
-    friction,
-    west_end_slip,
-):
-    """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball`` and changes
-    ``vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side that
-    scored (0 west, 1 east) or -1."""
-    mx, my = vel[0] * dt, vel[1] * dt
-    qx, qy = ball[0] + mx, ball[1] + my
+@njit
+def ball_update(ball, robots, ids, k):
+    """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball.pos`` and changes
+    ``ball.vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side
+    that scored (0 west, 1 east) or -1."""
+    vel = ball.vel
+    mx, my = vel[0] * k.dt, vel[1] * k.dt
+    qx, qy = ball.pos[0] + mx, ball.pos[1] + my
     # end walls beside the mouths, reflected from the old position
-    if qx + ball_radius >= half_length and abs(qy) > goal_half_width:
+    west_wall = (
+        qx + k.ball_radius <= -k.half_length if k.west_end_slip else qx - k.ball_radius <= -k.half_length
+    )
+    if qx + k.ball_radius >= k.half_length and abs(qy) > k.goal_half_width:
         vel[0], mx = -abs(vel[0]), -abs(mx)
-    elif (qx + ball_radius <= -half_length if west_end_slip else qx - ball_radius <= -half_length) and abs(
-        qy
-    ) > goal_half_width:
+    elif west_wall and abs(qy) > k.goal_half_width:
         vel[0], mx = abs(vel[0]), abs(mx)
-    if qy + ball_radius >= half_width:
+    if qy + k.ball_radius >= k.half_width:
         vel[1], my = -abs(vel[1]), -abs(my)
-    elif qy - ball_radius <= -half_width:
+    elif qy - k.ball_radius <= -k.half_width:
         vel[1], my = abs(vel[1]), abs(my)
-    qx, qy = ball[0] + mx, ball[1] + my
+    qx, qy = ball.pos[0] + mx, ball.pos[1] + my
     # the first obstacle the move would end in, corners before robots: the move is dropped
     hit = False
-    for k in range(corners.shape[0]):
-        if math.hypot(qx - corners[k, 0], qy - corners[k, 1]) <= corner_radius:
-            _reflect(vel, qx, qy, corners[k, 0], corners[k, 1])
+    for c in range(k.corners.shape[0]):
+        if math.hypot(qx - k.corners[c, 0], qy - k.corners[c, 1]) <= k.corner_radius:
+            _reflect(vel, qx, qy, k.corners[c, 0], k.corners[c, 1])
             hit = True
             break
     if not hit:
         for i in ids:
-            if present[i] and math.hypot(qx - robots[i, 0], qy - robots[i, 1]) <= robot_radius:
-                _reflect(vel, qx, qy, robots[i, 0], robots[i, 1])
+            near = math.hypot(qx - robots.pos[i, 0], qy - robots.pos[i, 1]) <= k.robot_radius
+            if robots.present[i] and near:
+                _reflect(vel, qx, qy, robots.pos[i, 0], robots.pos[i, 1])
                 hit = True
                 break
     if not hit:
-        ball[0], ball[1] = qx, qy
+        ball.pos[0], ball.pos[1] = qx, qy
     speed = math.hypot(vel[0], vel[1])
     if speed > 0.0:
-        f = max(speed - friction * dt, 0.0) / speed
+        f = max(speed - k.friction * k.dt, 0.0) / speed
         vel[0] *= f
         vel[1] *= f
-    if abs(ball[1]) < goal_half_width:
-        if ball[0] > half_length:
+    if abs(ball.pos[1]) < k.goal_half_width:
+        if ball.pos[0] > k.half_length:
             return 0
-        if ball[0] < -half_length:
+        if ball.pos[0] < -k.half_length:
             return 1
     return -1
 
 
-@njit(cache=True)
-def robots_update(
-    order,
-    pos,
-    heading,
-    speed,
-    active,
-    present,
-    cmd_heading,
-    cmd_speed,
-    ball,
-    vel,
-    corners,
-    corner_radius,
-    radius,
-    half_length,
-    half_width,
-    slew,
-    max_speed,
-    dt,
-    push_noise,
-    noise,
-):
+@njit
+def robots_update(order, robots, commands, ball, noise, k):
     """Every robot's update in ``order`` (soccerbots.md 3 and 4.1): turn, move, walls, the
     cancelled move, the push. ``noise`` holds one uniform draw per robot, used by its push.
     Writes the robots' state, the ball's position and velocity in place; returns the index of
     the last robot that pushed the ball, or -1."""
+    pos, heading, R = robots.pos, robots.heading, k.robot_radius
+    slew = k.max_turn_rate * k.dt
     pusher = -1
     for i in order:
-        if not present[i]:
+        if not robots.present[i]:
             continue
         vx = vy = 0.0
-        if active[i]:
+        if robots.active[i]:
             # SoccerBots' shortest turn: both angles into [0, 2pi), so a half turn keeps its sign
-            turn = cmd_heading[i] % TWO_PI - heading[i] % TWO_PI
+            turn = commands.heading[i] % TAU - heading[i] % TAU
             if turn > math.pi:
-                turn -= TWO_PI
+                turn -= TAU
             elif turn < -math.pi:
-                turn += TWO_PI
+                turn += TAU
             turn = min(max(turn, -slew), slew)
-            heading[i] = (heading[i] + turn + math.pi) % TWO_PI - math.pi
-            s = min(max(cmd_speed[i], 0.0), 1.0) * max_speed
+            heading[i] = wrap(heading[i] + turn)
+            s = min(max(commands.speed[i], 0.0), 1.0) * k.max_speed
             vx, vy = s * math.cos(heading[i]), s * math.sin(heading[i])
-        px, py = pos[i, 0] + vx * dt, pos[i, 1] + vy * dt
-        if px + radius > half_length or px - radius < -half_length:
+        px, py = pos[i, 0] + vx * k.dt, pos[i, 1] + vy * k.dt
+        if px + R > k.half_length or px - R < -k.half_length:
             vx = 0.0
-        if py + radius > half_width or py - radius < -half_width:
+        if py + R > k.half_width or py - R < -k.half_width:
             vy = 0.0
-        px, py = pos[i, 0] + vx * dt, pos[i, 1] + vy * dt
+        px, py = pos[i, 0] + vx * k.dt, pos[i, 1] + vy * k.dt
         blocked = False
-        for k in range(corners.shape[0]):
-            if math.hypot(px - corners[k, 0], py - corners[k, 1]) - corner_radius < radius:
+        for c in range(k.corners.shape[0]):
+            if math.hypot(px - k.corners[c, 0], py - k.corners[c, 1]) - k.corner_radius < R:
                 blocked = True
         for j in range(pos.shape[0]):
-            if j != i and present[j] and math.hypot(px - pos[j, 0], py - pos[j, 1]) < 2.0 * radius:
+            if j != i and robots.present[j] and math.hypot(px - pos[j, 0], py - pos[j, 1]) < 2.0 * R:
                 blocked = True
         full = math.hypot(vx, vy)
         if blocked:
-            speed[i] = 0.0
+            robots.speed[i] = 0.0
         else:
             pos[i, 0], pos[i, 1] = px, py
-            speed[i] = full
+            robots.speed[i] = full
         # the push, from the intended centre even when the move was cancelled
-        bx, by = ball[0] - px, ball[1] - py
+        bx, by = ball.pos[0] - px, ball.pos[1] - py
         d = math.hypot(bx, by)
-        if d < radius:
+        if d < R:
             ux, uy = (bx / d, by / d) if d > 0.0 else (1.0, 0.0)
-            ball[0], ball[1] = px + radius * ux, py + radius * uy
-            a = math.atan2(uy, ux) + push_noise * noise[i]
-            vel[0], vel[1] = full * math.cos(a), full * math.sin(a)
+            ball.pos[0], ball.pos[1] = px + R * ux, py + R * uy
+            a = math.atan2(uy, ux) + k.push_noise * noise[i]
+            ball.vel[0], ball.vel[1] = full * math.cos(a), full * math.sin(a)
             pusher = i
     return pusher
 
@@ -192,65 +183,23 @@ def robots_update(
 class RulesField(Field):
     """The field under SoccerBots' rules (module docstring)."""
 
-    physics = "soccerbots"
-
-    def __init__(self, config=None):
-        super().__init__(config)
-        self.corners = self.config.corner_centres
-
     def step(self, heading_cmd, speed_cmd, kick_cmd) -> StepEvents:
-        c = self.config
         events = StepEvents()
         order = self.order()
         noise = self.rng.random(4 * self.n)  # one draw per kick and per push, in a fixed layout
         self._kick(order, kick_cmd, noise[2 * self.n :], events)
 
         before = self.ball_pos.copy()
-        present = ~self.removed
-        goal = ball_update(
-            self.ball_pos,
-            self.ball_vel,
-            self.robot_pos,
-            present,
-            self._orders[0],
-            self.corners,
-            c.corner_radius,
-            c.robot_radius,
-            c.half_length,
-            c.half_width,
-            c.goal_half_width,
-            c.ball_radius,
-            c.dt,
-            c.ball_friction,
-            c.west_end_slip,
-        )
+        robots = Robots(self.robot_pos, self.heading, self.speed, self.active, ~self.removed)
+        ball = Ball(self.ball_pos, self.ball_vel)
+        goal = ball_update(ball, robots, self._orders[0], self.constants)
         self.clock_steps += 1
         if goal >= 0:
             events.goal = WEST if goal == 0 else EAST
         self._restart(events, before)
 
-        pusher = robots_update(
-            order,
-            self.robot_pos,
-            self.heading,
-            self.speed,
-            self.active,
-            present,
-            np.asarray(heading_cmd, dtype=np.float64),
-            np.asarray(speed_cmd, dtype=np.float64),
-            self.ball_pos,
-            self.ball_vel,
-            self.corners,
-            c.corner_radius,
-            c.robot_radius,
-            c.half_length,
-            c.half_width,
-            c.max_turn_rate * c.dt,
-            c.max_speed,
-            c.dt,
-            c.push_noise,
-            noise,
-        )
+        commands = Commands(np.asarray(heading_cmd, np.float64), np.asarray(speed_cmd, np.float64))
+        pusher = robots_update(order, robots, commands, ball, noise, self.constants)
         if pusher >= 0:
             events.pusher = self.last_toucher = int(pusher)
         self.cycle += 1

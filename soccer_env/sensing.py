@@ -28,7 +28,8 @@ import numpy as np
 
 from soccer_env import kernels
 from soccer_env.config import FieldConfig
-from soccer_env.field import SIDE_SIGN, Field, wrap_angle
+from soccer_env.field import SIDE_SIGN, Field
+from soccer_env.geometry import wrap
 
 N_PERCEPTUAL = 24
 PERCEPTUAL_NAMES = tuple(
@@ -80,7 +81,7 @@ def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:
 
 def heading_to_own_frame(theta: np.ndarray, side: int) -> np.ndarray:
     """Absolute headings into ``side``'s own frame (its own inverse too)."""
-    return theta.copy() if side == 0 else wrap_angle(np.pi - theta)
+    return theta.copy() if side == 0 else wrap(np.pi - theta)
 
 
 def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:

@@ -100,7 +100,8 @@ from gymnasium.utils import EzPickle, seeding
 from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
-from soccer_env.field import SIDES, WEST, Field
+from soccer_env.engines import make_field
+from soccer_env.field import SIDES, WEST
 from soccer_env.match import game_streams
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
 from soccer_env.teams import Team, make_team
@@ -254,7 +255,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             np.array([x_max, c.half_width, v, v] + robot_hi * 2 * n + [1], np.float32),
             dtype=np.float32,
         )
-        self.field = Field(c)
+        self.field = make_field(c)
         self.agents: list[str] = []
         self._views: list[TeamView] | None = None  # None until the first reset
         self._renderer = None

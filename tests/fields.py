@@ -3,14 +3,14 @@ of the way, and steps with everyone holding their heading and standing unless to
 
 import numpy as np
 
-from soccer_env.field import Field
+from soccer_env.engines import make_field
 
 PARKED_Y = -0.68
 
 
 def parked_field(config, seed=0):
     """A reset field with the ten robots side by side along the south wall."""
-    f = Field(config)
+    f = make_field(config)
     f.reset(np.random.default_rng(seed))
     for i in range(2 * f.n):
         f.place_robot(i, (-1.2 + 0.25 * i, PARKED_Y), 0.0)

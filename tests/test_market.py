@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from soccer_env import Field, FieldConfig, TeamView
+from soccer_env import FieldConfig, TeamView, make_field
 
 import market
 from market import CommConfig, Market, MarketConfig, Role, assign_roles, auction
@@ -205,7 +205,7 @@ def test_a_pass_kick_makes_the_receiver_the_next_winner():
     assert decision.receiver == 2
     # player 1 turned towards the reception point, the ball on its kick spot: the field says it can kick
     to_receiver = math.atan2(*(decision.aims[1] - scene.ball)[::-1])
-    field = Field(FIELD)
+    field = make_field(FIELD)
     field.reset(np.random.default_rng(0))
     for k in range(5):
         field.place_robot(k, scene.own_pos[k], to_receiver if k == 1 else 0.0)
@@ -248,13 +248,13 @@ def test_radio_latency_and_whole_broadcast_loss():
     "comm, remove", [(CommConfig(), False), (CommConfig(loss=0.5, latency=3), False), (CommConfig(), True)]
 )
 def test_loss_latency_and_a_disabled_robot_never_leave_a_role_unfilled(comm, remove):
-    from soccer_env import Field
+    from soccer_env import make_field
     from soccer_env.sensing import team_view
     from soccer_env.teams import make_team
 
     team = market.MarketTeam(MarketConfig(comm=comm))
     rng = np.random.default_rng(3)
-    field = Field(FIELD)
+    field = make_field(FIELD)
     field.reset(rng.spawn(1)[0])
     team.reset(FIELD, rng.spawn(1)[0])
     opponent = make_team("chaser")
@@ -331,7 +331,7 @@ def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lan
         roles, PARKED_OWN[:3] + [(-back, 0.0), PARKED_OWN[4]], (0.5, 0.5), heading=[0.0, 0.0, 0.0, 2.0, 0.0]
     )[3]
     assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
-    field = Field(FIELD)
+    field = make_field(FIELD)
     field.reset(np.random.default_rng(0))
     field.place_robot(3, (-back, 0.0), 0.0)
     field.centre_ball()  # what the field does with a stalled ball

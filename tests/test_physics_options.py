@@ -10,7 +10,7 @@ from pettingzoo.test import api_test, parallel_api_test
 
 import soccer_env
 from soccer_env import FieldConfig, play_match
-from soccer_env.field import Field
+from soccer_env.engines import make_field
 
 import market
 
@@ -42,7 +42,7 @@ def test_a_game_on_either_physics_is_seeded_and_keeps_the_score_honest(physics):
 
 @pytest.mark.parametrize("physics", PHYSICS)
 def test_snapshot_and_restore_branch_a_game_on_either_physics(physics):
-    f = Field(FieldConfig(physics=physics))
+    f = make_field(FieldConfig(physics=physics))
     f.reset(np.random.default_rng(0))
     rng = np.random.default_rng(1)
     commands = [(rng.uniform(-3, 3, 10), rng.random(10), rng.random(10) < 0.5) for _ in range(200)]

@@ -8,7 +8,8 @@ import pytest
 from fields import parked_field, run
 
 from soccer_env import FieldConfig
-from soccer_env.field import EAST, WEST, Field
+from soccer_env.engines import make_field
+from soccer_env.field import EAST, WEST
 from soccer_env.rigid import outline, penetration
 
 CFG = FieldConfig(physics="rigid")
@@ -159,7 +160,7 @@ def test_invariants_over_random_play(seed):
     """25,000 random-action steps per seed (100,000 in all): no NaN, the ball stays on the field
     except into a goal, robots never overlap by more than 5 mm."""
     c = CFG
-    f = Field(c)
+    f = make_field(c)
     rng = np.random.default_rng(seed)
     f.reset(np.random.default_rng(100 + seed))
     i, j = np.triu_indices(2 * N, 1)
@@ -337,7 +338,7 @@ def test_two_robots_kicking_the_ball_at_each_other_keep_it_outside_both():
 def test_ten_robots_at_the_ball_kicking_every_step_keep_every_invariant(seed):
     """All ten robots driving at the ball and kicking every step (the soak of issue 11): the ball
     left the field, robots went 11 mm into walls and overlapped each other by up to 8 mm."""
-    f = Field(CFG)
+    f = make_field(CFG)
     f.reset(np.random.default_rng(seed))
     worst = np.zeros(4)
     for _ in chase(f, list(range(2 * N)), 4000):

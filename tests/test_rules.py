@@ -11,8 +11,9 @@ import pytest
 from fields import parked_field, run
 
 from soccer_env import FieldConfig, play_match
+from soccer_env.engines import make_field
 from soccer_env.field import EAST, WEST, Field
-from soccer_env.rules import RulesField, ball_update, robots_update
+from soccer_env.rules import Ball, Commands, Robots, RulesField, ball_update, robots_update
 
 CFG = FieldConfig()
 QUIET = CFG.replace(kick_noise=0.0, push_noise=0.0)
@@ -34,9 +35,9 @@ def one(robot, value, default=0.0, dtype=float):
 
 
 def test_the_default_field_is_the_rule_engine_and_rigid_is_an_option():
-    assert type(Field(CFG)) is RulesField
-    assert isinstance(Field(CFG.replace(physics="rigid")), Field)
-    assert type(Field(CFG.replace(physics="rigid"))).__name__ == "RigidField"
+    assert type(make_field(CFG)) is RulesField
+    assert isinstance(make_field(CFG.replace(physics="rigid")), Field)
+    assert type(make_field(CFG.replace(physics="rigid"))).__name__ == "RigidField"
 
 
 # ------------------------------------------------------------------ the ball (section 6)
@@ -340,7 +341,7 @@ def test_a_move_into_another_robot_is_cancelled_whole_and_the_robots_stay_apart(
 
 
 def test_robots_never_overlap_never_enter_a_corner_and_never_pass_x_131_in_random_play():
-    f = Field(CFG)
+    f = make_field(CFG)
     f.reset(np.random.default_rng(5))
     rng = np.random.default_rng(6)
     corners = CFG.corner_centres
@@ -363,7 +364,7 @@ def test_robots_never_overlap_never_enter_a_corner_and_never_pass_x_131_in_rando
 
 # ------------------------------------------------------------------ restarts (sections 3.6, 6.6 to 6.8)
 def test_the_first_kick_off_is_the_west_teams_and_robots_face_the_goal_they_attack():
-    f = Field(CFG)
+    f = make_field(CFG)
     f.reset(np.random.default_rng(0))
     np.testing.assert_allclose(f.robot_pos[:N], CFG.kickoff_spots)
     np.testing.assert_allclose(f.robot_pos[N:], np.array(CFG.receive_spots) * [-1, 1])
@@ -421,64 +422,32 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
     """numba compiles ``ball_update`` and ``robots_update``; their own Python source, run by the
     interpreter, is the readable reference they must agree with on random states."""
     rng = np.random.default_rng(11)
-    f = Field(CFG)
-    c = CFG
+    f = make_field(CFG)
     for _ in range(300):
+        k = CFG.replace(west_end_slip=bool(rng.random() < 0.5)).constants
         pos = rng.uniform([-1.31, -0.70], [1.31, 0.70], (2 * N, 2))
         ball = pos[rng.integers(2 * N)] + rng.normal(0, 0.05, 2)
         vel = rng.normal(0, 0.3, 2)
         present = rng.random(2 * N) < 0.9
-        args = (
-            c.corner_radius,
-            c.robot_radius,
-            c.half_length,
-            c.half_width,
-            c.goal_half_width,
-            c.ball_radius,
-            c.dt,
-            c.ball_friction,
-            bool(rng.random() < 0.5),
-        )
-        out = [(ball.copy(), vel.copy()) for _ in range(2)]
-        goals = [
-            fn(b, v, pos, present, f.order(), f.corners, *args)
-            for fn, (b, v) in zip((ball_update, ball_update.py_func), out)
-        ]
-        assert goals[0] == goals[1]
-        np.testing.assert_allclose(out[0][0], out[1][0], atol=1e-14)
-        np.testing.assert_allclose(out[0][1], out[1][1], atol=1e-14)
-
         heading = rng.uniform(-math.pi, math.pi, 2 * N)
-        cmd = (rng.uniform(-math.pi, math.pi, 2 * N), rng.random(2 * N))
         active = rng.random(2 * N) < 0.9
+        commands = Commands(rng.uniform(-math.pi, math.pi, 2 * N), rng.random(2 * N))
         noise = rng.random(2 * N)
-        states = [(pos.copy(), heading.copy(), np.zeros(2 * N), ball.copy(), vel.copy()) for _ in range(2)]
-        pushers = [
-            fn(
-                f.order(),
-                p,
-                h,
-                s,
-                active,
-                present,
-                *cmd,
-                b,
-                v,
-                f.corners,
-                c.corner_radius,
-                c.robot_radius,
-                c.half_length,
-                c.half_width,
-                0.314,
-                c.max_speed,
-                c.dt,
-                0.1,
-                noise,
+        states = [
+            (
+                Robots(pos.copy(), heading.copy(), np.zeros(2 * N), active, present),
+                Ball(ball.copy(), vel.copy()),
             )
-            for fn, (p, h, s, b, v) in zip((robots_update, robots_update.py_func), states)
+            for _ in range(2)
+        ]
+        goals = [fn(b, r, f.order(), k) for fn, (r, b) in zip((ball_update, ball_update.py_func), states)]
+        assert goals[0] == goals[1]
+        pushers = [
+            fn(f.order(), r, commands, b, noise, k)
+            for fn, (r, b) in zip((robots_update, robots_update.py_func), states)
         ]
         assert pushers[0] == pushers[1]
-        for a, b in zip(*states):
+        for a, b in zip(states[0][0] + states[0][1], states[1][0] + states[1][1]):
             np.testing.assert_allclose(a, b, atol=1e-14)
 
 

@@ -11,6 +11,8 @@ from soccer_env.teams import skills as S
 C = FieldConfig()
 R = C.robot_radius
 GOAL = complex(C.half_length, 0.0)
+MOUTH = (C.half_length, C.goal_half_width)
+GAP = C.max_speed * C.dt  # a step's travel: how near a robot must be to slide along it
 
 
 def test_points_and_coordinates_round_trip():
@@ -23,7 +25,6 @@ def test_kick_spot_lies_behind_the_ball_on_the_line_from_the_aim():
     assert S.kick_spot(0.2 + 0j, GOAL, 0.06) == pytest.approx(0.14 + 0j)
     aim = complex(0.2, 0.1 + 1.0)  # aiming straight up: the spot is straight below
     assert S.kick_spot(0.2 + 0.1j, aim, 0.05) == pytest.approx(0.2 + 0.05j)
-    assert S.kick_spot(np.array([0.2, 0.0]), C.opponents_goal, 0.06) == pytest.approx([0.14, 0.0])
 
 
 def test_behind_the_ball_x_test():
@@ -46,15 +47,16 @@ def test_curl_behind_goes_straight_from_behind_and_round_from_in_front():
 
 
 def test_goalie_spot_follows_the_ball_bearing_across_the_mouth():
-    spot = S.goalie_spot(complex(0.3 - C.half_length, 0.3), C, R)  # 45 degrees up from the goal
+    spot = S.goalie_spot(complex(0.3 - C.half_length, 0.3), *MOUTH, R)  # 45 degrees up from the goal
     assert spot == pytest.approx(complex(R - C.half_length, C.goal_half_width * math.sqrt(0.5)))
-    assert S.goalie_spot(0j, C, R).imag == pytest.approx(0.0)
-    beside = S.goalie_spot(complex(-C.half_length, -0.5), C, R)  # level with the goal line
+    assert S.goalie_spot(0j, *MOUTH, R).imag == pytest.approx(0.0)
+    beside = S.goalie_spot(complex(-C.half_length, -0.5), *MOUTH, R)  # level with the goal line
     assert beside.imag == pytest.approx(-C.goal_half_width)
 
 
 def _free(robots, reach=0.3):
-    return math.degrees(S.free_direction(np.array([0j]), 1 + 0j, np.array(robots), C, reach)[0])
+    out = S.free_direction(np.array([0j]), 1 + 0j, np.array(robots), R, C.touching, R + C.kick_zone, reach)
+    return math.degrees(out[0])
 
 
 def test_free_direction_is_straight_when_nothing_blocks():
@@ -86,13 +88,13 @@ def test_free_direction_counts_touching_robots_even_behind():
 
 def test_steer_clear_turns_to_the_tangent_of_the_robot_in_the_way():
     robot = np.array([0.2 + 0.05j])
-    turned = S.steer_clear(np.array([0j]), np.array([0.0]), robot, C, 0.3, np.array([np.inf]))[0]
+    turned = S.steer_clear(np.array([0j]), np.array([0.0]), robot, R, 0.3, np.array([np.inf]))[0]
     d = abs(robot[0])
     assert turned == pytest.approx(math.atan2(0.05, 0.2) - math.asin(2 * R / d))
-    short = S.steer_clear(np.array([0j]), np.array([0.0]), robot, C, 0.3, np.array([0.1]))[0]
+    short = S.steer_clear(np.array([0j]), np.array([0.0]), robot, R, 0.3, np.array([0.1]))[0]
     assert short == 0.0  # the target is nearer than the robot: keep going
     aside = S.steer_clear(
-        np.array([0j]), np.array([0.0]), np.array([0.2 + 0.2j]), C, 0.3, np.array([np.inf])
+        np.array([0j]), np.array([0.0]), np.array([0.2 + 0.2j]), R, 0.3, np.array([np.inf])
     )[0]
     assert aside == 0.0  # clear of the path already
 
@@ -101,18 +103,18 @@ def test_slide_takes_out_the_part_of_a_heading_into_a_touching_robot():
     pos = np.array([0j, 1 + 0j])
     touching = complex(0.0, 2 * R + 0.005)  # just above the first player, within a step's travel
     robots = np.concatenate([pos, [touching]])
-    out = S.slide(pos, np.array([math.pi / 4, math.pi / 4]), robots, C)
+    out = S.slide(pos, np.array([math.pi / 4, math.pi / 4]), robots, R, GAP)
     assert out[0] == pytest.approx(0.0)  # up-and-right becomes right, along the robot
     assert out[1] == pytest.approx(math.pi / 4)  # nothing near the second player
-    away = S.slide(pos[:1], np.array([-math.pi / 2]), robots, C)  # away from it: unchanged
+    away = S.slide(pos[:1], np.array([-math.pi / 2]), robots, R, GAP)  # away from it: unchanged
     assert away[0] == pytest.approx(-math.pi / 2)
-    far = S.slide(pos[:1], np.array([math.pi / 2]), np.array([0j, complex(0, 2 * R + 0.05)]), C)
+    far = S.slide(pos[:1], np.array([math.pi / 2]), np.array([0j, complex(0, 2 * R + 0.05)]), R, GAP)
     assert far[0] == pytest.approx(math.pi / 2)  # beyond a step's travel it does not count
 
 
 def test_back_away_from_the_nearest_robot_too_close():
     crowded, away = S.back_away(
-        np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), C, np.full(3, 1.4 * R)
+        np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), R, np.full(3, 1.4 * R)
     )
     assert crowded.tolist() == [True, False]
     assert away[0] == pytest.approx(math.pi)
@@ -124,10 +126,12 @@ def test_inverse_square_and_wall_forces():
     assert push == pytest.approx(-1 + 0j)
     rim = S.inverse_square(pos, np.array([1 + 0j]), np.full((1, 1), -2.0), 0.5)[0]
     assert rim == pytest.approx(8 + 0j)  # attraction 2 / 0.5^2 towards the source
-    assert S.wall_forces(pos, C, 1.0)[0] == pytest.approx(0j)  # the centre: balanced
+    assert S.wall_forces(pos, C.half_length, C.half_width, 1.0)[0] == pytest.approx(0j)  # balanced
     x = C.half_length - 0.1
     expected = 1 / (x + C.half_length) ** 2 - 1 / 0.1**2
-    assert S.wall_forces(np.array([complex(x, 0)]), C, 1.0)[0] == pytest.approx(expected)
+    assert S.wall_forces(np.array([complex(x, 0)]), C.half_length, C.half_width, 1.0)[0] == pytest.approx(
+        expected
+    )
 
 
 def test_attraction_lengths():
@@ -136,18 +140,7 @@ def test_attraction_lengths():
     assert S.attraction(0j, 0.1j, 0.2, 0.3) == 0j  # inside the dead zone
 
 
-def test_approach_keeps_the_coordinate_form_of_the_chaser():
-    pos = np.array([[-0.3, 0.0], [0.3, 0.01]])
-    way = S.approach(pos, np.zeros(2), C.opponents_goal, R)
-    assert way.shape == (2, 2)
-    assert way[0] == pytest.approx([0.0, 0.0])  # behind: straight through the ball
-    assert way[1] == pytest.approx([-R, 2.5 * R])  # in front: beside the ball, on its side
-
-
-def test_ball_watch_predicts_and_forgets_a_ball_put_back():
-    watch = S.BallWatch(C)
-    watch.update(0.1 + 0j, False)
-    assert watch.update(0.11 + 0j, False) == pytest.approx(0.2 + 0j)  # 1 cm in 50 ms
-    assert watch.predict(0.2) == pytest.approx(0.15 + 0j)
-    assert watch.update(0j, False) == 0j  # a jump back to the centre is no motion
-    assert watch.update(0.01j, True) == 0j  # nor is a kick-off
+def test_approach_goes_through_the_ball_from_behind_and_beside_it_from_in_front():
+    way = S.approach(np.array([-0.3 + 0j, 0.3 + 0.01j]), 0j, GOAL, R)
+    assert way[0] == pytest.approx(0j)  # behind: straight through the ball
+    assert way[1] == pytest.approx(complex(-R, 2.5 * R))  # in front: beside the ball, on its side

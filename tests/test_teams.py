@@ -6,17 +6,20 @@ import itertools
 import numpy as np
 import pytest
 
-from soccer_env import Field, FieldConfig
-from soccer_env.field import EAST, WEST, wrap_angle
+from soccer_env import FieldConfig, make_field
+from soccer_env.field import EAST, WEST
+from soccer_env.geometry import wrap
 from soccer_env.match import play_match
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, list_teams, make_team
 from soccer_env.teams.base import motor
 from soccer_env.teams.riy import RIYTeam, RIYWeights
-from soccer_env.teams.skills import approach, bearing, points, slide
+from soccer_env.teams.skills import approach, points, slide
 from soccer_env.tournament import round_robin
 
-CLASSIC = ["aikhomog", "riy", "basic", "schema", "dteam", "brian", "kechze"]
+#: The scripted teams that play to win: the TeamBots league and the paper's opponents.
+CLASSIC = sorted({*list_teams("classic"), *list_teams("paper")})
+BASELINES = sorted(list_teams("baseline"))
 FULL_GAME = 12_000
 STILL_FOR = 60.0
 #: Players whose rule lets them wait: DTeam's and Kechze's goalies (Kechze's centre waiter waits only
@@ -87,7 +90,7 @@ def longest_still(positions: np.ndarray, dt: float) -> np.ndarray:
 
 
 def test_the_teams_are_registered():
-    assert set(CLASSIC + ["idle", "chaser", "random"]) <= set(list_teams())
+    assert {"aikhomog", "riy", "idle", "chaser", "random"} <= set(CLASSIC + BASELINES)
 
 
 def expected_failures(reasons: dict[str, str]) -> list:
@@ -149,7 +152,7 @@ def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     mirror-image games, step for step."""
     config = FieldConfig(kick_noise=0.0, push_noise=0.0, update_order="alternate")
     rng = np.random.default_rng(2)
-    a, b = Field(config), Field(config)
+    a, b = make_field(config), make_field(config)
     a.reset(np.random.default_rng(0))
     b.reset(np.random.default_rng(0))
     pos = a.robot_pos + rng.uniform(-0.05, 0.05, (10, 2))
@@ -176,9 +179,7 @@ def test_the_mirror_image_of_a_scene_plays_the_mirror_image_game(home, away):
     assert farthest > 0.3  # the ball was played
 
 
-@pytest.mark.parametrize(
-    "home, away", list(itertools.combinations(CLASSIC + ["idle", "chaser", "random"], 2))
-)
+@pytest.mark.parametrize("home, away", list(itertools.combinations(CLASSIC + BASELINES, 2)))
 def test_a_match_replays_from_its_seed(home, away):
     runs = []
     for _ in range(2):
@@ -218,7 +219,7 @@ def test_the_chasers_kernel_gives_the_commands_of_its_skills():
     config = FieldConfig()
     team = make_team("chaser")
     team.reset(config, np.random.default_rng(0))
-    field = Field(config)
+    field = make_field(config)
     field.reset(np.random.default_rng(0))
     rng = np.random.default_rng(7)
     for _ in range(200):
@@ -229,11 +230,12 @@ def test_the_chasers_kernel_gives_the_commands_of_its_skills():
         for side in (WEST, EAST):
             view = team_view(field, side)
             view.can_kick[:] = rng.random(5) < 0.5
-            goal = config.opponents_goal
-            target = approach(view.own_pos, view.ball, goal, config.robot_radius)
+            goal = complex(config.half_length, 0.0)
             pos = points(view.own_pos)
+            target = approach(pos, complex(*view.ball), goal, config.robot_radius)
             robots = np.concatenate([pos, points(view.opp_pos)])
-            heading = slide(pos, bearing(view.own_pos, target), robots, config)
-            facing_goal = np.abs(wrap_angle(view.own_heading - bearing(view.own_pos, goal)))
+            gap = config.max_speed * config.dt
+            heading = slide(pos, np.angle(target - pos), robots, config.robot_radius, gap)
+            facing_goal = np.abs(wrap(view.own_heading - np.angle(goal - pos)))
             expected = motor(heading, np.ones(5), view.can_kick & (facing_goal < np.pi / 4))
             np.testing.assert_allclose(team.act(view), expected, atol=1e-6)

@@ -17,7 +17,7 @@ from scenes import (
     view,
 )
 
-from soccer_env import Field, make_team
+from soccer_env import make_field, make_team
 from soccer_env.sensing import team_view
 from soccer_env.teams.dteam import DTeam, get_behind
 
@@ -294,7 +294,7 @@ def test_games_interleaved_in_one_process_keep_their_own_side():
         teams = {dteam_side: make_team("dteam"), 1 - dteam_side: make_team("kechze")}
         for t in teams.values():
             t.reset(CONFIG, np.random.default_rng(1))
-        pitch = Field(CONFIG)
+        pitch = make_field(CONFIG)
         pitch.reset(np.random.default_rng(2))
         for _ in range(300):
             west, east = (teams[s].act(team_view(pitch, s)) for s in (0, 1))

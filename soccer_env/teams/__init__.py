@@ -1,18 +1,17 @@
-"""Scripted teams: the protocol, the registry, and the built-in teams."""
+"""Scripted teams: the protocol (``base``), the registry (``registry``, whose table lists every
+built-in team), the skills they share (``skills``), and one module a team."""
 
-# importing a team's module registers it
-from soccer_env.teams import (  # noqa: F401  (the classic SoccerBots teams, docs/teams.md)
-    aikhomog,
-    basic,
-    brian,
-    dteam,
-    kechze,
-    random_team,
-    riy,
-    schema,
-    simple,  # noqa: F401  (idle and chaser)
-)
 from soccer_env.teams.base import N_MOTOR, Team, motor
-from soccer_env.teams.registry import list_teams, make_team, register_team
+from soccer_env.teams.registry import TEAMS, TeamSpec, list_teams, make_team, register_team, team_spec
 
-__all__ = ["N_MOTOR", "Team", "motor", "list_teams", "make_team", "register_team"]
+__all__ = [
+    "N_MOTOR",
+    "TEAMS",
+    "Team",
+    "TeamSpec",
+    "list_teams",
+    "make_team",
+    "motor",
+    "register_team",
+    "team_spec",
+]

@@ -17,11 +17,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.registry import register_team
+from soccer_env.teams.skills import motor_row
 
 MARGIN = 0.02
 """Closer than this to a spot is on it; a teammate this much nearer the ball has it."""
@@ -33,15 +33,14 @@ FORCE_LIMIT = 1.0
 FIELD_SPEED = 0.5
 STRIKER_X = 0.4
 """The striker spots' distance from the centre line, as a fraction of the field's length."""
-TAU = 2 * math.pi
 
 
-@njit(cache=True)
+@njit
 def angdist(a, b):
     return math.acos(math.cos(a - b))
 
 
-@njit(cache=True)
+@njit
 def covers(right, left, a):
     """Whether angle ``a`` lies strictly inside the counter-clockwise sweep from right to left."""
     if left > right:
@@ -49,7 +48,7 @@ def covers(right, left, a):
     return a < left or a > right
 
 
-@njit(cache=True)
+@njit
 def compare(o, t, left, right):
     """0 when obstacles o and t overlap, else 1 when o is to the right of t, -1 to its left."""
     if (
@@ -62,7 +61,7 @@ def compare(o, t, left, right):
     return 1 if angdist(left[o], right[t]) < angdist(right[o], left[t]) else -1
 
 
-@njit(cache=True)
+@njit
 def insert(order, length, at, value):
     for k in range(length, at, -1):
         order[k] = order[k - 1]
@@ -70,7 +69,7 @@ def insert(order, length, at, value):
     return length + 1
 
 
-@njit(cache=True)
+@njit
 def free_direction(g, others, R, reach):
     """The original's getFreeDirection: the heading nearest ``g`` (a vector from me) past the
     robots ``others`` (vectors from me to their centres, opponents first) that block it.
@@ -146,7 +145,7 @@ def free_direction(g, others, R, reach):
     return heading
 
 
-@njit(cache=True)
+@njit
 def kick_position(ball, target, R):
     """The original's getKickPosition (vectors from me): R/sqrt(2) behind the ball on the line from
     ``target`` through it, turned square to my line of sight when I am on the target's side."""
@@ -163,7 +162,7 @@ def kick_position(ball, target, R):
     return ball + o
 
 
-@njit(cache=True)
+@njit
 def goalie_spot(ball, fwd, R, half_length, goal_half_width):
     """The goalie spot, absolute, of the team attacking +x (``fwd`` 1) or -x (-1): R in front of
     its goal line, at y = half the mouth times the sine of the ball's bearing from the spot's
@@ -177,7 +176,7 @@ def goalie_spot(ball, fwd, R, half_length, goal_half_width):
     return complex(anchor, k * goal_half_width)
 
 
-@njit(cache=True)
+@njit
 def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goal_half_width, out):
     """out (n, 3): every player's motor command, all in absolute coordinates; ``fwd`` is +1 for the
     west team and -1 for the east; ``alone``: the first step, seeing no other robot."""
@@ -256,13 +255,15 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
             kick = False
         if fwd < 0:
             heading = math.pi - heading  # back into the team's own frame
-        out[i, 0] = (heading + math.pi) % TAU / math.pi - 1.0
-        out[i, 1] = speed
-        out[i, 2] = 1.0 if kick else 0.0
+        motor_row(out, i, heading, speed, kick)
 
 
 class AIKHomoG(Team):
+    """AIKHomoG: emergent chasers shooting through free directions; a potential field holds a goalie
+    and two strikers."""
+
     name = "aikhomog"
+    tags = ("classic", "paper")
 
     def act(self, view: TeamView) -> np.ndarray:
         c = self.config
@@ -285,11 +286,3 @@ class AIKHomoG(Team):
             out,
         )
         return out
-
-
-register_team(
-    "aikhomog",
-    AIKHomoG,
-    "AIKHomoG: emergent chasers shooting through free directions; a potential field holds "
-    "a goalie and two strikers",
-)

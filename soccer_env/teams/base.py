@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from soccer_env.config import FieldConfig
+from soccer_env.geometry import heading_command
 from soccer_env.sensing import TeamView
 
 N_MOTOR = 3
@@ -25,16 +26,18 @@ def motor(heading, speed, kick) -> np.ndarray:
     """(n, 3) motor commands from headings (rad, own frame), speed fractions and kick flags."""
     heading = np.asarray(heading, dtype=np.float64)
     out = np.empty(heading.shape + (N_MOTOR,), dtype=np.float32)
-    out[..., 0] = (heading + np.pi) % (2 * np.pi) / np.pi - 1.0
+    out[..., 0] = heading_command(heading)
     out[..., 1] = np.clip(speed, 0.0, 1.0)
     out[..., 2] = np.asarray(kick, dtype=np.float32)
     return out
 
 
 class Team:
-    """Base class of scripted teams. Subclasses set ``name`` and implement ``act``."""
+    """Base class of scripted teams. Subclasses set ``name`` and ``tags`` (registry.py), say what
+    the team does in the first paragraph of their docstring, and implement ``act``."""
 
     name = "team"
+    tags: tuple[str, ...] = ()
 
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         """Called at the start of every game with the field and the team's own generator."""

@@ -16,12 +16,15 @@ import numpy as np
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import angle, back_away, commands, kick_spot, points
 
 
 class BasicTeam(Team):
+    """BasicTeam: fixed posts far from the ball, straight at the kick spot near it, full speed,
+    kicks whenever it can."""
+
     name = "basic"
+    tags = ("classic",)
 
     FAR = 0.5
     """Beyond this from the ball a player keeps its post (the lead forward apart)."""
@@ -48,7 +51,7 @@ class BasicTeam(Team):
         ball = complex(view.ball[0], view.ball[1])
         spot = kick_spot(ball, self.goal, self.kick_offset)
         back = kick_spot(ball, self.goal, self.back_offset)
-        crowded, away = back_away(pos, pos, self.config, self.gaps)
+        crowded, away = back_away(pos, pos, self.config.robot_radius, self.gaps)
         # the original's first step sees no teammates (teams.md 0.2), so nobody turns away
         alone = view.time == 0
         headings = []
@@ -62,11 +65,3 @@ class BasicTeam(Team):
             headings.append(away[i] if turn_away else angle(target - p))
         n = len(headings)
         return commands(headings, [1.0] * n, [True] * n)
-
-
-register_team(
-    "basic",
-    BasicTeam,
-    "BasicTeam: fixed posts far from the ball, straight at the kick "
-    "spot near it, full speed, kicks whenever it can",
-)

@@ -16,12 +16,12 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from soccer_env.config import FieldConfig
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.classic import (
+from soccer_env.teams.skills import (
     angle,
     between_posts,
     closest_to,
@@ -30,7 +30,6 @@ from soccer_env.teams.classic import (
     rim_points,
     to_points,
 )
-from soccer_env.teams.registry import register_team
 
 SWERVE = math.pi / 3
 """Near the ball but not behind it, the chaser turns this far off its target."""
@@ -52,7 +51,7 @@ class Constants(NamedTuple):
     margin: float  # a teammate is nearer only by more than this (the code's fudge factor)
 
 
-@njit(cache=True)
+@njit
 def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays."""
     own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
@@ -93,7 +92,11 @@ def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
 
 
 class BrianTeam(Team):
+    """BrianTeam: drives at the ball when behind it, one or more chasers, a centre-spot fallback;
+    kicks only near the goal or to clear."""
+
     name = "brian"
+    tags = ("classic",)
 
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
@@ -126,11 +129,3 @@ class BrianTeam(Team):
             out,
         )
         return out
-
-
-register_team(
-    "brian",
-    BrianTeam,
-    "BrianTeam: drives at the ball when behind it, one or more "
-    "chasers, a centre-spot fallback; kicks only near the goal or to clear",
-)

@@ -17,13 +17,12 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from soccer_env.config import FieldConfig
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.classic import TAU, angle, motor_row, to_points
-from soccer_env.teams.registry import register_team
+from soccer_env.teams.skills import TAU, angle, motor_row, to_points
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
 SHUFFLE_LEAN = 7.0
@@ -47,13 +46,13 @@ class Constants(NamedTuple):
     shot_range: float  # the driver's shooting range, to the goal centre: 15R
 
 
-@njit(cache=True)
+@njit
 def clip_rad(a):
     """An angle into [0, 2pi), as the original's Vec2 stores a set or flipped angle."""
     return a % TAU
 
 
-@njit(cache=True)
+@njit
 def get_behind(p, a, g, beside):
     """The move to the point ``beside`` from ``p`` on the far side from the goal, turned by +-90
     degrees when I am on the goal's side of ``p``; ``a`` is the original's angle of ``p``. The side
@@ -67,7 +66,7 @@ def get_behind(p, a, g, beside):
     return p + beside * back
 
 
-@njit(cache=True)
+@njit
 def avoid_collision(move, mate, opp, too_close):
     """Away from the closest teammate within 1.4R of its rim, else the closest such opponent."""
     for v in (mate, opp):
@@ -79,7 +78,7 @@ def avoid_collision(move, mate, opp, too_close):
     return move
 
 
-@njit(cache=True)
+@njit
 def drive_ball(b, g, rotation, mate, opp, c):
     """Heading and kick flag: charge the goal when lined up (raw angle tests), else get behind."""
     tb, tg = angle(b), angle(g)
@@ -88,7 +87,7 @@ def drive_ball(b, g, rotation, mate, opp, c):
     return angle(avoid_collision(get_behind(b, tb, g, c.beside), mate, opp, c.too_close)), False
 
 
-@njit(cache=True)
+@njit
 def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R, c, out):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays; ``sx`` -1
     mirrors them into the absolute frame of the east team."""
@@ -148,7 +147,10 @@ def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R,
 
 
 class DTeam(Team):
+    """DTeam: fixed roles (goalie, backup, blocker, driver, centre)."""
+
     name = "dteam"
+    tags = ("classic",)
 
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
@@ -194,6 +196,3 @@ class DTeam(Team):
             out,
         )
         return out
-
-
-register_team("dteam", DTeam, "DTeam: fixed roles (goalie, backup, blocker, driver, centre)")

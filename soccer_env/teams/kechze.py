@@ -19,12 +19,12 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from soccer_env.config import FieldConfig
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.classic import (
+from soccer_env.teams.skills import (
     TAU,
     angle,
     between_posts,
@@ -34,7 +34,6 @@ from soccer_env.teams.classic import (
     rim_points,
     to_points,
 )
-from soccer_env.teams.registry import register_team
 
 GOALIE, BLOCKER = 0, 4
 STRAIGHT = math.pi / 6
@@ -76,7 +75,7 @@ class Constants(NamedTuple):
     blocking: float  # player 4 blocks while its goalie-seen average is above this
 
 
-@njit(cache=True)
+@njit
 def quadrant(a):
     """The original's quadrant (1-4) of an angle taken into [0, 2pi]; 0 itself is in IV."""
     t = a % TAU if a < 0 or a > TAU else a
@@ -89,7 +88,7 @@ def quadrant(a):
     return 4
 
 
-@njit(cache=True)
+@njit
 def predict(ball, last, now, last_time, ahead):
     """Where the ball will be ``ahead`` seconds on, from the last two sightings; a ball that has not
     moved is taken to be about to be put back at the centre. "Not moved" is exact equality of the
@@ -103,7 +102,7 @@ def predict(ball, last, now, last_time, ahead):
     return ball + moved * (ahead / (now - last_time))
 
 
-@njit(cache=True)
+@njit
 def ease_to(spot, final, current, at_spot):
     """Heading and speed towards ``spot`` (relative): slower the nearer it is and the more I face
     away from it, at least 0.2; there, stop facing ``final``."""
@@ -114,7 +113,7 @@ def ease_to(spot, final, current, at_spot):
     return angle(spot), min(1.0, 10 * r * (math.pi - off) / math.pi + 0.2)
 
 
-@njit(cache=True)
+@njit
 def has_ball(me, ball, c):
     """Close to the ball, ahead of me in x, and the original's "behind" test, which measures the
     ball's polar angle from the field centre, not its bearing from me (teams.md 5.3)."""
@@ -124,7 +123,7 @@ def has_ball(me, ball, c):
     return between_posts(polar, angle(complex(c.goal, c.post) - me), angle(complex(c.goal, -c.post) - me))
 
 
-@njit(cache=True)
+@njit
 def clear_shot(me, ball, c):
     """The ball's bearing between the bearings of the posts seen from 2M: the original subtracts my
     position from the already relative post vectors a second time."""
@@ -133,7 +132,7 @@ def clear_shot(me, ball, c):
     return min(top, bottom) <= a <= max(top, bottom)
 
 
-@njit(cache=True)
+@njit
 def go_behind_ball(me, ball, east, c):
     """The heading to the kick spot, the point behind, or a point beside the ball, on the line from
     (G.x, -2R) through the ball, by the ball's bearing relative to the goal's."""
@@ -154,7 +153,7 @@ def go_behind_ball(me, ball, east, c):
     return angle(target - me)
 
 
-@njit(cache=True)
+@njit
 def goalie(me, ball, last, now, last_time, current, c):
     """Player 0: out to just goal-side of the predicted ball inside the goal area's ellipse, else on
     its line at half the predicted ball's y; eased there, then facing up the field."""
@@ -168,7 +167,7 @@ def goalie(me, ball, last, now, last_time, current, c):
     return ease_to(target - me, 0.0, current, c.at_spot)
 
 
-@njit(cache=True)
+@njit
 def decide(
     own_pos,
     opp_pos,
@@ -241,7 +240,10 @@ def decide(
 
 
 class Kechze(Team):
+    """Kechze: a swarm on the predicted ball, a predicting goalie and a goalie-shoving blocker."""
+
     name = "kechze"
+    tags = ("classic",)
 
     def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(config, rng)
@@ -301,10 +303,3 @@ class Kechze(Team):
         )
         self.last_time = view.time
         return out
-
-
-register_team(
-    "kechze",
-    Kechze,
-    "Kechze: a swarm on the predicted ball, a predicting goalie and a goalie-shoving blocker",
-)

@@ -8,11 +8,14 @@ import numpy as np
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
-from soccer_env.teams.registry import register_team
 
 
 class RandomTeam(Team):
+    """Random headings, speeds and kicks from the seeded generator: each player changes its mind
+    about once a second."""
+
     name = "random"
+    tags = ("baseline",)
 
     CHANGE_EVERY = 1.0
     """Mean seconds between a player's changes of heading and speed."""
@@ -31,6 +34,3 @@ class RandomTeam(Team):
         self.headings = np.where(change, self.rng.uniform(-np.pi, np.pi, n), self.headings)
         self.speeds = np.where(change, self.rng.uniform(0.0, 1.0, n), self.speeds)
         return motor(self.headings, self.speeds, self.rng.random(n) < self.KICK_CHANCE)
-
-
-register_team("random", RandomTeam, "random headings, speeds and kicks from the seeded generator")

@@ -1,8 +1,21 @@
-"""Teams by name. Packages outside soccer_env add theirs with ``register_team`` or, without being
-imported first, through the ``marketsoccer.teams`` entry-point group."""
+"""Teams by name: the built-in table, plugins, and teams registered at run time.
+
+Every team the package ships is one line of ``TEAMS``: its name and where its class is. Its
+description is the first paragraph of the class's docstring and its tags are the class's ``tags``,
+so nothing about a team is written twice; a module is imported only when one of its teams is
+made or listed. Packages outside soccer_env add teams of the same form through the
+``marketsoccer.teams`` entry-point group (name = "module:Class"), and anyone can add a team at run
+time with ``register_team``.
+
+Tags: ``classic`` for the TeamBots 2.0e teams ported from their source (the league), ``paper``
+for the paper's two opponents, ``baseline`` for the simple floors of every comparison, ``market``
+for the paper's own teams.
+"""
 
 from __future__ import annotations
 
+import importlib
+import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
 from importlib.metadata import entry_points
@@ -11,42 +24,77 @@ from soccer_env.teams.base import Team
 
 ENTRY_POINT_GROUP = "marketsoccer.teams"
 
+TEAMS = {
+    "idle": "soccer_env.teams.simple:IdleTeam",
+    "chaser": "soccer_env.teams.simple:ChaserTeam",
+    "random": "soccer_env.teams.random_team:RandomTeam",
+    "riy": "soccer_env.teams.riy:RIYTeam",
+    "aikhomog": "soccer_env.teams.aikhomog:AIKHomoG",
+    "basic": "soccer_env.teams.basic:BasicTeam",
+    "brian": "soccer_env.teams.brian:BrianTeam",
+    "dteam": "soccer_env.teams.dteam:DTeam",
+    "kechze": "soccer_env.teams.kechze:Kechze",
+    "schema": "soccer_env.teams.schema:SchemaDemo",
+}
+"""The built-in teams: one line a team."""
+
 
 @dataclass(frozen=True)
 class TeamSpec:
     name: str
     factory: Callable[..., Team]
     description: str
+    tags: tuple[str, ...] = ()
 
 
-_REGISTRY: dict[str, TeamSpec] = {}
+_REGISTERED: dict[str, TeamSpec] = {}
+"""Teams registered at run time, and every team loaded so far."""
 
 
-def register_team(name: str, factory: Callable[..., Team], description: str) -> None:
+def register_team(
+    name: str, factory: Callable[..., Team], description: str, tags: tuple[str, ...] = ()
+) -> None:
     """Make ``make_team(name)`` build ``factory(**kwargs)``. Re-registering a name replaces it."""
-    _REGISTRY[name] = TeamSpec(name, factory, description)
+    _REGISTERED[name] = TeamSpec(name, factory, description, tuple(tags))
 
 
-def _load_entry_points(name: str | None = None) -> None:
-    """Import the plugins that register ``name`` (all of them for None)."""
-    for ep in entry_points(group=ENTRY_POINT_GROUP):
-        if ep.name not in _REGISTRY and name in (None, ep.name):
-            ep.load()  # importing the module registers its teams
+def _sources() -> dict[str, str]:
+    """Every name a team can be loaded by, to its "module:Class": the built-in table, then the
+    entry points (a built-in name wins)."""
+    plugins = {ep.name: ep.value for ep in entry_points(group=ENTRY_POINT_GROUP)}
+    return {**plugins, **TEAMS}
 
 
-def list_teams() -> dict[str, str]:
-    """Registered team names with a line on each."""
-    _load_entry_points()
-    return {name: spec.description for name, spec in sorted(_REGISTRY.items())}
+def describe(cls) -> str:
+    """The first paragraph of a team class's docstring, as one line."""
+    doc = inspect.getdoc(cls) or ""
+    return " ".join(doc.split("\n\n")[0].split())
+
+
+def team_spec(name: str) -> TeamSpec:
+    """The spec of a registered team (loading its module if need be); ValueError if unknown."""
+    if name not in _REGISTERED:
+        where = _sources().get(name)
+        if where is None:
+            known = ", ".join(sorted({*_sources(), *_REGISTERED}))
+            raise ValueError(f"unknown team {name!r}: expected one of {known}")
+        module, _, attr = where.partition(":")
+        cls = getattr(importlib.import_module(module), attr)
+        _REGISTERED.setdefault(name, TeamSpec(name, cls, describe(cls), tuple(getattr(cls, "tags", ()))))
+    return _REGISTERED[name]
+
+
+def list_teams(tag: str | None = None) -> dict[str, str]:
+    """Registered team names with a line on each, sorted; with ``tag``, only the teams tagged so."""
+    specs = [team_spec(name) for name in sorted({*_sources(), *_REGISTERED})]
+    return {s.name: s.description for s in specs if tag is None or tag in s.tags}
 
 
 def make_team(team: str | Team, **kwargs) -> Team:
     """A team from its registered name (or a Team instance, returned as it is)."""
     if isinstance(team, Team):
         return team
-    if team not in _REGISTRY:
-        _load_entry_points(team)
-    if team not in _REGISTRY:
-        known = ", ".join(list_teams())  # every plugin's teams too, not only those imported so far
-        raise ValueError(f"unknown team {team!r}: expected one of {known}")
-    return _REGISTRY[team].factory(**kwargs)
+    return team_spec(team).factory(**kwargs)
+
+
+__all__ = ["TEAMS", "TeamSpec", "describe", "list_teams", "make_team", "register_team", "team_spec"]

@@ -19,7 +19,6 @@ import numpy as np
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
     angle,
     attraction,
@@ -69,7 +68,13 @@ ATTACKER, SUPPORTER, DEFENDER, SECOND_SUPPORTER = range(4)
 
 
 class RIYTeam(Team):
+    """RIYTeam (re-created): tasks bid on the distance to the ball, moves in a weighted potential
+    field.
+
+    The paper's moderate opponent; the module docstring and docs/teams.md say how it is built."""
+
     name = "riy"
+    tags = ("paper",)
 
     def __init__(self, weights: RIYWeights | None = None):
         self.weights = weights or RIYWeights()
@@ -99,21 +104,20 @@ class RIYTeam(Team):
         push = (
             inverse_square(pos, pos, self.mate_gains, c.robot_radius)
             + inverse_square(pos, opp, self.opp_gains, c.robot_radius)
-            + wall_forces(pos, c, w.walls)
+            + wall_forces(pos, c.half_length, c.half_width, w.walls)
         ).tolist()
         headings, speeds, kicks = [], [], []
         for i, p in enumerate(players):
             role = task.get(i)
             if role is None:  # player 0 keeps goal
-                target = goalie_spot(ball, c, c.robot_radius)
+                target = goalie_spot(ball, c.half_length, c.goal_half_width, c.robot_radius)
             elif role == ATTACKER:
                 target = curl_behind(p, ball, self.goal, w.attack_offset, self.around, w.attack_swing)
             elif role == DEFENDER:
                 target = self.own_goal + w.defend * (ball - self.own_goal)
             else:
-                target = inside(
-                    back + (side if role == SUPPORTER else -side) * w.support_side, c, c.robot_radius
-                )
+                spot = back + (side if role == SUPPORTER else -side) * w.support_side
+                target = inside(spot, c.half_length, c.half_width, c.robot_radius)
             arrive = c.ball_radius if role == ATTACKER else w.arrive  # the attacker pushes through
             force = w.target * attraction(p, target, 0.0, arrive) + push[i]
             kick = (
@@ -125,10 +129,3 @@ class RIYTeam(Team):
             speeds.append(min(abs(force), 1.0))
             kicks.append(kick)
         return commands(headings, speeds, kicks)
-
-
-register_team(
-    "riy",
-    RIYTeam,
-    "RIYTeam (re-created): tasks bid on distance to the ball, moves in a weighted potential field",
-)

@@ -12,12 +12,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from soccer_env.config import FieldConfig
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.registry import register_team
 from soccer_env.teams.skills import (
     angle,
     attraction,
@@ -26,13 +25,14 @@ from soccer_env.teams.skills import (
     commands,
     kick_spot,
     points,
+    toward,
 )
 
 INFINITE = 1e14
 """Clay's repulsion inside the safety zone: it drowns every other schema."""
 
 
-@njit(cache=True)
+@njit
 def avoid_teammates(pos, R, safety, sphere):
     """(n,) Clay's AvoidArray on each player's teammates (rims, as sensed): a vector away from each,
     INFINITE inside ``safety``, (sphere - r)/(sphere - safety) up to ``sphere``; a sum longer than 1
@@ -61,12 +61,6 @@ def avoid_teammates(pos, R, safety, sphere):
     return out
 
 
-def toward(v: complex) -> complex:
-    """Clay's LinearAttraction with zero zones: length 1 towards the target whatever its distance."""
-    d = abs(v)
-    return v / d if d > 0.0 else 0j
-
-
 def swirl(to_ball: complex, to_reference: complex, sphere: float) -> complex:
     """Clay's Swirl round the ball with safety 0: perpendicular to the ball's direction, turned to
     the side of ``to_reference`` (zero when that is more than 90 degrees off the ball's), of length
@@ -82,7 +76,10 @@ def swirl(to_ball: complex, to_reference: complex, sphere: float) -> complex:
 
 
 class SchemaDemo(Team):
+    """SchemaDemo: summed Clay motor schemas (avoid, swirl, attract), kicks whenever it can."""
+
     name = "schema"
+    tags = ("classic",)
 
     AVOID_WEIGHT, SWIRL_WEIGHT, HOME_WEIGHT, SPOT_WEIGHT = 0.8, 1.2, 1.0, 1.0
     BALL_WEIGHT, GOAL_WEIGHT = 1.0, 1.2
@@ -127,14 +124,7 @@ class SchemaDemo(Team):
                 )
             else:
                 v = apart[i] + self.SPOT_WEIGHT * toward(spot - p)
-            v = clip_length(v)
+            v = clip_length(v, 1.0)
             headings.append(angle(v))
             speeds.append(abs(v))
         return commands(headings, speeds, [True] * n)
-
-
-register_team(
-    "schema",
-    SchemaDemo,
-    "SchemaDemo: summed Clay motor schemas (avoid, swirl, attract), kicks whenever it can",
-)

@@ -5,20 +5,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
-from soccer_env.kernels import wrap
+from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
-from soccer_env.teams.classic import angle, motor_row, to_points
-from soccer_env.teams.registry import register_team
-from soccer_env.teams.skills import BEHIND, _approach, _slide
+from soccer_env.teams.skills import angle, approach, motor_row, slide, to_points, wrap
 
 
 class IdleTeam(Team):
     """Every player stands still facing the opponents' goal, and never kicks."""
 
     name = "idle"
+    tags = ("baseline",)
 
     def act(self, view: TeamView) -> np.ndarray:
         n = len(view.own_pos)
@@ -26,12 +24,15 @@ class IdleTeam(Team):
 
 
 class ChaserTeam(Team):
-    """Everyone, goalie included, drives at full speed to get behind the ball and kicks towards
-    the opponents' goal whenever it can and faces it within 45 degrees. A player touching
+    """Chaser: everyone, goalie included, drives behind the ball and kicks at the goal.
+
+    Each player drives at full speed to get behind the ball and kicks towards the opponents' goal
+    whenever it can and faces it within 45 degrees. A player touching
     another robot slides along it (``skills.slide``): under SoccerBots' rules a move into a
     robot is cancelled, so without it the chasers jam against each other round the ball."""
 
     name = "chaser"
+    tags = ("baseline",)
 
     def act(self, view: TeamView) -> np.ndarray:
         c = view.config
@@ -50,22 +51,18 @@ class ChaserTeam(Team):
         return out
 
 
-@njit(cache=True)
+@njit
 def _chase(own_pos, opp_pos, ball_xy, goal_x, own_heading, can_kick, R, gap, out):
     """The chaser's decision in one kernel: ``skills.approach``, then ``skills.slide`` along the
     robots it touches, and the kick when it can and faces the goal within 45 degrees (the skills'
     composition is the readable form; tests/test_teams.py checks the two agree)."""
     own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
     ball, goal = complex(ball_xy[0], ball_xy[1]), complex(goal_x, 0.0)
-    targets = _approach(own, ball, goal, R, math.cos(BEHIND))
+    targets = approach(own, ball, goal, R)
     headings = np.empty(own.shape[0])
     for i in range(own.shape[0]):
         headings[i] = angle(targets[i] - own[i])
-    headings = _slide(own, headings, np.concatenate((own, opp)), R, gap)
+    headings = slide(own, headings, np.concatenate((own, opp)), R, gap)
     for i in range(own.shape[0]):
         facing = abs(wrap(own_heading[i] - angle(goal - own[i])))
         motor_row(out, i, headings[i], 1.0, can_kick[i] and facing < math.pi / 4)
-
-
-register_team("idle", IdleTeam, "stands still: the floor of every comparison")
-register_team("chaser", ChaserTeam, "everyone drives behind the ball and kicks at the goal")

@@ -1,67 +1,43 @@
-"""Skills the scripted teams share, in a team's own frame: own goal at -x, opponents' goal at +x.
+"""Skills the scripted teams and the market share, in a team's own frame: own goal at -x,
+opponents' goal at +x. Each skill is compiled once, here, and the same compiled skill is called by
+every team's Python, every team's kernel and the market's plays.
 
 Points and vectors are complex numbers x + iy; ``points`` turns an (n, 2) array of the view into
 (n,) points. Two kinds of skill:
 
-- point skills take one player's point, a Python complex (kick spot, curling behind the ball,
-  the goalie spot, attractions, "behind the ball" tests);
+- point skills take one player's point (kick spot, curling behind the ball, the goalie spot,
+  attractions, "behind the ball" tests);
 - team skills take the (n,) points of all players and the (m,) points of the robots around them
-  and work on the (n, m) pairs (free directions, steering clear, backing away, clear shots,
-  inverse-square fields, wall forces); they are loops compiled with numba.
+  and work on the (n, m) pairs (free directions, steering clear, sliding, backing away,
+  inverse-square fields, wall forces).
 
-That split is for speed: numpy costs about a microsecond per operation on arrays this small,
-whatever their size, and a Python operation on one complex number a twentieth of that; a team's
-decision has a budget of a few tens of microseconds.
+They are compiled because a team's decision has a budget of a few tens of microseconds, and numpy
+costs about a microsecond per operation on arrays this small, whatever their size.
 
 Distances to the ball and to points are centre to centre; a distance to a robot is to the nearest
 point of its rim, as a SoccerBots robot senses it. Headings are radians, 0 towards the opponents'
 goal. A robot list may include the players themselves: a robot at a player's own place is skipped.
-
-``unit``, ``bearing``, ``kick_spot``, ``behind_ball`` and ``approach`` also take (..., 2) coordinate
-arrays and then answer in that form, as simple.py's chaser uses them.
+With ``NUMBA_DISABLE_JIT=1`` every skill runs as the Python it is written in.
 """
 
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
-from soccer_env.config import FieldConfig
+from soccer_env.geometry import TAU, angle, direction, heading_command, wrap
+from soccer_env.jit import njit
 
 TINY = 1e-12
-TAU = 2 * math.pi
+BEHIND = math.pi / 6
+"""``approach`` runs straight at the ball from within this angle of straight behind it."""
 
 
-# ------------------------------------------------------------------ points and angles
+# ------------------------------------------------------------------ points and commands
 def points(xy) -> np.ndarray:
     """(..., 2) coordinates as (...,) complex points."""
     return np.ascontiguousarray(xy, dtype=np.float64).view(np.complex128)[..., 0]
-
-
-class Scene(NamedTuple):
-    """A team's view as complex points, the form every team's decision starts from."""
-
-    pos: np.ndarray
-    """(n,) own players."""
-    opp: np.ndarray
-    """(n,) opponents."""
-    robots: np.ndarray
-    """(2n,) own players, then opponents: the obstacles."""
-    ball: complex
-    players: list[complex]
-    """``pos`` as a list, for per-player loops."""
-    dist: list[float]
-    """Each own player's distance to the ball."""
-
-
-def scene(view) -> Scene:
-    pos, opp = points(view.own_pos), points(view.opp_pos)
-    ball = complex(view.ball[0], view.ball[1])
-    players = pos.tolist()
-    return Scene(pos, opp, np.concatenate([pos, opp]), ball, players, [abs(ball - p) for p in players])
 
 
 def coordinates(z) -> np.ndarray:
@@ -70,86 +46,164 @@ def coordinates(z) -> np.ndarray:
     return np.stack([z.real, z.imag], axis=-1)
 
 
-def angle(v: complex) -> float:
-    """Direction of one vector, radians in (-pi, pi]."""
-    return math.atan2(v.imag, v.real)
+@njit
+def to_points(xy, sx):
+    """(n, 2) coordinates as (n,) complex points, x multiplied by ``sx`` (-1: mirrored)."""
+    out = np.empty(xy.shape[0], dtype=np.complex128)
+    for i in range(xy.shape[0]):
+        out[i] = complex(sx * xy[i, 0], xy[i, 1])
+    return out
 
 
-def direction(heading: float) -> complex:
-    """The unit vector along ``heading``."""
-    return complex(math.cos(heading), math.sin(heading))
+@njit
+def motor_row(out, i, heading, speed, kick):
+    """Player ``i``'s motor command (base.py's layout) from a heading (rad, own frame)."""
+    out[i, 0] = heading_command(heading)
+    out[i, 1] = min(max(speed, 0.0), 1.0)
+    out[i, 2] = 1.0 if kick else 0.0
 
 
-def off_angle(v: complex, w: complex) -> float:
+def commands(headings, speeds, kicks) -> np.ndarray:
+    """(n, 3) motor commands from per-player sequences of headings, speeds and kicks."""
+    out = np.empty((len(headings), 3), dtype=np.float32)
+    for i, (h, s, k) in enumerate(zip(headings, speeds, kicks)):
+        motor_row(out, i, h, s, k)
+    return out
+
+
+# ------------------------------------------------------------------ point skills
+@njit
+def off_angle(v, w):
     """Unsigned angle between vectors ``v`` and ``w``, in [0, pi]."""
     return abs(angle(v * w.conjugate()))
 
 
-def unit(v) -> np.ndarray:
-    """Unit vectors (zero vectors stay zero); (..., 2) arrays along their last axis."""
-    if np.iscomplexobj(v):
-        return v / np.maximum(np.abs(v), TINY)
-    v = np.asarray(v, dtype=np.float64)
-    norm = np.hypot(v[..., 0], v[..., 1])[..., None]
-    return v / np.maximum(norm, TINY)
-
-
-def bearing(frm, to) -> np.ndarray:
-    """Heading from ``frm`` to ``to``."""
-    d = np.asarray(to) - np.asarray(frm)
-    if np.iscomplexobj(d):
-        return np.arctan2(d.imag, d.real)
-    return np.arctan2(d[..., 1], d[..., 0])
-
-
-def inside(p: complex, config: FieldConfig, margin: float) -> complex:
-    """A point moved into the playing area, at least ``margin`` from the walls."""
-    x = min(max(p.real, margin - config.half_length), config.half_length - margin)
-    y = min(max(p.imag, margin - config.half_width), config.half_width - margin)
-    return complex(x, y)
-
-
-def clip_length(v: complex, limit: float = 1.0) -> complex:
+@njit
+def clip_length(v, limit):
     """A vector shortened to at most ``limit``."""
     length = abs(v)
     return v * (limit / length) if length > limit else v
 
 
-def commands(headings, speeds, kicks) -> np.ndarray:
-    """(n, 3) motor commands from per-player sequences, as ``base.motor`` makes them, at a third
-    of its cost on five players (one numpy call instead of six)."""
-    return np.array(
-        [
-            ((h + math.pi) % TAU / math.pi - 1.0, min(max(s, 0.0), 1.0), 1.0 if k else 0.0)
-            for h, s, k in zip(headings, speeds, kicks)
-        ],
-        dtype=np.float32,
-    )
+@njit
+def inside(p, half_length, half_width, margin):
+    """A point moved into the playing area, at least ``margin`` from the walls."""
+    x = min(max(p.real, margin - half_length), half_length - margin)
+    y = min(max(p.imag, margin - half_width), half_width - margin)
+    return complex(x, y)
 
 
-# ------------------------------------------------------------------ the ball
-def kick_spot(ball, aim, offset: float):
+@njit
+def kick_spot(ball, aim, offset):
     """The point ``offset`` behind the ball on the line from ``aim`` through the ball: driving
     through it pushes or kicks the ball towards ``aim``."""
-    if isinstance(ball, complex):
-        to_aim = aim - ball
-        return ball - offset * to_aim / max(abs(to_aim), TINY)
-    return ball - offset * unit(np.asarray(aim) - ball)
+    to_aim = aim - ball
+    return ball - offset * to_aim / max(abs(to_aim), TINY)
 
 
-def behind_ball_in_x(pos, ball: complex, margin: float):
+@njit
+def behind_ball_in_x(pos, ball, margin):
     """Whether the ball and the opponents' goal (at +x) lie on the same side of the player, by at
-    least ``margin`` in x (one point or (n,) points)."""
+    least ``margin`` in x."""
     return pos.real <= ball.real - margin
 
 
-BEHIND = math.pi / 6
-"""``approach`` runs straight at the ball from within this angle of straight behind it."""
+@njit
+def curl_behind(pos, ball, aim, offset, around, swing):
+    """Where a player goes to get behind the ball and send it towards ``aim``.
+
+    Within ``swing`` (radians) of straight behind the ball, seen from the ball: the spot
+    ``offset`` behind it. Further round: the point of the circle of radius ``around`` that is
+    ``swing`` closer to straight behind, so the player circles the ball instead of running into it.
+    """
+    back = ball - aim
+    back /= max(abs(back), TINY)
+    rel = angle((pos - ball) * back.conjugate())  # 0: straight behind the ball
+    if abs(rel) <= swing:
+        return ball + offset * back
+    return ball + around * back * direction(rel - swing if rel > 0 else rel + swing)
 
 
-@njit(cache=True)
-def _approach(pos, ball, aim, radius, cos_behind):
-    d = (aim - ball) / max(abs(aim - ball), 1e-12)
+@njit
+def goalie_spot(ball, half_length, goal_half_width, depth):
+    """The goalie's spot ``depth`` in front of its own goal line; its y follows the ball's bearing
+    seen from the goal centre, across the mouth (the mouth's half-width times its sine)."""
+    to_ball = ball + half_length
+    return complex(depth - half_length, goal_half_width * to_ball.imag / max(abs(to_ball), TINY))
+
+
+@njit
+def attraction(pos, target, zero_within, full_beyond):
+    """The vector towards ``target``: length 0 within ``zero_within``, rising linearly to 1 at
+    ``full_beyond`` and 1 beyond."""
+    v = target - pos
+    d = abs(v)
+    if d <= zero_within:
+        return 0j
+    return min((d - zero_within) / (full_beyond - zero_within), 1.0) / d * v
+
+
+@njit
+def toward(v):
+    """Clay's LinearAttraction with zero zones: length 1 along ``v`` whatever its length."""
+    d = abs(v)
+    return v / d if d > 0.0 else 0j
+
+
+# ------------------------------------------------------------------ the classic teams' tests
+@njit
+def rim_points(me, others, skip, radius, out):
+    """Into ``out``: the point of each other robot's rim nearest me (skipping index ``skip``), as
+    the original teams rebuild it from their sensed rim vectors (me + vector); returns the count."""
+    k = 0
+    for j in range(others.shape[0]):
+        if j != skip:
+            d = others[j] - me
+            out[k] = others[j] - radius * d / abs(d)
+            k += 1
+    return k
+
+
+@njit
+def closest_to(me, mates, count, x, margin):
+    """Whether no teammate's rim point (nearest me) is nearer ``x`` than my centre by more than
+    ``margin``: several players, or all of them when they see no teammates, can be "closest"."""
+    mine = abs(me - x) - margin
+    for j in range(count):
+        if abs(mates[j] - x) < mine:
+            return False
+    return True
+
+
+@njit
+def nearest(me, pts, count):
+    """Index of the point nearest me (the first of equals), -1 for none."""
+    best, best_d = -1, math.inf
+    for j in range(count):
+        if abs(pts[j] - me) < best_d:
+            best, best_d = j, abs(pts[j] - me)
+    return best
+
+
+@njit
+def between_posts(bearing, top, bottom):
+    """Whether ``bearing`` lies inside the angle between the two post bearings (the originals'
+    "0 between the wrapped differences", ends included)."""
+    a, b = wrap(top - bearing), wrap(bottom - bearing)
+    return min(a, b) <= 0.0 <= max(a, b)
+
+
+# ------------------------------------------------------------------ team skills
+@njit
+def approach(pos, ball, aim, radius):
+    """(n,) waypoints for reaching the ball from behind, to send it towards ``aim``.
+
+    Behind the ball (within ``BEHIND``): the ball itself. Otherwise the kick spot 2 radii behind,
+    or, when the ball is in the way, a point beside the ball on the player's side, so it curls
+    round the ball instead of pushing it backwards.
+    """
+    d = (aim - ball) / max(abs(aim - ball), TINY)
+    cos_behind = math.cos(BEHIND)
     out = np.empty_like(pos)
     for i in range(pos.shape[0]):
         to_ball = ball - pos[i]
@@ -165,96 +219,32 @@ def _approach(pos, ball, aim, radius, cos_behind):
     return out
 
 
-def approach(pos, ball, aim, radius: float):
-    """(n,) waypoints for reaching the ball from behind, to send it towards ``aim``.
+@njit
+def free_direction(pos, target, robots, radius, cover, touching, reach):
+    """(n,) headings: for each player the direction nearest the one towards ``target`` in which a
+    ball it sends off hits no robot (a robot covers ``cover`` round its centre: its radius, where
+    the ball is a point to robots).
 
-    Behind the ball (within 30 degrees): the ball itself. Otherwise the kick spot 2 radii behind,
-    or, when the ball is in the way, a point beside the ball on the player's side, so it curls
-    round the ball instead of pushing it backwards.
+    The robots that count are those whose rim is within ``touching`` of the player and those
+    within ``reach`` and ahead, towards the target. With every direction blocked, the target's
+    own direction.
     """
-    if not np.iscomplexobj(pos):
-        return coordinates(approach(points(pos), complex(*ball), complex(*aim), radius))
-    return _approach(pos, complex(ball), complex(aim), radius, math.cos(BEHIND))
-
-
-def curl_behind(
-    pos: complex, ball: complex, aim: complex, offset: float, around: float, swing: float
-) -> complex:
-    """Where a player goes to get behind the ball and send it towards ``aim``.
-
-    Within ``swing`` (radians) of straight behind the ball, seen from the ball: the spot
-    ``offset`` behind it. Further round: the point of the circle of radius ``around`` that is
-    ``swing`` closer to straight behind, so the player circles the ball instead of running into it.
-    """
-    back = ball - aim
-    back /= max(abs(back), TINY)
-    rel = angle((pos - ball) * back.conjugate())  # 0: straight behind the ball
-    if abs(rel) <= swing:
-        return ball + offset * back
-    return ball + around * back * direction(rel - swing if rel > 0 else rel + swing)
-
-
-def goalie_spot(ball: complex, config: FieldConfig, depth: float) -> complex:
-    """The goalie's spot ``depth`` in front of its own goal line; its y follows the ball's bearing
-    seen from the goal centre, across the mouth (the mouth's half-width times its sine)."""
-    to_ball = ball + config.half_length
-    return complex(
-        depth - config.half_length, config.goal_half_width * to_ball.imag / max(abs(to_ball), TINY)
-    )
-
-
-def attraction(pos: complex, target: complex, zero_within: float, full_beyond: float) -> complex:
-    """The vector towards ``target``: length 0 within ``zero_within``, rising linearly to 1 at
-    ``full_beyond`` and 1 beyond."""
-    v = target - pos
-    d = abs(v)
-    if d <= zero_within:
-        return 0j
-    return min((d - zero_within) / (full_beyond - zero_within), 1.0) / d * v
-
-
-class BallWatch:
-    """The ball's velocity from its last two sightings, to predict where it will be."""
-
-    def __init__(self, config: FieldConfig):
-        self.dt = config.dt
-        self.max_step = 2 * config.kick_speed * config.dt  # a longer jump is a ball put back
-        self.last: complex | None = None
-        self.velocity = 0j
-
-    def update(self, ball: complex, just_scored: bool) -> complex:
-        """Note this step's ball; returns its velocity."""
-        if self.last is None or just_scored or abs(ball - self.last) > self.max_step:
-            self.velocity = 0j
-        else:
-            self.velocity = (ball - self.last) / self.dt
-        self.last = ball
-        return self.velocity
-
-    def predict(self, ahead: float) -> complex:
-        """Where the ball will be ``ahead`` seconds from now, rolling straight on."""
-        return self.last + self.velocity * ahead
-
-
-# ------------------------------------------------------------------ robots in the way
-@njit(cache=True)
-def _free_direction(pos, target, robots, R, cover, touching, reach):
     n, m = pos.shape[0], robots.shape[0]
     out = np.empty(n)
     centre = np.empty(m)
     half = np.empty(m)
     for i in range(n):
         ahead = target - pos[i]
-        towards = math.atan2(ahead.imag, ahead.real)
-        ahead /= max(abs(ahead), 1e-12)
+        towards = angle(ahead)
+        ahead /= max(abs(ahead), TINY)
         k = 0
         for j in range(m):
             v = (robots[j] - pos[i]) * ahead.conjugate()  # the target along +x
             d = abs(v)
-            gap = d - R
+            gap = d - radius
             if gap > 0 and (gap <= touching or (gap < reach and v.real > 0)):
-                centre[k] = math.atan2(v.imag, v.real)
-                half[k] = math.asin(min(cover / max(d, R), 1.0))
+                centre[k] = angle(v)
+                half[k] = math.asin(min(cover / max(d, radius), 1.0))
                 k += 1
         best = 0.0
         best_cost = math.inf
@@ -269,7 +259,7 @@ def _free_direction(pos, target, robots, R, cover, touching, reach):
                 continue
             free = True
             for j in range(k):
-                if abs((cand - centre[j] + math.pi) % (2 * math.pi) - math.pi) < half[j] - 1e-9:
+                if abs(wrap(cand - centre[j])) < half[j] - 1e-9:
                     free = False
                     break
             if free:
@@ -278,97 +268,72 @@ def _free_direction(pos, target, robots, R, cover, touching, reach):
     return out
 
 
-def free_direction(pos, target: complex, robots, config: FieldConfig, reach: float) -> np.ndarray:
-    """(n,) headings: for each player the direction nearest the one towards ``target`` in which a
-    ball it sends off hits no robot (a robot covers ``FieldConfig.touching`` round its centre:
-    its radius where the ball is a point to robots).
-
-    The robots that count are those touching the player and those within ``reach`` and ahead,
-    towards the target. With every direction blocked, the target's own direction.
-    """
-    R = config.robot_radius
-    return _free_direction(pos, complex(target), robots, R, config.touching, R + config.kick_zone, reach)
-
-
-@njit(cache=True)
-def _steer_clear(pos, headings, robots, R, reach, limit):
-    out = headings.copy()
-    for i in range(pos.shape[0]):
-        path = complex(math.cos(headings[i]), -math.sin(headings[i]))
-        nearest = math.inf
-        for j in range(robots.shape[0]):
-            v = (robots[j] - pos[i]) * path  # the path along +x
-            d = abs(v)
-            if d <= R or d >= nearest or d - R >= min(reach, limit[i]):
-                continue
-            rel = math.atan2(v.imag, v.real)
-            clear = math.asin(min(2 * R / d, 1.0))
-            if abs(rel) < clear:  # the path would touch it: turn to the nearer tangent
-                nearest = d
-                out[i] = headings[i] + (rel - clear if rel > 0 else rel + clear)
-    return out
-
-
-def steer_clear(pos, headings, robots, config: FieldConfig, reach: float, limit) -> np.ndarray:
+@njit
+def steer_clear(pos, headings, robots, radius, reach, limit):
     """(n,) headings turned just clear of the nearest robot in the way.
 
     A robot is in the way when its rim is within ``reach`` and nearer than ``limit`` (n,), and the
     player's path along its heading would touch it.
     """
-    return _steer_clear(pos, headings, robots, config.robot_radius, reach, limit)
-
-
-@njit(cache=True)
-def _slide(pos, headings, robots, R, gap):
     out = headings.copy()
     for i in range(pos.shape[0]):
-        u = complex(math.cos(headings[i]), math.sin(headings[i]))
+        path = direction(headings[i]).conjugate()
+        nearest_d = math.inf
+        for j in range(robots.shape[0]):
+            v = (robots[j] - pos[i]) * path  # the path along +x
+            d = abs(v)
+            if d <= radius or d >= nearest_d or d - radius >= min(reach, limit[i]):
+                continue
+            rel = angle(v)
+            clear = math.asin(min(2 * radius / d, 1.0))
+            if abs(rel) < clear:  # the path would touch it: turn to the nearer tangent
+                nearest_d = d
+                out[i] = headings[i] + (rel - clear if rel > 0 else rel + clear)
+    return out
+
+
+@njit
+def slide(pos, headings, robots, radius, gap):
+    """(n,) headings with the part that points into a touching robot taken out, so a player
+    slides along it. SoccerBots cancels a whole move that would end within two radii of another
+    robot; a robot counts as touching within ``gap`` (a step's travel) of that. Headings pointing
+    straight into robots are kept."""
+    out = headings.copy()
+    for i in range(pos.shape[0]):
+        u = direction(headings[i])
         for j in range(robots.shape[0]):
             v = robots[j] - pos[i]
             d = abs(v)
-            if R < d < 2 * R + gap:
+            if radius < d < 2 * radius + gap:
                 normal = v / d
                 into = (u * normal.conjugate()).real
                 if into > 0:
                     u -= into * normal
         if abs(u) > 1e-9:
-            out[i] = math.atan2(u.imag, u.real)
+            out[i] = angle(u)
     return out
 
 
-def slide(pos, headings, robots, config: FieldConfig) -> np.ndarray:
-    """(n,) headings with the part that points into a touching robot taken out, so a player
-    slides along it. SoccerBots cancels a whole move that would end within two radii of another
-    robot; a robot counts as touching within one step's travel of that. Headings pointing
-    straight into robots are kept."""
-    return _slide(pos, headings, robots, config.robot_radius, config.max_speed * config.dt)
-
-
-@njit(cache=True)
-def _back_away(pos, robots, R, gaps):
+@njit
+def back_away(pos, robots, radius, gaps):
+    """(n,) bool and (n,) headings: the players with a robot whose rim is closer than its entry in
+    ``gaps`` (m,), and for each the heading straight away from the nearest such robot."""
     n = pos.shape[0]
     crowded = np.zeros(n, dtype=np.bool_)
     away = np.zeros(n)
     for i in range(n):
-        nearest = math.inf
+        nearest_d = math.inf
         for j in range(robots.shape[0]):
             v = pos[i] - robots[j]
             d = abs(v)
-            if R < d < nearest and d - R < gaps[j]:
-                nearest = d
+            if radius < d < nearest_d and d - radius < gaps[j]:
+                nearest_d = d
                 crowded[i] = True
-                away[i] = math.atan2(v.imag, v.real)
+                away[i] = angle(v)
     return crowded, away
 
 
-def back_away(pos, robots, config: FieldConfig, gaps) -> tuple[np.ndarray, np.ndarray]:
-    """(n,) bool and (n,) headings: the players with a robot whose rim is closer than its entry in
-    ``gaps`` (m,), and for each the heading straight away from the nearest such robot."""
-    return _back_away(pos, robots, config.robot_radius, gaps)
-
-
-# ------------------------------------------------------------------ potential fields
-@njit(cache=True)
+@njit
 def inverse_square(pos, sources, gains, radius):
     """(n,) forces on the players from (m,) sources, each ``gains[i, j]`` / d^2 away from the
     source (a negative gain attracts), d measured to ``radius`` from its centre."""
@@ -383,8 +348,9 @@ def inverse_square(pos, sources, gains, radius):
     return out
 
 
-@njit(cache=True)
-def _wall_forces(pos, half_length, half_width, gain):
+@njit
+def wall_forces(pos, half_length, half_width, gain):
+    """(n,) forces pushing the players off the four walls, ``gain`` / r^2 from each."""
     out = np.empty_like(pos)
     for i in range(pos.shape[0]):
         x, y = pos[i].real, pos[i].imag
@@ -394,6 +360,35 @@ def _wall_forces(pos, half_length, half_width, gain):
     return out
 
 
-def wall_forces(pos, config: FieldConfig, gain: float) -> np.ndarray:
-    """(n,) forces pushing the players off the four walls, ``gain`` / r^2 from each."""
-    return _wall_forces(pos, config.half_length, config.half_width, gain)
+__all__ = [
+    "BEHIND",
+    "TAU",
+    "angle",
+    "approach",
+    "attraction",
+    "back_away",
+    "behind_ball_in_x",
+    "between_posts",
+    "clip_length",
+    "closest_to",
+    "commands",
+    "coordinates",
+    "curl_behind",
+    "direction",
+    "free_direction",
+    "goalie_spot",
+    "inside",
+    "inverse_square",
+    "kick_spot",
+    "motor_row",
+    "nearest",
+    "off_angle",
+    "points",
+    "rim_points",
+    "slide",
+    "steer_clear",
+    "to_points",
+    "toward",
+    "wall_forces",
+    "wrap",
+]
