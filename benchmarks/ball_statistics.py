@@ -116,7 +116,9 @@ def game(args: tuple) -> dict:
         speed = float(np.hypot(*field.ball_vel))
         hist[min(int(speed / BIN_WIDTH), BINS - 1)] += 1
 
-    r = play_match(home, away, seed=seed, home_side=side, config=config, max_cycles=cycles, on_step=on_step)
+    r = play_match(
+        home, away, seed=seed, home_side=side, field_config=config, max_cycles=cycles, on_step=on_step
+    )
     return {
         "goals": sum(r.score),
         "kicks": counts["kicks"],

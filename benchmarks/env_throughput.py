@@ -38,10 +38,10 @@ def raw_field(steps: int, config: FieldConfig) -> float:
 def scripted_game(steps: int, home: str, away: str, config: FieldConfig) -> tuple[float, tuple]:
     """A game through the env: ``away`` inside it, ``home`` driving the five agents from
     ``env.view()``, observations, rewards and infos computed for every step."""
-    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, config=config)
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, field_config=config)
     team = make_team(home)
     env.reset(seed=0)
-    team.reset(env.config, np.random.default_rng(0))
+    team.reset(env.field_config, np.random.default_rng(0))
     agents = env.possible_agents
     t = time.perf_counter()
     while env.agents:
@@ -52,7 +52,7 @@ def scripted_game(steps: int, home: str, away: str, config: FieldConfig) -> tupl
 
 
 def random_agents(steps: int, away: str, config: FieldConfig) -> float:
-    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, config=config)
+    env = soccer_env.parallel_env(opponent=away, max_cycles=steps, field_config=config)
     env.reset(seed=0)
     for a in env.possible_agents:
         env.action_space(a).seed(0)

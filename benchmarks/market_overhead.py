@@ -28,7 +28,7 @@ def field_step_s(steps: int) -> float:
     env = SoccerEnv(opponent="chaser", max_cycles=steps)
     env.reset(seed=0)
     blue = make_team("chaser")
-    blue.reset(env.config, np.random.default_rng(0))
+    blue.reset(env.field_config, np.random.default_rng(0))
     start = time.perf_counter()
     for _ in range(steps):
         m = blue.act(env.view())
@@ -51,7 +51,7 @@ def market_step_s(steps: int) -> float:
     env = SoccerEnv(opponent="chaser", max_cycles=steps)
     env.reset(seed=0)
     team = market.MarketTeam()
-    team.reset(env.config, np.random.default_rng(0))
+    team.reset(env.field_config, np.random.default_rng(0))
     spent = 0.0
     for _ in range(steps):
         view = env.view()

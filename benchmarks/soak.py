@@ -4,7 +4,7 @@
                               [--seed 0]
 
 Plays ``--steps`` steps per physics through the PettingZoo env in self-play
-(``soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=...))``), in segments of
+(``soccer_env.parallel_env(opponent=None, field_config=FieldConfig(physics=...))``), in segments of
 ``SEGMENT`` steps that cycle through the play styles of ``STYLES`` (or those ``--styles`` names):
 random actions; all ten robots driving at the ball and kicking every step (the scene that once
 squeezed the rigid ball out of the field); crowding a corner with the ball thrown into it; the goal
@@ -81,7 +81,7 @@ class Player:
 
     def __init__(self, env, rng: np.random.Generator):
         self.env, self.rng = env, rng
-        c = env.config
+        c = env.field_config
         self.corners = np.array([(sx * c.half_length, sy * c.half_width) for sx in (1, -1) for sy in (1, -1)])
         self.mouths = np.array(
             [
@@ -93,7 +93,7 @@ class Player:
 
     def start(self, style: str) -> None:
         """A new segment: some styles throw the ball into the place they test."""
-        env, rng, c = self.env, self.rng, self.env.config
+        env, rng, c = self.env, self.rng, self.env.field_config
         f = env.field
         if style in ("corners", "goal_mouths"):
             targets = self.corners if style == "corners" else self.mouths
@@ -157,7 +157,7 @@ class Checker:
 
     def __init__(self, env):
         self.env = env
-        c = self.config = env.config
+        c = self.field_config = env.field_config
         self.rigid = c.physics == "rigid"
         self.violations = dict.fromkeys(KINDS, 0)
         kinds = ("robot_wall_mm", "ball_wall_mm", "robot_overlap_mm", "ball_in_robot_mm")
@@ -205,7 +205,7 @@ class Checker:
         self._score(step, infos)
 
     def _field(self, step: int) -> None:
-        c, f = self.config, self.env.field
+        c, f = self.field_config, self.env.field
         present = ~f.removed
         pos = f.robot_pos[present]
         R, r, L, W = c.robot_radius, c.ball_radius, c.half_length, c.half_width
@@ -265,7 +265,7 @@ class Checker:
 
 def soak(physics: str, steps: int, seed: int = 0, report_every: int = 100_000, styles=STYLES) -> dict:
     """``steps`` steps of ``styles`` in turn on ``physics``; the checker's counts and figures."""
-    env = soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=physics))
+    env = soccer_env.parallel_env(opponent=None, field_config=FieldConfig(physics=physics))
     rng = np.random.default_rng(seed)
     player, checker = Player(env, rng), Checker(env)
     episode = 0

@@ -42,7 +42,7 @@ def bare_field(config: TrainConfig) -> float:
     env = soccer_env.parallel_env(opponent=config.opponent, max_cycles=config.steps)
     env.reset(seed=0)
     team = soccer_env.make_team(config.opponent)
-    team.reset(env.config, env.home_rng)
+    team.reset(env.field_config, env.home_rng)
     start = time.perf_counter()
     while env.agents:
         env.step(dict(zip(env.agents, team.act(env.view()))))

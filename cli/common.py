@@ -119,15 +119,15 @@ def game_specs(
     seed: int,
     minutes: float,
     team_kwargs: dict | None = None,
-    field=None,
+    field_config=None,
     opponent_kwargs: dict | None = None,
 ):
     """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
     from soccer_env import FieldConfig
     from soccer_env.runner import GameSpec, kwargs_of
 
-    field = field or FieldConfig()
-    steps = field.cycles(minutes)
+    field_config = field_config or FieldConfig()
+    steps = field_config.cycles(minutes)
     return [
         GameSpec(
             team,
@@ -137,7 +137,7 @@ def game_specs(
             max_cycles=steps,
             home_kwargs=kwargs_of(team_kwargs),
             away_kwargs=kwargs_of(opponent_kwargs),
-            field=field,
+            field_config=field_config,
         )
         for i in range(games)
     ]

@@ -93,7 +93,7 @@ def match(
             away_name,
             seed=seed,
             max_cycles=field.cycles(minutes),
-            config=field,
+            field_config=field,
             home_side=home_side,
             home_kwargs=home_kwargs,
             away_kwargs=away_kwargs,
@@ -220,7 +220,7 @@ def tournament(
                 ray_address=ray_address,
                 on_result=lambda spec, r: progress.advance(task),
                 entries=entries,
-                field=field,
+                field_config=field,
                 mirror=mirror,
             )
         except (RuntimeError, ValueError) as err:
@@ -562,13 +562,13 @@ def watch(
     env = soccer_env.parallel_env(
         opponent=away_name,
         opponent_kwargs=away_kwargs,
-        config=field,
+        field_config=field,
         max_cycles=field.cycles(minutes),
         render_mode="rgb_array" if record else "human",
     )
     env.reset(seed=seed)
     team = soccer_env.make_team(home_name, **home_kwargs)
-    team.reset(env.config, env.home_rng)
+    team.reset(env.field_config, env.home_rng)
     frames = []
     while env.agents:
         env.step(dict(zip(env.agents, team.act(env.view()))))

@@ -156,7 +156,7 @@ class TrainConfig:
             "home_side": ("west", "east")[game % 2],
             "max_cycles": max(1, self.steps // self.decision_interval),
             "decision_interval": self.decision_interval,
-            "config": self.field,
+            "field_config": self.field,
             "ball_progress_reward": self.ball_progress_reward,
         }
 

@@ -62,10 +62,10 @@ radio, memories and generator, the pending decision); copies and pickles carry t
 | --- | --- | --- |
 | ``opponent`` | ``"riy"`` | scripted away team (registered name or Team) |
 | ``home_side`` | ``"west"`` | the end the home team defends |
-| ``max_cycles`` | ``config.max_cycles // decision_interval`` | decisions per episode |
+| ``max_cycles`` | ``field_config.max_cycles // decision_interval`` | decisions per episode |
 | ``decision_interval`` | 1 | field steps per decision (semi-MDP when > 1) |
 | ``render_mode`` | None | ``"human"`` or ``"rgb_array"`` |
-| ``config`` | ``FieldConfig()`` | the field |
+| ``field_config`` | ``FieldConfig()`` | the field |
 | ``market_config`` | ``MarketConfig()`` | cost weights, auction, radio |
 | ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
 | ``opponent_kwargs`` | None | keyword arguments for the opponent's constructor |
@@ -114,10 +114,10 @@ def played_roles(market_roles: list[Role], chosen: dict[int, Role]) -> list[Role
     return [r if r in MARKET_ROLES or k not in chosen else chosen[k] for k, r in enumerate(market_roles)]
 
 
-def cost_high(config: FieldConfig, market_config: MarketConfig) -> np.ndarray:
+def cost_high(field_config: FieldConfig, market_config: MarketConfig) -> np.ndarray:
     """(2 (n - 1),) the observation space's upper bounds of the field players' C_ES, then
     C_defender: the longest drive and turn and every robot in the way."""
-    m, c, n = market_config, config, config.n_players
+    m, c, n = market_config, field_config, field_config.n_players
     es_max = m.mu_1 * c.diagonal / c.max_speed + m.mu_2 * 2 * math.pi / c.max_turn_rate + m.mu_3 * (2 * n - 1)
     def_max = m.mu_5 * c.diagonal / c.max_speed + m.mu_6 * math.pi / c.max_turn_rate + m.mu_7 * (2 * n - 1)
     return np.concatenate([np.full(n - 1, es_max), np.full(n - 1, def_max)])
@@ -156,7 +156,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         max_cycles: int | None = None,
         decision_interval: int = 1,
         render_mode: str | None = None,
-        config: FieldConfig | None = None,
+        field_config: FieldConfig | None = None,
         market_config: MarketConfig | None = None,
         ball_progress_reward: float = 0.0,
         opponent_kwargs: dict | None = None,
@@ -169,7 +169,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             max_cycles,
             decision_interval,
             render_mode,
-            config,
+            field_config,
             market_config,
             ball_progress_reward,
             opponent_kwargs,
@@ -179,12 +179,12 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             raise ValueError("MarketCoordinator needs a scripted opponent (a team name or a Team)")
         if market_config is not None and not isinstance(market_config, MarketConfig):
             raise ValueError(f"market_config must be a MarketConfig, got {type(market_config).__name__}")
-        if config is not None and not isinstance(config, FieldConfig):
-            raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
-        config = config or FieldConfig()
+        if field_config is not None and not isinstance(field_config, FieldConfig):
+            raise ValueError(f"field_config must be a FieldConfig, got {type(field_config).__name__}")
+        field_config = field_config or FieldConfig()
         self.interval = whole_number("decision_interval", decision_interval)
         self.max_cycles = (
-            config.max_cycles // self.interval
+            field_config.max_cycles // self.interval
             if max_cycles is None
             else whole_number("max_cycles", max_cycles)
         )
@@ -193,19 +193,19 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             home_side=home_side,
             max_cycles=self.max_cycles * self.interval,
             render_mode=render_mode,
-            config=config,
+            field_config=field_config,
             ball_progress_reward=ball_progress_reward,
             opponent_kwargs=opponent_kwargs,
         )
         self.render_mode = render_mode
-        self.config = config
-        self.market = Market(config, market_config)
-        n = self.n = config.n_players
+        self.field_config = field_config
+        self.market = Market(field_config, market_config)
+        n = self.n = field_config.n_players
         self.possible_agents = [f"blue_{k}" for k in range(1, n)]
         self.agents: list[str] = []
 
         perceptual = self.env.observation_space("blue_0")
-        self._cost_high = cost_high(config, self.market.config)
+        self._cost_high = cost_high(field_config, self.market.config)
         low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
         high = np.concatenate([perceptual.high[:N_PERCEPTUAL], self._cost_high, [n - 1]])
         obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)

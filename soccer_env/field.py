@@ -253,7 +253,9 @@ class Field:
         """Everything the next steps depend on (state, engine objects, the generator's state),
         as a picklable dict that ``restore`` takes. One deep copy, so objects that refer to each
         other (the rigid physics' bodies and space) still do in the copy."""
-        state = copy.deepcopy({k: v for k, v in self.__dict__.items() if k not in ("config", "rng")})
+        state = copy.deepcopy(
+            {k: v for k, v in self.__dict__.items() if k not in ("config", "constants", "rng")}
+        )
         state["rng_state"] = copy.deepcopy(self.rng.bit_generator.state)
         return state
 

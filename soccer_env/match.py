@@ -60,7 +60,7 @@ def play_match(
     seed: int = 0,
     max_cycles: int | None = None,
     home_side: str = "west",
-    config: FieldConfig | None = None,
+    field_config: FieldConfig | None = None,
     home_kwargs: dict | None = None,
     away_kwargs: dict | None = None,
     on_step: Callable[[Field, StepEvents], None] | None = None,
@@ -68,26 +68,26 @@ def play_match(
     """Play one game between two scripted teams and return the result.
 
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
-    the config's (12,001 steps: ten minutes); ``config`` is the field, any physics. The same seed gives the same game. ``on_step``, if
+    the field_config's (12,001 steps: ten minutes); ``field_config`` is the field, any physics. The same seed gives the same game. ``on_step``, if
     given, is called after every step with the field and the step's events (for measurements that
     the result does not carry); it sees the field after the rules ran: after a goal the robots are
     back on their kick-off spots, after a reset the ball is at the centre.
     """
     if home_side not in SIDES:
         raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
-    config = config or FieldConfig()
-    steps = config.max_cycles if max_cycles is None else int(max_cycles)
+    field_config = field_config or FieldConfig()
+    steps = field_config.max_cycles if max_cycles is None else int(max_cycles)
     if steps < 1:
         raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
     home_team = make_team(home, **(home_kwargs or {}))
     away_team = make_team(away, **(away_kwargs or {}))
     field_rng, home_rng, away_rng = game_streams(np.random.default_rng(seed))
-    home_team.reset(config, home_rng)
-    away_team.reset(config, away_rng)
+    home_team.reset(field_config, home_rng)
+    away_team.reset(field_config, away_rng)
     h = SIDES.index(home_side)
     teams = {h: home_team, 1 - h: away_team}
 
-    pitch = make_field(config)
+    pitch = make_field(field_config)
     pitch.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
     kicks = [0, 0]
     result = MatchResult(
@@ -109,7 +109,7 @@ def play_match(
         if events.kicker is not None:
             kicks[events.kicker // pitch.n] += 1
         if just_scored:
-            result.goal_times.append((pitch.cycle * config.dt, "home" if events.goal == h else "away"))
+            result.goal_times.append((pitch.cycle * field_config.dt, "home" if events.goal == h else "away"))
         if events.ball_reset == "shot_clock":
             result.shot_clock_resets += 1
         elif events.ball_reset == "stalled":

@@ -45,7 +45,7 @@ class GameSpec:
     home_kwargs: tuple = ()
     """Keyword arguments of the home team, as sorted (name, value) pairs (hashable, JSON-able)."""
     away_kwargs: tuple = ()
-    field: FieldConfig = dataclasses.field(default_factory=FieldConfig)
+    field_config: FieldConfig = dataclasses.field(default_factory=FieldConfig)
     """The field the game is played on (its physics, geometry and rules)."""
 
     @property
@@ -61,7 +61,7 @@ class GameSpec:
                 self.seed,
                 self.home_side,
                 self.max_cycles,
-                dataclasses.asdict(self.field),
+                dataclasses.asdict(self.field_config),
             ],
             sort_keys=True,
         )
@@ -80,7 +80,7 @@ def play_game(spec: GameSpec) -> MatchResult:
         seed=spec.seed,
         max_cycles=spec.max_cycles,
         home_side=spec.home_side,
-        config=spec.field,
+        field_config=spec.field_config,
         home_kwargs=dict(spec.home_kwargs),
         away_kwargs=dict(spec.away_kwargs),
     )

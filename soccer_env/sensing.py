@@ -45,7 +45,7 @@ PERCEPTUAL_NAMES = tuple(
 class TeamView:
     """One team's sensing for one step, in its own frame. Arrays are indexed by player number."""
 
-    config: FieldConfig
+    field_config: FieldConfig
     own_pos: np.ndarray
     """(n, 2) own players' positions."""
     own_heading: np.ndarray
@@ -88,7 +88,7 @@ def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
     n = field.n
     own, opp = slice(side * n, (side + 1) * n), slice((1 - side) * n, (2 - side) * n)
     return TeamView(
-        config=field.config,
+        field_config=field.config,
         own_pos=to_own_frame(field.robot_pos[own], side),
         own_heading=heading_to_own_frame(field.heading[own], side),
         own_speed=field.speed[own].copy(),
@@ -106,7 +106,7 @@ def team_view(field: Field, side: int, just_scored: bool = False) -> TeamView:
 
 def perception(view: TeamView) -> np.ndarray:
     """(n, 24) the paper's perceptual variables for every player of the team (layout above)."""
-    c = view.config
+    c = view.field_config
     n, m = len(view.own_pos), len(view.opp_pos)
     out = np.empty((n, 2 * (3 + n - 1 + m)))
     kernels.perceive(view.own_pos, view.opp_pos, view.ball, c.half_length, c.robot_radius, out)

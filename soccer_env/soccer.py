@@ -48,7 +48,7 @@ moved towards the opponents' goal this step (to every player of the team).
 
 ## Episode end
 No termination: a game is played to the clock. Every agent is truncated together after exactly
-``max_cycles`` steps (default ``config.max_cycles``, 12,001 steps of 50 ms: a ten-minute game in
+``max_cycles`` steps (default ``field_config.max_cycles``, 12,001 steps of 50 ms: a ten-minute game in
 SoccerBots). Goals restart play from the kick-off spots, the conceding team kicking off; the shot
 clock (60 s) and the stalled-ball rule put the ball back at the centre.
 
@@ -71,9 +71,9 @@ same way (an env never reset copies as a fresh one).
 | --- | --- | --- |
 | ``opponent`` | ``"chaser"`` | scripted away team (name or Team), or None for self-play |
 | ``home_side`` | ``"west"`` | the end the home team defends: ``"west"`` or ``"east"`` |
-| ``max_cycles`` | ``config.max_cycles`` (12,001) | steps per episode |
+| ``max_cycles`` | ``field_config.max_cycles`` (12,001) | steps per episode |
 | ``render_mode`` | None | ``"human"`` or ``"rgb_array"`` |
-| ``config`` | ``FieldConfig()`` | every SoccerBots number (docs/env.md) |
+| ``field_config`` | ``FieldConfig()`` | every SoccerBots number (docs/env.md) |
 | ``ball_progress_reward`` | 0.0 | shaping weight per metre of ball progress |
 | ``opponent_kwargs`` | None | keyword arguments for the opponent's constructor |
 | ``strict_actions`` | False | raise on an action outside the space instead of clipping it |
@@ -179,7 +179,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         home_side: str = "west",
         max_cycles: int | None = None,
         render_mode: str | None = None,
-        config: FieldConfig | None = None,
+        field_config: FieldConfig | None = None,
         ball_progress_reward: float = 0.0,
         opponent_kwargs: dict | None = None,
         strict_actions: bool = False,
@@ -190,7 +190,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             home_side,
             max_cycles,
             render_mode,
-            config,
+            field_config,
             ball_progress_reward,
             opponent_kwargs,
             strict_actions,
@@ -201,11 +201,11 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             raise ValueError(
                 f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}"
             )
-        if config is not None and not isinstance(config, FieldConfig):
-            raise ValueError(f"config must be a FieldConfig, got {type(config).__name__}")
-        self.config = config or FieldConfig()
+        if field_config is not None and not isinstance(field_config, FieldConfig):
+            raise ValueError(f"field_config must be a FieldConfig, got {type(field_config).__name__}")
+        self.field_config = field_config or FieldConfig()
         self.max_cycles = (
-            self.config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
+            self.field_config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
         )
         self.render_mode = render_mode
         if (
@@ -218,7 +218,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self.strict_actions = bool(strict_actions)
         self.opponent = None if opponent is None else make_team(opponent, **(opponent_kwargs or {}))
         self.home = SIDES.index(home_side)
-        n = self.config.n_players
+        n = self.field_config.n_players
         self.n = n
         # controlled sides: the home side, and the away side in self-play
         self.sides = [self.home] if self.opponent is not None else [self.home, 1 - self.home]
@@ -227,7 +227,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             a: (t, k) for t in range(len(self.sides)) for k in range(n) for a in [f"{TEAM_NAMES[t]}_{k}"]
         }
 
-        c = self.config
+        c = self.field_config
         x_max = c.half_length + c.goal_depth
         y_min = c.half_width + c.bench_gap  # a robot removed from the game sits on the bench
         low = np.concatenate(
@@ -275,7 +275,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         field_rng, self.home_rng, away_rng = game_streams(self.np_random)
         self.field.reset(field_rng, WEST)  # SoccerBots: the west team always kicks off first
         if self.opponent is not None:
-            self.opponent.reset(self.config, away_rng)
+            self.opponent.reset(self.field_config, away_rng)
         self.agents = self.possible_agents[:]
         self._just_scored = False
         self._views = self._team_views()
@@ -359,7 +359,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         return self._views[TEAM_NAMES.index(team)]
 
     def _observations(self) -> dict:
-        c = self.config
+        c = self.field_config
         out = {}
         for t in range(len(self.sides)):
             view = self._views[t]
@@ -385,7 +385,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         f = self.field
         score = {"blue": int(f.score[self.home]), "red": int(f.score[1 - self.home])}
         toucher = self._robot_name(f.last_toucher)
-        time = f.cycle * self.config.dt
+        time = f.cycle * self.field_config.dt
         return {
             agent: {
                 "score": dict(score),
@@ -423,7 +423,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
     def _signature(self) -> tuple:
         """What two envs must share for one's snapshot to fit the other."""
         opponent = None if self.opponent is None else type(self.opponent).__name__
-        return (type(self).__name__, self.config, self.home, opponent, self.max_cycles)
+        return (type(self).__name__, self.field_config, self.home, opponent, self.max_cycles)
 
     def snapshot(self) -> dict:
         """The whole state of the game (module docstring, "Branching a game"), picklable."""
@@ -447,7 +447,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             )
         if snapshot["signature"] != self._signature():
             raise ValueError(
-                "restore(): the snapshot is of a different env (config, home side, opponent "
+                "restore(): the snapshot is of a different env (field config, home side, opponent "
                 f"or max_cycles): {snapshot['signature']} != {self._signature()}"
             )
         self.field.restore(snapshot["field"])
@@ -469,7 +469,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             from soccer_env.render import Renderer  # pygame only when asked to draw
 
             self._renderer = Renderer(
-                self.config, human=self.render_mode == "human", fps=self.metadata["render_fps"]
+                self.field_config, human=self.render_mode == "human", fps=self.metadata["render_fps"]
             )
         return self._renderer.draw(self.field, home=self.home, team_names=TEAM_NAMES)
 

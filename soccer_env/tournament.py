@@ -78,16 +78,16 @@ def round_robin(
     ray_address: str | None = None,
     on_result=None,
     entries: dict[str, tuple[str, dict]] | None = None,
-    field: FieldConfig | None = None,
+    field_config: FieldConfig | None = None,
     mirror: bool = False,
 ) -> Standings:
-    """Play every pair of ``teams`` once per seed from each end on ``field``, through
+    """Play every pair of ``teams`` once per seed from each end on ``field_config``, through
     ``runner.run_games`` (``workers`` processes or Ray; with ``results_path`` an interrupted round
     robin resumes). ``entries`` maps a name of ``teams`` to a registered team and its keyword
     arguments, so one team can enter twice (two MarketQL checkpoints); by default a name is a team.
     With ``mirror``, also every team against itself, once per seed."""
-    field = field or FieldConfig()
-    steps = field.cycles(minutes)
+    field_config = field_config or FieldConfig()
+    steps = field_config.cycles(minutes)
     entry = {t: (entries or {}).get(t, (t, {})) for t in teams}
     games = [
         (home, away, seed, end)
@@ -106,7 +106,7 @@ def round_robin(
             max_cycles=steps,
             home_kwargs=kwargs_of(entry[home][1]),
             away_kwargs=kwargs_of(entry[away][1]),
-            field=field,
+            field_config=field_config,
         )
         for home, away, seed, end in games
     ]

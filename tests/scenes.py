@@ -64,7 +64,7 @@ def view(
         if not to_own:
             own_heading = heading_to_own_frame(own_heading, side)
     return TeamView(
-        config=CONFIG,
+        field_config=CONFIG,
         own_pos=own_pos,
         own_heading=own_heading,
         own_speed=np.zeros(n),

@@ -291,9 +291,9 @@ def test_the_physics_option_reaches_every_game(tmp_path):
     from cli.train import _env, play_training_game
 
     rigid = FieldConfig(physics="rigid")
-    spec = GameSpec("chaser", "basic", seed=3, max_cycles=600, field=rigid)
+    spec = GameSpec("chaser", "basic", seed=3, max_cycles=600, field_config=rigid)
     played = run_games([spec, GameSpec("chaser", "basic", seed=3, max_cycles=600)]).results
-    alone = play_match("chaser", "basic", seed=3, max_cycles=600, config=rigid)
+    alone = play_match("chaser", "basic", seed=3, max_cycles=600, field_config=rigid)
     assert played[0].to_dict() == alone.to_dict()
     assert played[0].to_dict() != played[1].to_dict()  # the two engines play different games
     shown = command("match", "chaser", "basic", "--seed", 3, "--minutes", 0.5, "--physics", "rigid", "--json")
@@ -305,7 +305,10 @@ def test_the_physics_option_reaches_every_game(tmp_path):
     rr = command("tournament", "--teams", "chaser,basic", "--minutes", 0.1, "--physics", "rigid", "--json")
     assert rr.exit_code == 0, rr.output
     config = TrainConfig(games=1, minutes=TINY, physics="rigid")
-    assert _env(config, 0).config.physics == "rigid" and _env(config, 0).env.config.physics == "rigid"
+    assert (
+        _env(config, 0).field_config.physics == "rigid"
+        and _env(config, 0).env.field_config.physics == "rigid"
+    )
     assert play_training_game(config, np.zeros_like(train_weights(config)), 0, 0)["record"]["game"] == 0
     out = tmp_path / "run"
     trained = command(
@@ -325,7 +328,7 @@ def test_the_physics_option_reaches_every_game(tmp_path):
     assert trained.exit_code == 0, trained.output
     assert json.loads((out / "config.json").read_text())["physics"] == "rigid"
     evaluated = [json.loads(line) for line in (out / "eval_riy.jsonl").read_text().splitlines()]
-    assert evaluated[0]["spec"]["field"]["physics"] == "rigid"
+    assert evaluated[0]["spec"]["field_config"]["physics"] == "rigid"
 
 
 def train_weights(config):

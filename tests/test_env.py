@@ -106,7 +106,7 @@ def test_robots_removed_from_the_game_keep_every_observation_in_its_space():
         obs, *_ = env.step({a: env.action_space(a).sample() for a in env.agents})
         assert all(env.observation_space(a).contains(obs[a]) for a in env.agents)
         assert env.state_space.contains(env.state())
-    assert obs["blue_3"][25] < -env.unwrapped.config.half_width  # it is on the bench, not the field
+    assert obs["blue_3"][25] < -env.unwrapped.field_config.half_width  # it is on the bench, not the field
     with pytest.raises(ValueError, match="removed"):
         env.unwrapped.field.place_robot(3, (0.0, 0.0), 0.0)
 
@@ -114,7 +114,7 @@ def test_robots_removed_from_the_game_keep_every_observation_in_its_space():
 def test_observation_layout_matches_the_geometry():
     env = soccer_env.parallel_env(opponent="idle", home_side="east")
     obs, _ = env.reset(seed=0)
-    c = env.config
+    c = env.field_config
     # blue plays from the east, but sees its own goal at -x: blue_0 stands on it, facing +x
     o = obs["blue_0"]
     own_x = -(c.half_length - 0.17)  # the goalie's kick-off spot, 1.2 from the centre
@@ -308,7 +308,9 @@ def same_trajectory(a, b):
 
 @pytest.mark.parametrize("physics, opponent", [("soccerbots", "aikhomog"), ("rigid", "riy")])
 def test_restoring_a_snapshot_replays_the_same_trajectory(physics, opponent):
-    env = soccer_env.parallel_env(opponent=opponent, max_cycles=400, config=FieldConfig(physics=physics))
+    env = soccer_env.parallel_env(
+        opponent=opponent, max_cycles=400, field_config=FieldConfig(physics=physics)
+    )
     env.reset(seed=3)
     rng = np.random.default_rng(0)
     moves = [
@@ -320,7 +322,9 @@ def test_restoring_a_snapshot_replays_the_same_trajectory(physics, opponent):
     env.restore(snap)
     same_trajectory(play_on(env, moves[100:]), first)
     # the snapshot pickles, and restores into a fresh env built with the same arguments
-    fresh = soccer_env.parallel_env(opponent=opponent, max_cycles=400, config=FieldConfig(physics=physics))
+    fresh = soccer_env.parallel_env(
+        opponent=opponent, max_cycles=400, field_config=FieldConfig(physics=physics)
+    )
     fresh.restore(pickle.loads(pickle.dumps(snap)))
     same_trajectory(play_on(fresh, moves[100:]), first)
     # and a reset without a seed after restoring continues the same generator

@@ -95,7 +95,7 @@ def check_step(env, actions, spaces_of):
 def test_soccer_env_steps_or_refuses_clearly(config, opponent, strict, data):
     try:
         env = soccer_env.parallel_env(
-            opponent=opponent, max_cycles=20, strict_actions=strict, config=FieldConfig(**config)
+            opponent=opponent, max_cycles=20, strict_actions=strict, field_config=FieldConfig(**config)
         )
     except ValueError:
         return

@@ -23,7 +23,7 @@ def view(own, opp, ball, heading=None, active=None) -> TeamView:
     own, opp = np.array(own, float), np.array(opp, float)
     n = len(own)
     return TeamView(
-        config=FIELD,
+        field_config=FIELD,
         own_pos=own,
         own_heading=np.zeros(n) if heading is None else np.array(heading, float),
         own_speed=np.zeros(n),

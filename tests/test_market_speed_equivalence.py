@@ -122,7 +122,7 @@ def random_views(seed: int, steps: int):
         else:
             ball = np.clip(ball + rng.normal(0.0, 0.03, 2), -box, box)
         yield TeamView(
-            config=FIELD,
+            field_config=FIELD,
             own_pos=own,
             own_heading=heading,
             own_speed=np.zeros(n),
@@ -250,7 +250,7 @@ def test_the_coordinator_following_the_market_plays_market_teams_game(side):
     env = soccer_env.parallel_env(opponent="riy", max_cycles=STEPS, home_side=side)
     env.reset(seed=3)
     team = MarketTeam()
-    team.reset(env.config, env.home_rng)
+    team.reset(env.field_config, env.home_rng)
     for step in range(STEPS):
         np.testing.assert_allclose(coordinator.state(), env.state(), atol=1e-9, err_msg=f"step {step}")
         _, _, _, _, infos = coordinator.step({a: int(infos[a]["role"]) for a in coordinator.agents})
@@ -265,7 +265,7 @@ def test_the_coordinator_with_random_roles_plays_the_market_with_those_roles():
     coordinator.reset(seed=5)
     env = soccer_env.parallel_env(opponent="riy", max_cycles=STEPS)
     env.reset(seed=5)
-    engine = Market(env.config)
+    engine = Market(env.field_config)
     rng = np.random.default_rng(5)
     for step in range(STEPS):
         np.testing.assert_allclose(coordinator.state(), env.state(), atol=1e-9, err_msg=f"step {step}")

@@ -51,7 +51,7 @@ def test_the_nearest_player_4_has_a_tile_of_its_own():
 def test_market_state_is_the_envs_perception_plus_the_mailboxes():
     env = soccer_env.parallel_env(opponent="riy", max_cycles=60)
     obs, _ = env.reset(seed=4)
-    field = env.config
+    field = env.field_config
     team = Market(field, MarketConfig())
     ceiling = cost_high(field, team.config)
     for _ in range(60):

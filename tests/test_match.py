@@ -36,7 +36,7 @@ def test_a_team_driving_the_env_replays_play_match(side):
     env = soccer_env.parallel_env(opponent="chaser", home_side=side, max_cycles=steps)
     env.reset(seed=9)
     home = make_team("chaser")
-    home.reset(env.config, env.home_rng)
+    home.reset(env.field_config, env.home_rng)
     goals = []
     while env.agents:
         _, _, _, _, infos = env.step(dict(zip(env.agents, home.act(env.view()))))

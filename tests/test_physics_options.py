@@ -20,22 +20,24 @@ PHYSICS = ["soccerbots", "rigid"]
 @pytest.mark.parametrize("physics", PHYSICS)
 def test_the_field_env_passes_pettingzoos_suites_on_each_physics(physics):
     config = FieldConfig(physics=physics)
-    parallel_api_test(soccer_env.parallel_env(max_cycles=300, config=config), num_cycles=300)
-    parallel_api_test(soccer_env.parallel_env(opponent=None, home_side="east", config=config), num_cycles=200)
-    api_test(soccer_env.env(max_cycles=200, config=config), num_cycles=200)
+    parallel_api_test(soccer_env.parallel_env(max_cycles=300, field_config=config), num_cycles=300)
+    parallel_api_test(
+        soccer_env.parallel_env(opponent=None, home_side="east", field_config=config), num_cycles=200
+    )
+    api_test(soccer_env.env(max_cycles=200, field_config=config), num_cycles=200)
 
 
 @pytest.mark.parametrize("physics", PHYSICS)
 def test_the_market_env_passes_pettingzoos_suites_on_each_physics(physics):
-    env = market.parallel_env(opponent="chaser", max_cycles=60, config=FieldConfig(physics=physics))
+    env = market.parallel_env(opponent="chaser", max_cycles=60, field_config=FieldConfig(physics=physics))
     parallel_api_test(env, num_cycles=100)
 
 
 @pytest.mark.parametrize("physics", PHYSICS)
 def test_a_game_on_either_physics_is_seeded_and_keeps_the_score_honest(physics):
     config = FieldConfig(physics=physics)
-    a = play_match("aikhomog", "dteam", seed=4, max_cycles=1200, config=config)
-    b = play_match("aikhomog", "dteam", seed=4, max_cycles=1200, config=config)
+    a = play_match("aikhomog", "dteam", seed=4, max_cycles=1200, field_config=config)
+    b = play_match("aikhomog", "dteam", seed=4, max_cycles=1200, field_config=config)
     assert a.to_dict() == b.to_dict()
     assert sum(a.score) == len(a.goal_times)
 

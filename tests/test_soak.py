@@ -29,11 +29,11 @@ def test_the_checker_sees_a_ball_out_of_the_field_and_a_robot_overlap():
     from soccer_env import FieldConfig
 
     for physics in ("soccerbots", "rigid"):
-        env = soccer_env.parallel_env(opponent=None, config=FieldConfig(physics=physics))
+        env = soccer_env.parallel_env(opponent=None, field_config=FieldConfig(physics=physics))
         env.reset(seed=0)
         checker = soak.Checker(env)
         obs, rewards, _, _, infos = env.step({})
-        env.field.ball_pos[:] = (0.0, env.config.half_width + 0.05)
+        env.field.ball_pos[:] = (0.0, env.field_config.half_width + 0.05)
         env.field.robot_pos[1] = env.field.robot_pos[2] + (0.05, 0.0)
         checker.check(0, obs, rewards, infos)
         assert checker.violations["ball_out"] == 1 and checker.violations["robot_overlap"] == 1, physics

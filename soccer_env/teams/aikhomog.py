@@ -266,7 +266,7 @@ class AIKHomoG(Team):
     tags = ("classic", "paper")
 
     def act(self, view: TeamView) -> np.ndarray:
-        c = self.config
+        c = self.field_config
         flip = np.array([1.0, 1.0]) if view.side == 0 else np.array([-1.0, 1.0])
         pos = np.ascontiguousarray(view.own_pos * flip).view(np.complex128)[:, 0]
         opp = np.ascontiguousarray(view.opp_pos * flip).view(np.complex128)[:, 0]

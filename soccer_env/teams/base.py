@@ -39,9 +39,9 @@ class Team:
     name = "team"
     tags: tuple[str, ...] = ()
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
         """Called at the start of every game with the field and the team's own generator."""
-        self.config = config
+        self.field_config = field_config
         self.rng = rng
 
     def act(self, view: TeamView) -> np.ndarray:

@@ -36,22 +36,22 @@ class BasicTeam(Team):
     """A player with a teammate's rim closer than this turns away from it (lead forward apart)."""
     LEAD_FORWARD = 3
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R = config.robot_radius
-        self.goal = complex(config.half_length, 0.0)
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        R = field_config.robot_radius
+        self.goal = complex(field_config.half_length, 0.0)
         self.own_goal = -self.goal
         self.back_offset = 5 * R
         self.kick_offset = R
-        self.gaps = np.full(config.n_players, self.CROWDED)
-        self.step_away = np.arange(config.n_players) != self.LEAD_FORWARD
+        self.gaps = np.full(field_config.n_players, self.CROWDED)
+        self.step_away = np.arange(field_config.n_players) != self.LEAD_FORWARD
 
     def act(self, view: TeamView) -> np.ndarray:
         pos = points(view.own_pos)
         ball = complex(view.ball[0], view.ball[1])
         spot = kick_spot(ball, self.goal, self.kick_offset)
         back = kick_spot(ball, self.goal, self.back_offset)
-        crowded, away = back_away(pos, pos, self.config.robot_radius, self.gaps)
+        crowded, away = back_away(pos, pos, self.field_config.robot_radius, self.gaps)
         # the original's first step sees no teammates (teams.md 0.2), so nobody turns away
         alone = view.time == 0
         headings = []

@@ -98,11 +98,11 @@ class BrianTeam(Team):
     name = "brian"
     tags = ("classic",)
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R = config.robot_radius
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        R = field_config.robot_radius
         self.constants = Constants(
-            goal=config.half_length,
+            goal=field_config.half_length,
             post=0.21,
             near=R + 0.01 + 0.05,
             behind=R + 0.02,
@@ -124,7 +124,7 @@ class BrianTeam(Team):
             view.side == 1,
             view.time == 0,
             view.can_kick,
-            self.config.robot_radius,
+            self.field_config.robot_radius,
             self.constants,
             out,
         )

@@ -152,9 +152,9 @@ class DTeam(Team):
     name = "dteam"
     tags = ("classic",)
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R = config.robot_radius
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        R = field_config.robot_radius
         self.constants = Constants(
             beside=1.8 * R,
             backup_shift=3 * R,
@@ -190,8 +190,8 @@ class DTeam(Team):
             self.side_constant(view),
             view.time == 0,
             view.can_kick,
-            self.config.half_length,
-            self.config.robot_radius,
+            self.field_config.half_length,
+            self.field_config.robot_radius,
             self.constants,
             out,
         )

@@ -245,11 +245,11 @@ class Kechze(Team):
     name = "kechze"
     tags = ("classic",)
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R, r_ball = config.robot_radius, 0.02  # the code's ball radius
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        R, r_ball = field_config.robot_radius, 0.02  # the code's ball radius
         self.constants = Constants(
-            goal=config.half_length,
+            goal=field_config.half_length,
             post=0.2,
             close=R + r_ball + 0.02,
             aim_lift=2 * R,
@@ -276,7 +276,7 @@ class Kechze(Team):
             blocking=0.7,
         )
         # memory between steps: the ball each robot last saw, the time, player 4's goalie average
-        self.last_ball = np.zeros(config.n_players, dtype=np.complex128)
+        self.last_ball = np.zeros(field_config.n_players, dtype=np.complex128)
         self.last_time = 0.0
         self.steps, self.ratio = 0, 0.0
 
@@ -297,7 +297,7 @@ class Kechze(Team):
             self.ratio,
             view.own_heading,
             view.can_kick,
-            self.config.robot_radius,
+            self.field_config.robot_radius,
             self.constants,
             out,
         )

@@ -21,10 +21,10 @@ class RandomTeam(Team):
     """Mean seconds between a player's changes of heading and speed."""
     KICK_CHANCE = 0.5
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        n = config.n_players
-        self.change = config.dt / self.CHANGE_EVERY
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        n = field_config.n_players
+        self.change = field_config.dt / self.CHANGE_EVERY
         self.headings = rng.uniform(-np.pi, np.pi, n)
         self.speeds = rng.uniform(0.0, 1.0, n)
 

@@ -79,11 +79,11 @@ class RIYTeam(Team):
     def __init__(self, weights: RIYWeights | None = None):
         self.weights = weights or RIYWeights()
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        w, n = self.weights, config.n_players
-        R = config.robot_radius
-        self.goal = complex(config.half_length, 0.0)
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        w, n = self.weights, field_config.n_players
+        R = field_config.robot_radius
+        self.goal = complex(field_config.half_length, 0.0)
         self.own_goal = -self.goal
         self.around = 2 * R
         not_self = ~np.eye(n, dtype=bool)
@@ -91,7 +91,7 @@ class RIYTeam(Team):
         self.opp_gains = np.full((n, n), w.opponents)
 
     def act(self, view: TeamView) -> np.ndarray:
-        c, w = self.config, self.weights
+        c, w = self.field_config, self.weights
         pos = points(view.own_pos)
         opp = points(view.opp_pos)
         ball = complex(view.ball[0], view.ball[1])

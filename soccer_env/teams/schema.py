@@ -89,10 +89,10 @@ class SchemaDemo(Team):
     LEASH = (0.2, 0.3)
     """The goalie's pull to its goal: zero within 0.2 of it, full beyond 0.3."""
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        R = config.robot_radius
-        self.goal = complex(config.half_length, 0.0)
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        R = field_config.robot_radius
+        self.goal = complex(field_config.half_length, 0.0)
         self.own_goal = -self.goal
         self.margin = R / 2
         self.kick_offset = R
@@ -104,7 +104,7 @@ class SchemaDemo(Team):
             # the original's Clay caches answer nothing at time 0: absolute east at full speed
             east = 0.0 if view.side == 0 else math.pi
             return commands([east] * n, [1.0] * n, [True] * n)
-        R = self.config.robot_radius
+        R = self.field_config.robot_radius
         pos = points(view.own_pos)
         ball = complex(view.ball[0], view.ball[1])
         spot = kick_spot(ball, self.goal, self.kick_offset)

@@ -35,7 +35,7 @@ class ChaserTeam(Team):
     tags = ("baseline",)
 
     def act(self, view: TeamView) -> np.ndarray:
-        c = view.config
+        c = view.field_config
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
         _chase(
             view.own_pos,
