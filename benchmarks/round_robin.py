@@ -16,7 +16,8 @@ import os
 import time
 
 from soccer_env.teams import list_teams
-from soccer_env.tournament import Standings, round_robin
+
+from experiments.tournament import Standings, round_robin
 
 #: Every scripted team: the TeamBots league, the paper's opponents and the baselines.
 CLASSIC = sorted({*list_teams("classic"), *list_teams("paper"), *list_teams("baseline")})

@@ -3,7 +3,7 @@ opponents beside MarketTeam on the same games.
 
     SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_designs.py [--games 20] [--minutes 5] [--evals 32]
 
-Designs (cli.train.TrainConfig fields): the paper's learner (Peng's Q(lambda), no heuristic) with
+Designs (marketql.train.TrainConfig fields): the paper's learner (Peng's Q(lambda), no heuristic) with
 every-step decisions and goals only; a decision every 10 steps; ball-progress shaping; both; both
 with the paper's coarse tiling, with Watkins's Q(lambda), or with the market's role as HAQL
 heuristic; Watkins's with the heuristic (the default), with and without shaping.
@@ -19,10 +19,10 @@ import time
 from pathlib import Path
 
 from soccer_env import FieldConfig
-from soccer_env.runner import GameSpec, kwargs_of, run_games
-from soccer_env.stats import summarise
 
-from cli.train import TrainConfig, train
+from experiments.runner import GameSpec, kwargs_of, run_games
+from experiments.stats import summarise
+from marketql.train import TrainConfig, train
 
 PAPER = {"algorithm": "peng", "heuristic_weight": 0.0}  # the paper's learner: Peng's Q(lambda), no heuristic
 DEFAULT_LEARNER = {"algorithm": TrainConfig.algorithm, "heuristic_weight": TrainConfig.heuristic_weight}

@@ -2,7 +2,7 @@
 
     SDL_VIDEODRIVER=dummy .venv/bin/python benchmarks/training_throughput.py [--minutes 2]
 
-In one run, on one core: a MarketQL training game (cli.train.play_training_game: the coordinator,
+In one run, on one core: a MarketQL training game (marketql.train.play_training_game: the coordinator,
 four agents learning one table), the same coordinator driven by random roles (no learner), and the
 bare field with two scripted teams (the baseline). The bar (issue 6): 2,000 env steps/s per core
 with the learner in the loop. The last line is JSON.
@@ -19,7 +19,7 @@ import numpy as np
 import soccer_env
 
 import market
-from cli.train import TrainConfig, _learner, play_training_game
+from marketql.train import TrainConfig, _learner, play_training_game
 
 
 def training(config: TrainConfig) -> float:

@@ -1,5 +1,5 @@
 """What the commands share: one-line errors, teams from the command line, output checks, the field,
-and series of games with a progress bar. cli/main.py and cli/reproduce.py both build on it."""
+and series of games with a progress bar. cli/main.py and marketql/reproduce.py both build on it."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ from rich.markup import escape
 
 from soccer_env.config import PHYSICS
 
-MAX_MINUTES = 1440.0
-"""The longest game a command plays: a day of simulated time (a bound that catches typos and inf)."""
+from experiments.runner import MAX_MINUTES
+
 CHECKPOINT_HINT = "RUN/checkpoints/games_NNNNN.npz, written by `marketsoccer train`"
 
 
@@ -90,7 +90,7 @@ def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
 
 def check_output(path: Path, option: str, folder: bool = False) -> None:
     """Fail before any game, in one line, if ``path`` cannot be written (see runner.check_writable)."""
-    from soccer_env.runner import check_writable
+    from experiments.runner import check_writable
 
     try:
         check_writable(path, option, folder=folder)
@@ -112,35 +112,17 @@ def progress_bar(*columns):
             raise
 
 
-def game_specs(
-    team: str,
-    opponent: str,
-    games: int,
-    seed: int,
-    minutes: float,
-    team_kwargs: dict | None = None,
-    field_config=None,
-    opponent_kwargs: dict | None = None,
-):
-    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
-    from soccer_env import FieldConfig
-    from soccer_env.runner import GameSpec, kwargs_of
+@contextmanager
+def stage(label: str, total: int, done: int):
+    """A progress bar for one stage of a long command (``marketql.reproduce.Stage``): yields a
+    function to call with the steps done so far."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    field_config = field_config or FieldConfig()
-    steps = field_config.cycles(minutes)
-    return [
-        GameSpec(
-            team,
-            opponent,
-            seed=seed + i // 2,
-            home_side=("west", "east")[i % 2],
-            max_cycles=steps,
-            home_kwargs=kwargs_of(team_kwargs),
-            away_kwargs=kwargs_of(opponent_kwargs),
-            field_config=field_config,
-        )
-        for i in range(games)
-    ]
+    with progress_bar(
+        TextColumn(f"[bold]{escape(label)}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn()
+    ) as progress:
+        task = progress.add_task(label, total=total, completed=done)
+        yield lambda completed: progress.update(task, completed=completed)
 
 
 def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
@@ -148,7 +130,7 @@ def play_series(specs, workers: int, results: Path | None, ray_address: str | No
     per line of the results file that could not be read."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    from soccer_env.runner import run_games
+    from experiments.runner import run_games
 
     tally = {"W": 0, "T": 0, "L": 0}
     with progress_bar(

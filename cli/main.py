@@ -34,16 +34,17 @@ from cli.common import (
     check_output,
     fail,
     field_config,
-    game_specs,
     minutes_option,
     physics_option,
     play_series,
     progress_bar,
     seed_option,
+    stage,
     team_entry,
     warn,
 )
-from cli.train import TrainConfig
+from experiments.runner import series_specs
+from marketql.train import TrainConfig
 
 app = typer.Typer(
     help="Market-driven robot soccer: SoccerBots five-a-side on a PettingZoo field.",
@@ -135,14 +136,14 @@ def evaluate(
 ) -> None:
     """Play a series of games and print the paper's table: W, T, L, own and opponent scores, and
     the mean goal difference with a 95% confidence interval."""
-    from soccer_env.stats import summarise
+    from experiments.stats import summarise
 
     field = field_config(physics)
     team_name, kwargs = team_entry(team, checkpoint)
     opponent_name, opponent_kwargs = team_entry(opponent, checkpoint)
     if results is not None:
         check_output(results, "--results")
-    specs = game_specs(team_name, opponent_name, games, seed, minutes, kwargs, field, opponent_kwargs)
+    specs = series_specs(team_name, opponent_name, games, seed, minutes, kwargs, field, opponent_kwargs)
     report = play_series(specs, workers, results, ray_address, f"{team} v {opponent}")
     played = [r for r in report.results if r is not None]
     if not played:
@@ -196,7 +197,7 @@ def tournament(
     """A round robin: every pair from both ends; standings (W-T-L, goals) and head-to-head."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    from soccer_env.tournament import round_robin
+    from experiments.tournament import round_robin
 
     field = field_config(physics)
     names = [t.strip() for t in teams.split(",") if t.strip()]
@@ -289,8 +290,8 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
     that contradicts them is refused."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    from cli.train import contradictions, stored_config
-    from cli.train import train as run_training
+    from marketql.train import contradictions, stored_config
+    from marketql.train import train as run_training
 
     given = {name: value for name, value in options.items() if value is not None}
     if resume:
@@ -462,7 +463,7 @@ def reproduce(
 ) -> None:
     """The paper's experiment end to end: Table 1 (MarketTeam v aikhomog and riy), MarketQL trained
     against riy, Table 2 (MarketQL v both), significance and role statistics, all on one page."""
-    from cli.reproduce import ReproduceConfig, run
+    from marketql.reproduce import ReproduceConfig, run
 
     command = (
         f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
@@ -484,6 +485,8 @@ def reproduce(
             out,
             docs,
             command,
+            stage=stage,
+            warn=warn,
         )
     except (ValueError, RuntimeError) as err:
         fail(str(err))
@@ -514,7 +517,7 @@ def reproduce(
 
 
 def latest_checkpoint(run: Path) -> Path:
-    from cli.train import checkpoints
+    from marketql.train import checkpoints
 
     found = checkpoints(run)
     if not found:

@@ -35,7 +35,7 @@ With ``mask_in_observation=True`` each observation is PettingZoo's classic-env f
 masks from the observation (Tianshou's ``PettingZooEnv``, RLlib's action-masking models) see the
 override; the mask is the one in ``infos``.
 ``market_state(view, market, cost_high)`` computes these rows for the whole team, so a team playing
-MarketQL outside the env (``cli.marketql``) sees exactly what the learner saw in training.
+MarketQL outside the env (``marketql.team``) sees exactly what the learner saw in training.
 
 ## Rewards
 The field's blue reward: +1 when blue scores, -1 when it concedes, summed over the field steps of

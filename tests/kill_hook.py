@@ -40,12 +40,11 @@ def main() -> None:
             pids_file.write_text("".join(f"{p}\n" for p in descendants(os.getpid())))
             os.kill(os.getpid(), signal.SIGKILL)  # no chance to tidy up
 
-    import soccer_env.runner
-
-    import cli.train
+    import experiments.runner
+    import marketql.train
 
     if where == "games":
-        run_games = soccer_env.runner.run_games
+        run_games = experiments.runner.run_games
 
         def hooked(*a, on_result=None, **k):
             def both(spec, result):
@@ -54,9 +53,9 @@ def main() -> None:
 
             return run_games(*a, on_result=both, **k)
 
-        soccer_env.runner.run_games = hooked
+        experiments.runner.run_games = hooked
     else:
-        train = cli.train.train
+        train = marketql.train.train
 
         def hooked(*a, on_game=None, **k):
             def both(record):
@@ -65,7 +64,7 @@ def main() -> None:
 
             return train(*a, on_game=both, **k)
 
-        cli.train.train = hooked
+        marketql.train.train = hooked
     from cli.main import app
 
     app(args)

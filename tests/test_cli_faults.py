@@ -13,7 +13,7 @@ from stops import Interrupted, stop_after
 from typer.testing import CliRunner
 
 from cli.main import app
-from cli.train import TrainConfig, train
+from marketql.train import TrainConfig, train
 
 runner = CliRunner()
 TINY = 0.05  # minutes: 60 field steps, the command is under test here
@@ -286,9 +286,9 @@ def test_no_empty_progress_bar_after_an_error(tmp_path):
 # ---------------------------------------------------------------------- the field's physics, end to end
 def test_the_physics_option_reaches_every_game(tmp_path):
     from soccer_env import FieldConfig, play_match
-    from soccer_env.runner import GameSpec, run_games
 
-    from cli.train import _env, play_training_game
+    from experiments.runner import GameSpec, run_games
+    from marketql.train import _env, play_training_game
 
     rigid = FieldConfig(physics="rigid")
     spec = GameSpec("chaser", "basic", seed=3, max_cycles=600, field_config=rigid)
@@ -332,7 +332,7 @@ def test_the_physics_option_reaches_every_game(tmp_path):
 
 
 def train_weights(config):
-    from cli.train import agents_for
+    from marketql.train import agents_for
 
     return agents_for(config, None, 0, 0)[0].weights
 
@@ -340,7 +340,7 @@ def train_weights(config):
 def test_a_training_game_leaves_its_inputs_alone(tmp_path):
     """Agents are built afresh for every game: a game replays the same whatever ran before it in
     the process, and the caller's weights are not written to."""
-    from cli.train import play_training_game
+    from marketql.train import play_training_game
 
     config = TrainConfig(games=3, minutes=TINY)
     weights = np.random.default_rng(0).normal(0, 0.01, train_weights(config).shape)
@@ -357,11 +357,11 @@ def test_a_training_game_leaves_its_inputs_alone(tmp_path):
 
 
 def test_the_cli_modules_import_without_a_cycle():
-    """cli.reproduce and cli.main share cli.common; neither imports the other at import time."""
+    """marketql.reproduce and cli.main share cli.common; neither imports the other at import time."""
     import subprocess
     import sys
 
-    code = "import sys, cli.reproduce; print('cli.main' in sys.modules)"
+    code = "import sys, marketql.reproduce; print('cli.main' in sys.modules)"
     assert (
         subprocess.run(
             [sys.executable, "-c", code], capture_output=True, text=True, check=True

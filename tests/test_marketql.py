@@ -12,16 +12,16 @@ from typer.testing import CliRunner
 
 import soccer_env
 from soccer_env import make_team, play_match
-from soccer_env.runner import GameSpec, kwargs_of, run_games
 
 import market
 from cli.main import app
-from cli.marketql import MarketQLTeam, load_policy, role_summary
-from cli.train import TrainConfig, agents_for, train
+from experiments.runner import GameSpec, kwargs_of, run_games
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_tiling
 from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
 from market.roles import as_action
+from marketql.team import MarketQLTeam, load_policy, role_summary
+from marketql.train import TrainConfig, agents_for, train
 
 runner = CliRunner()
 SHORT = 0.25  # minutes: 300 field steps

@@ -12,8 +12,8 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
-from cli.reproduce import difference_ci
-from cli.train import TrainConfig
+from marketql.reproduce import difference_ci
+from marketql.train import TrainConfig
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parent.parent

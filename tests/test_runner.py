@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from soccer_env.runner import GameSpec, check_ray_address, play_game, run_games
+from experiments.runner import GameSpec, check_ray_address, play_game, run_games
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -232,7 +232,7 @@ def test_workers_die_with_their_parent_under_kill_9(tmp_path, command):
 def test_a_worker_whose_parent_is_gone_exits(tmp_path):
     """The watcher thread alone (as on systems without prctl): the parent exits, the worker follows."""
     worker = (
-        "import sys, time; from soccer_env.runner import die_with_parent; sys.platform = 'other'; "
+        "import sys, time; from experiments.runner import die_with_parent; sys.platform = 'other'; "
         "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)"
     )
     parent = (

@@ -5,7 +5,8 @@ import pytest
 from scipy import stats as scipy_stats
 
 from soccer_env.match import MatchResult
-from soccer_env.stats import mean_ci, permutation_test, summarise, t_quantile
+
+from experiments.stats import mean_ci, permutation_test, summarise, t_quantile
 
 
 @pytest.mark.parametrize("df", [1, 2, 3, 5, 9, 29, 59, 200])

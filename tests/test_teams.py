@@ -15,7 +15,8 @@ from soccer_env.teams import Team, list_teams, make_team
 from soccer_env.teams.base import motor
 from soccer_env.teams.riy import RIYTeam, RIYWeights
 from soccer_env.teams.skills import approach, points, slide
-from soccer_env.tournament import round_robin
+
+from experiments.tournament import round_robin
 
 #: The scripted teams that play to win: the TeamBots league and the paper's opponents.
 CLASSIC = sorted({*list_teams("classic"), *list_teams("paper")})

@@ -5,9 +5,8 @@ import json
 
 from typer.testing import CliRunner
 
-from soccer_env.tournament import round_robin
-
 from cli.main import app
+from experiments.tournament import round_robin
 
 
 def test_mirror_games_are_played_and_kept_apart_from_the_standings():

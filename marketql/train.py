@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cli.common import MAX_MINUTES
+from experiments.runner import MAX_MINUTES
 
 
 @dataclass(frozen=True)
@@ -95,7 +95,7 @@ class TrainConfig:
         if self.seed < 0:
             problems.append(f"seed must be a whole number >= 0, got {self.seed}")
         try:
-            _ = self.field  # FieldConfig validates the physics
+            _ = self.field_config  # FieldConfig validates the physics
         except ValueError as err:
             problems.append(str(err))
         if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
@@ -124,7 +124,7 @@ class TrainConfig:
         return paper_tiling(self.tiling, StateLayout(n_categories=5))
 
     @property
-    def field(self):
+    def field_config(self):
         """The FieldConfig of the training games."""
         from soccer_env import FieldConfig
 
@@ -132,7 +132,7 @@ class TrainConfig:
 
     @property
     def steps(self) -> int:
-        return self.field.cycles(self.minutes)
+        return self.field_config.cycles(self.minutes)
 
     def qlambda(self, game: int = 0):
         """The learner's hyperparameters for one game, epsilon on its schedule."""
@@ -156,7 +156,7 @@ class TrainConfig:
             "home_side": ("west", "east")[game % 2],
             "max_cycles": max(1, self.steps // self.decision_interval),
             "decision_interval": self.decision_interval,
-            "field_config": self.field,
+            "field_config": self.field_config,
             "ball_progress_reward": self.ball_progress_reward,
         }
 
@@ -384,7 +384,7 @@ def train(
 
     pool = None
     if config.workers > 1:
-        from soccer_env.runner import worker_pool
+        from experiments.runner import worker_pool
 
         pool = worker_pool(config.workers)
     try:

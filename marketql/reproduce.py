@@ -1,7 +1,7 @@
 """``marketsoccer reproduce``: the paper's experiment end to end, into one run folder and a page.
 
 1. Table 1: MarketTeam against AIKHomoG and RIYTeam, ``games`` games each from both ends;
-2. MarketQL trained against RIYTeam, the paper's moderate opponent (``cli.train``);
+2. MarketQL trained against RIYTeam, the paper's moderate opponent (``marketql.train``);
 3. Table 2: the trained MarketQL against both, on Table 1's seeds and ends;
 4. significance: does MarketQL win by more than MarketTeam, its core? (a permutation test on the
    per-game goal differences, per opponent);
@@ -11,27 +11,30 @@
 Nothing finished is lost: each series appends game by game to a results file in the run folder,
 and training checkpoints every round, so running the same command again continues where an
 interrupted one stopped. The run folder remembers its options and refuses different ones.
+
+Nothing here prints: ``run`` reports each stage's progress through ``stage`` (the command line
+draws it as a progress bar) and what it passed over through ``warn``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import shutil
 import subprocess
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
-from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-from soccer_env.stats import permutation_test, summarise, t_quantile
-
-from cli.common import game_specs, play_series, progress_bar, warn
-from cli.marketql import ROLE_NAMES, role_summary
-from cli.train import TrainConfig, checkpoint_path, read_run, train
+from experiments.runner import run_games, series_specs
+from experiments.stats import permutation_test, summarise, t_quantile
+from marketql.team import ROLE_NAMES, role_summary
+from marketql.train import TrainConfig, checkpoint_path, read_run, train
 
 OPPONENTS = {"aikhomog": "AIKHomoG", "riy": "RIYTeam"}
 """Our scripted opponents by the paper's names."""
@@ -42,6 +45,15 @@ PAPER = {
 """The paper's Tables 1 and 2: W, T, L, own scores, opponent scores over its 30 games."""
 RESAMPLES = 20_000
 CURVE = "marketql_learning_curve.png"
+
+Stage = Callable[[str, int, int], contextlib.AbstractContextManager]
+"""``stage(label, total, done)`` opens a stage of ``total`` steps, ``done`` of them already done;
+it yields a function to call with the number done so far."""
+
+
+@contextlib.contextmanager
+def quiet_stage(label: str, total: int, done: int):
+    yield lambda completed: None
 
 
 @dataclass(frozen=True)
@@ -120,33 +132,51 @@ def series(
     config: ReproduceConfig,
     results: Path,
     label: str,
+    stage: Stage,
+    warn: Callable[[str], None],
     team_kwargs: dict | None = None,
 ) -> tuple[list, int, int]:
     """One table row's games: (results of the finished games, games resumed, games failed)."""
-    specs = game_specs(
-        team, opponent, config.games, config.seed, config.minutes, team_kwargs, config.train_config().field
+    specs = series_specs(
+        team,
+        opponent,
+        config.games,
+        config.seed,
+        config.minutes,
+        team_kwargs,
+        config.train_config().field_config,
     )
-    report = play_series(specs, config.workers, results, None, label)
+    count = [0]
+
+    def advance(spec, result):
+        count[0] += 1
+        step(count[0])
+
+    with stage(label, len(specs), 0) as step:
+        report = run_games(specs, workers=config.workers, results_path=results, on_result=advance)
+    for line in report.skipped:
+        warn(line)
+    for key, error in report.failed.items():
+        warn(f"game {key} failed after retries: {error}")
     played = [r for r in report.results if r is not None]
     if not played:
         raise RuntimeError(f"no game of {label} finished: see the errors above")
     return played, report.resumed, len(report.failed)
 
 
-def train_marketql(config: ReproduceConfig, run: Path) -> tuple[list[dict], int]:
+def train_marketql(
+    config: ReproduceConfig, run: Path, stage: Stage, warn: Callable[[str], None]
+) -> tuple[list[dict], int]:
     """Train (or continue training) MarketQL in ``run``; its records and the games resumed."""
     resume = (run / "config.json").exists()
     done = read_run(run)[2] if resume else 0
-    with progress_bar(
-        TextColumn("[bold]training MarketQL v riy"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn()
-    ) as progress:
-        task = progress.add_task("train", total=config.train_games, completed=done)
+    with stage("training MarketQL v riy", config.train_games, done) as step:
         records = train(
             config.train_config(),
             run,
             resume=resume,
             on_warning=warn,
-            on_game=lambda record: progress.update(task, completed=record["game"] + 1),
+            on_game=lambda record: step(record["game"] + 1),
         )
     return records, done
 
@@ -172,7 +202,14 @@ def code_version() -> str:
     )
 
 
-def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
+def run(
+    config: ReproduceConfig,
+    out: Path,
+    docs: Path,
+    command: str,
+    stage: Stage = quiet_stage,
+    warn: Callable[[str], None] = lambda message: None,
+) -> dict:
     """The whole experiment (resuming whatever ``out`` already holds); writes ``docs`` and returns
     everything on it as one JSON-able dict."""
     start = time.perf_counter()
@@ -188,13 +225,15 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
             config,
             out / f"table1_{opponent}.jsonl",
             f"Table 1: MarketTeam v {paper_name}",
+            stage,
+            warn,
         )
         tables["table1"][opponent] = played
         resumed["games"] += r
         failed += f
 
     train_run = out / "train"
-    records, resumed["training_games"] = train_marketql(config, train_run)
+    records, resumed["training_games"] = train_marketql(config, train_run, stage, warn)
     checkpoint = checkpoint_path(train_run, config.train_games)
     for opponent, paper_name in OPPONENTS.items():
         played, r, f = series(
@@ -203,6 +242,8 @@ def run(config: ReproduceConfig, out: Path, docs: Path, command: str) -> dict:
             config,
             out / f"table2_{opponent}.jsonl",
             f"Table 2: MarketQL v {paper_name}",
+            stage,
+            warn,
             {"checkpoint": str(checkpoint)},
         )
         tables["table2"][opponent] = played
@@ -306,7 +347,7 @@ def write_page(path: Path, report: dict, curve: Path) -> None:
     lines = [
         "# Reproducing the paper: MarketTeam and MarketQL",
         "",
-        "Written by `marketsoccer reproduce` (cli/reproduce.py); run the command again to regenerate it.",
+        "Written by `marketsoccer reproduce` (marketql/reproduce.py); run the command again to regenerate it.",
         "The paper's numbers are copied from its Tables 1 and 2; everything else is measured here.",
         "",
         f"- Command: `{report['command']}`",

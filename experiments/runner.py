@@ -67,9 +67,41 @@ class GameSpec:
         )
 
 
+MAX_MINUTES = 1440.0
+"""The longest game anything here plays: a day of simulated time (a bound that catches typos and inf)."""
+
+
 def kwargs_of(mapping: dict | None) -> tuple:
     """Team keyword arguments in GameSpec's form."""
     return tuple(sorted((mapping or {}).items()))
+
+
+def series_specs(
+    team: str,
+    opponent: str,
+    games: int,
+    seed: int,
+    minutes: float,
+    team_kwargs: dict | None = None,
+    field_config=None,
+    opponent_kwargs: dict | None = None,
+):
+    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
+    field_config = field_config or FieldConfig()
+    steps = field_config.cycles(minutes)
+    return [
+        GameSpec(
+            team,
+            opponent,
+            seed=seed + i // 2,
+            home_side=("west", "east")[i % 2],
+            max_cycles=steps,
+            home_kwargs=kwargs_of(team_kwargs),
+            away_kwargs=kwargs_of(opponent_kwargs),
+            field_config=field_config,
+        )
+        for i in range(games)
+    ]
 
 
 def play_game(spec: GameSpec) -> MatchResult:

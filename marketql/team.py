@@ -23,12 +23,12 @@ from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams import Team
 
-from cli.train import TrainConfig
 from learners import QLambdaAgent, checkpoint
 from market.config import MarketConfig
 from market.coordinator import MARKET_ROLES, cost_high, market_state, played_roles
 from market.engine import Market
 from market.roles import N_ACTIONS, Role, as_action
+from marketql.train import TrainConfig
 
 SITUATIONS = ("attack", "defence")
 """The ball in the opponents' half, and in the own half."""

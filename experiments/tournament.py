@@ -13,7 +13,8 @@ from dataclasses import asdict, dataclass, field
 from soccer_env.config import FieldConfig
 from soccer_env.field import SIDES
 from soccer_env.match import MatchResult
-from soccer_env.runner import GameSpec, kwargs_of, run_games
+
+from experiments.runner import GameSpec, kwargs_of, run_games
 
 
 @dataclass

@@ -1,0 +1,21 @@
+"""The machinery that composes the packages: many games at once (in processes or on Ray), series
+and tournaments, and their statistics. It knows teams only by their registered names."""
+
+from experiments.runner import GameSpec, RunReport, kwargs_of, play_game, run_games, series_specs
+from experiments.stats import Summary, permutation_test, summarise
+from experiments.tournament import Record, Standings, round_robin
+
+__all__ = [
+    "GameSpec",
+    "Record",
+    "RunReport",
+    "Standings",
+    "Summary",
+    "kwargs_of",
+    "permutation_test",
+    "play_game",
+    "round_robin",
+    "run_games",
+    "series_specs",
+    "summarise",
+]

@@ -1,0 +1,8 @@
+"""MarketQL, the paper's learned team: the market team with its passive players' roles chosen by
+CMAC Q(lambda) (``marketql.team``), its training (``marketql.train``) and the paper's experiment
+end to end (``marketql.reproduce``). It composes ``market`` and ``learners``; ``cli`` is a thin
+layer over it."""
+
+from marketql.team import MarketQLTeam, load_policy, role_summary
+
+__all__ = ["MarketQLTeam", "load_policy", "role_summary"]
