@@ -14,13 +14,11 @@ plays games takes --physics soccerbots|rigid. What each does on a fault: docs/tr
 
 from __future__ import annotations
 
-import ast
 import dataclasses
 import inspect
 import json
 import os
 import sys
-import textwrap
 import typing
 from pathlib import Path
 
@@ -29,6 +27,8 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
+
+from configs import doc_of
 
 from cli.common import (
     check_output,
@@ -272,17 +272,6 @@ def option_name(field: str) -> str:
     return OPTION_NAMES.get(field, "--" + field.replace("_", "-"))
 
 
-def field_docs(cls) -> dict[str, str]:
-    """The docstring under each field of a dataclass, as one line (the text its --help shows)."""
-    body = ast.parse(textwrap.dedent(inspect.getsource(cls))).body[0].body
-    docs = {}
-    for node, after in zip(body, body[1:]):
-        documented = isinstance(after, ast.Expr) and isinstance(after.value, ast.Constant)
-        if isinstance(node, ast.AnnAssign) and documented:
-            docs[node.target.id] = " ".join(str(after.value.value).split())
-    return docs
-
-
 def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) -> None:
     """Train MarketQL: the market team with its passive players' roles chosen by CMAC Q(lambda),
     then evaluate it against the opponent. Writes everything to the --out folder. The training
@@ -423,7 +412,7 @@ def _train_signature() -> inspect.Signature:
             default=typer.Option(False, "--json", help="Print the final summary as one JSON object."),
         ),
     ]
-    docs, types = field_docs(TrainConfig), typing.get_type_hints(TrainConfig)
+    types = typing.get_type_hints(TrainConfig)
     generated = [
         inspect.Parameter(
             f.name,
@@ -433,7 +422,7 @@ def _train_signature() -> inspect.Signature:
                 None,
                 option_name(f.name),
                 show_default=False,
-                help=escape(f"{docs.get(f.name, '')} [default: {f.default}]"),
+                help=escape(f"{doc_of(f)} [default: {f.default}]"),
             ),
         )
         for f in dataclasses.fields(TrainConfig)

@@ -7,45 +7,51 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from configs import Rule, check, one_of, problem, real, setting, whole
+
 from learners import checkpoint, kernels
 from learners.tiles import TileCoder, TileCoderConfig
 
 ALGORITHMS = ("watkins", "peng")
 
 
+UNIT = real(ge=0, le=1)
+
+
 @dataclass(frozen=True)
 class QLambdaConfig:
     """Hyperparameters of Q(lambda). Defaults follow keepaway's published settings where it has one."""
 
-    algorithm: str = "watkins"  # "watkins" (traces cut after exploring) or "peng" (Peng and Williams 1996)
-    alpha: float = 0.125  # step size, divided by the number of active features
-    gamma: float = 0.99  # discount per step (per unit of duration in semi-MDP steps)
-    lambda_: float = 0.9  # trace decay
-    epsilon: float = 0.01  # exploration rate at the first decision
-    epsilon_final: float | None = None  # None: constant epsilon; else reached after epsilon_decay_decisions
-    epsilon_decay_decisions: int = 0  # decisions over which epsilon moves linearly to epsilon_final
-    trace_cutoff: float = 0.01  # traces below this are dropped
-    heuristic_weight: float = 0.0  # HAQL's xi: the greedy choice maximises Q(s, a) + xi [a == heuristic]
+    algorithm: str = setting(
+        "watkins",
+        """"watkins" (traces cut after an exploring action) or "peng" (Peng and Williams 1996:
+        traces kept, the target mixes the taken action's value and the greedy one's).""",
+        one_of(*ALGORITHMS),
+    )
+    alpha: float = setting(0.125, "Step size, divided by the number of active features.", real(gt=0, le=10))
+    gamma: float = setting(0.99, "Discount per step (per unit of duration in semi-MDP steps).", UNIT)
+    lambda_: float = setting(0.9, "Trace decay.", UNIT)
+    epsilon: float = setting(0.01, "Exploration rate at the first decision.", UNIT)
+    epsilon_final: float | None = setting(
+        None,
+        "None: constant epsilon; else the rate reached after epsilon_decay_decisions.",
+        Rule(lambda v: v is None or UNIT.ok(v), "None or " + UNIT.expected),
+    )
+    epsilon_decay_decisions: int = setting(
+        0, "Decisions over which epsilon moves linearly to epsilon_final.", whole(ge=0)
+    )
+    trace_cutoff: float = setting(0.01, "Traces below this are dropped.", real(gt=0, lt=1))
+    heuristic_weight: float = setting(
+        0.0,
+        "HAQL's xi: the greedy choice maximises Q(s, a) + xi [a == heuristic].",
+        real(ge=0, le=1e6),
+    )
 
     def __post_init__(self):
-        if self.algorithm not in ALGORITHMS:
-            raise ValueError(f"algorithm: expected one of {ALGORITHMS}, got {self.algorithm!r}")
-        for name in ("gamma", "lambda_", "epsilon"):
-            if not 0.0 <= getattr(self, name) <= 1.0:
-                raise ValueError(f"{name}: expected a number in [0, 1], got {getattr(self, name)}")
-        if not self.alpha > 0:
-            raise ValueError(f"alpha: expected a positive number, got {self.alpha}")
-        if not self.heuristic_weight >= 0.0:
-            raise ValueError(f"heuristic_weight: expected a number >= 0, got {self.heuristic_weight}")
-        if not 0.0 < self.trace_cutoff < 1.0:
-            raise ValueError(f"trace_cutoff: expected a number in (0, 1), got {self.trace_cutoff}")
-        if self.epsilon_final is not None and not (
-            0.0 <= self.epsilon_final <= 1.0 and self.epsilon_decay_decisions > 0
-        ):
-            raise ValueError(
-                "epsilon_final: expected a number in [0, 1] with epsilon_decay_decisions > 0, "
-                f"got {self.epsilon_final} over {self.epsilon_decay_decisions} decisions"
-            )
+        more = []
+        if self.epsilon_final is not None and not self.epsilon_decay_decisions > 0:
+            more.append(problem(self, "epsilon_decay_decisions", "> 0 when epsilon_final is set"))
+        check(self, more)
 
 
 class QLambdaAgent:

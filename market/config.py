@@ -10,42 +10,35 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
+from configs import check, instance, real, setting, whole
 from soccer_env.teams.riy import RIYWeights
-
-
-def _real(v) -> bool:
-    return isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _whole(v) -> bool:
-    return isinstance(v, numbers.Integral) and not isinstance(v, bool)
-
-
-def _raise(what: str, problems: list[str]) -> None:
-    """One ValueError naming every bad field, as FieldConfig does."""
-    if problems:
-        raise ValueError(f"{what}: invalid " + "; ".join(problems))
 
 
 @dataclass(frozen=True)
 class CommConfig:
     """How the robots' broadcasts travel. The defaults are the paper's: perfect and instant."""
 
-    loss: float = 0.0
-    """Probability that one robot's broadcast of one step is lost (to every teammate at once)."""
-    latency: int = 0
-    """Steps between a broadcast and its delivery (0: heard in the step it is sent)."""
+    loss: float = setting(
+        0.0,
+        "Probability that one robot's broadcast of one step is lost (to every teammate at once).",
+        real(ge=0, lt=1),
+    )
+    latency: int = setting(
+        0, "Steps between a broadcast and its delivery (0: heard in the step it is sent).", whole(ge=0)
+    )
 
     def __post_init__(self) -> None:
-        problems = []
-        if not (_real(self.loss) and 0.0 <= self.loss < 1.0):
-            problems.append(f"loss={self.loss!r} (expected a finite number in [0, 1))")
-        if not (_whole(self.latency) and self.latency >= 0):
-            problems.append(f"latency={self.latency!r} (expected a whole number of steps >= 0)")
-        _raise("CommConfig", problems)
+        check(self)
+
+
+GAIN = real(ge=0, le=1.0)
+"""A potential-field gain: the force it gives is at most ~1 (the attraction's full strength) at
+the distances that matter, so a gain above 1 at 1 m is a mistake, and an overflow is refused."""
+DISTANCE = real(ge=0, le=3.0)
+"""A distance on the field, m (the field's diagonal is 3.1 m)."""
+ANGLE = real(ge=0, le=math.pi)
 
 
 @dataclass(frozen=True)
@@ -53,48 +46,59 @@ class PlaysConfig:
     """The plays' potential field and the attacker's geometry (plays.py). The field's gains are
     RIYTeam's (``RIYWeights``), the attacker's cones AIKHomoG's."""
 
-    mates: float = RIYWeights.mates
-    """Repulsion gain / d^2 from each teammate (d to its rim)."""
-    opponents: float = RIYWeights.opponents
-    """Repulsion gain / d^2 from each opponent."""
-    walls: float = RIYWeights.walls
-    """Repulsion gain / r^2 from each wall."""
-    arrive: float = RIYWeights.arrive
-    """Within this of its spot the attraction fades linearly, so a robot settles there, m."""
-    restart_gap: float = 0.002
-    """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a ball
-    put back there, so a restarted ball lands in its kick zone, m."""
-    stand_within: float = 0.01
-    """Within this of its spot SECOND stands still and faces the opponents' goal, m."""
-    hold_x: float = -0.274
-    """THIRD holds midfield at this x (0.274 m behind the halfway line) ..."""
-    hold_y: float = 0.31
-    """... and this far off the long axis on the far side of the ball, m."""
-    near: float = 0.3
-    """Robots within this count for the attacker's free direction and steering, m."""
-    free_cone: float = math.radians(30)
-    """A free direction further than this off the goal gives way to the goal centre."""
-    kick_cone: float = math.radians(15)
-    """The attacker kicks when the ball's bearing is this close to its aim."""
-    goalie_depth: float = 0.03
-    """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
-    line, so a ball pushed along the line meets it instead of slipping behind it."""
-    goalie_reach: float = 0.5
-    """Within this of its goal's centre the goalie plays the ball as the attacker does, m."""
-    help_reach: float = 0.5
-    """Within this of the ball THIRD plays it as the attacker does, m."""
+    mates: float = setting(RIYWeights.mates, "Repulsion gain / d^2 from each teammate (d to its rim).", GAIN)
+    opponents: float = setting(RIYWeights.opponents, "Repulsion gain / d^2 from each opponent.", GAIN)
+    walls: float = setting(RIYWeights.walls, "Repulsion gain / r^2 from each wall.", GAIN)
+    arrive: float = setting(
+        RIYWeights.arrive,
+        "Within this of its spot the attraction fades linearly, so a robot settles there, m.",
+        DISTANCE,
+    )
+    restart_gap: float = setting(
+        0.002,
+        """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a
+        ball put back there, so a restarted ball lands in its kick zone, m.""",
+        DISTANCE,
+    )
+    stand_within: float = setting(
+        0.01, "Within this of its spot SECOND stands still and faces the opponents' goal, m.", DISTANCE
+    )
+    hold_x: float = setting(
+        -0.274, "THIRD holds midfield at this x (0.274 m behind the halfway line) ...", real(ge=-3, le=3)
+    )
+    hold_y: float = setting(
+        0.31, "... and this far off the long axis on the far side of the ball, m.", DISTANCE
+    )
+    near: float = setting(
+        0.3, "Robots within this count for the attacker's free direction and steering, m.", DISTANCE
+    )
+    free_cone: float = setting(
+        math.radians(30),
+        "A free direction further than this off the goal gives way to the goal centre, rad.",
+        ANGLE,
+    )
+    kick_cone: float = setting(
+        math.radians(15), "The attacker kicks when the ball's bearing is this close to its aim, rad.", ANGLE
+    )
+    goalie_depth: float = setting(
+        0.03,
+        """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
+        line, so a ball pushed along the line meets it instead of slipping behind it.""",
+        DISTANCE,
+    )
+    goalie_reach: float = setting(
+        0.5, "Within this of its goal's centre the goalie plays the ball as the attacker does, m.", DISTANCE
+    )
+    help_reach: float = setting(
+        0.5, "Within this of the ball THIRD plays it as the attacker does, m.", DISTANCE
+    )
 
     def __post_init__(self) -> None:
-        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
-        bad = [
-            f"{k}={v!r}"
-            for k, v in values.items()  # only hold_x (behind halfway) is negative
-            if not isinstance(v, (int, float)) or not math.isfinite(v) or (v < 0 and k != "hold_x")
-        ]
-        if bad:
-            raise ValueError(
-                f"PlaysConfig: expected finite numbers >= 0 (hold_x of any sign), got {', '.join(bad)}"
-            )
+        check(self)
+
+
+WEIGHT = real(ge=0, le=1000)
+"""A cost weight, in seconds of robot time per unit of its term."""
 
 
 @dataclass(frozen=True)
@@ -105,57 +109,59 @@ class MarketConfig:
     free path, about 1 for each robot in the way) is priced in seconds by its weight.
     """
 
-    mu_1: float = 1.0
-    """C_ES and C_bidder: weight of t_dist (a second of driving costs a second)."""
-    mu_2: float = 0.5
-    """C_ES and C_bidder: weight of t_align (a second of turning costs half a second: the attacker
-    curls round the ball as it drives, so turning overlaps driving)."""
-    mu_3: float = 0.5
-    """C_ES: weight of clear_goal, the seconds a robot in the shooting lane is worth (the attacker
-    shoots through the free direction, so a blocked lane costs it little)."""
-    mu_4: float = 2.0
-    """C_bidder: weight of clear_teammate(i), the seconds a robot in the passing lane is worth."""
-    mu_5: float = 1.0
-    """C_defender: weight of t_dist to the defence point."""
-    mu_6: float = 0.5
-    """C_defender: weight of t_align towards the defence point."""
-    mu_7: float = 1.0
-    """C_defender: weight of clear_defense."""
-
-    role_inertia: float = 0.5
-    """Seconds off a robot's cost for keeping the role it had (hysteresis, ours: see roles.py)."""
-    aim_points: int = 7
-    """Points across the goal mouth a shot may aim at; clear_goal takes the clearest."""
-    aim_span: float = 0.7
-    """The aim points cover this fraction of the mouth (the posts deflect the rest)."""
-    lane_margin: float = 0.02
-    """Added to a lane's half-width: how close to a path a robot still obstructs it, m."""
-    pass_range: float = 1.0
-    """Longest pass, m: a kick rolls kick_speed^2 / (2 friction) = 1.25 m, and a pass must arrive."""
-    pass_lead: float = 0.12
-    """A pass is aimed this far ahead of the receiver, towards the opponents' goal, m."""
-    comm: CommConfig = field(default_factory=CommConfig)
-    plays: PlaysConfig = field(default_factory=PlaysConfig)
+    mu_1: float = setting(
+        1.0, "C_ES and C_bidder: weight of t_dist (a second of driving costs a second).", WEIGHT
+    )
+    mu_2: float = setting(
+        0.5,
+        """C_ES and C_bidder: weight of t_align (a second of turning costs half a second: the
+        attacker curls round the ball as it drives, so turning overlaps driving).""",
+        WEIGHT,
+    )
+    mu_3: float = setting(
+        0.5,
+        """C_ES: weight of clear_goal, the seconds a robot in the shooting lane is worth (the
+        attacker shoots through the free direction, so a blocked lane costs it little).""",
+        WEIGHT,
+    )
+    mu_4: float = setting(
+        2.0,
+        "C_bidder: weight of clear_teammate(i), the seconds a robot in the passing lane is worth.",
+        WEIGHT,
+    )
+    mu_5: float = setting(1.0, "C_defender: weight of t_dist to the defence point.", WEIGHT)
+    mu_6: float = setting(0.5, "C_defender: weight of t_align towards the defence point.", WEIGHT)
+    mu_7: float = setting(1.0, "C_defender: weight of clear_defense.", WEIGHT)
+    role_inertia: float = setting(
+        0.5,
+        "Seconds off a robot's cost for keeping the role it had (hysteresis, ours: see roles.py).",
+        WEIGHT,
+    )
+    aim_points: int = setting(
+        7,
+        "Points across the goal mouth a shot may aim at; clear_goal takes the clearest.",
+        whole(ge=1, le=1000),
+    )
+    aim_span: float = setting(
+        0.7, "The aim points cover this fraction of the mouth (the posts deflect the rest).", real(ge=0, le=1)
+    )
+    lane_margin: float = setting(
+        0.02, "Added to a lane's half-width: how close to a path a robot still obstructs it, m.", DISTANCE
+    )
+    pass_range: float = setting(
+        1.0,
+        """Longest pass, m: a kick rolls kick_speed^2 / (2 friction) = 1.25 m, and a pass must
+        arrive.""",
+        real(gt=0, le=3.0),
+    )
+    pass_lead: float = setting(
+        0.12, "A pass is aimed this far ahead of the receiver, towards the opponents' goal, m.", DISTANCE
+    )
+    comm: CommConfig = setting(None, "The radio.", instance(CommConfig), default_factory=CommConfig)
+    plays: PlaysConfig = setting(None, "The plays.", instance(PlaysConfig), default_factory=PlaysConfig)
 
     def __post_init__(self) -> None:
-        problems = []
-
-        def need(name: str, ok: bool, expected: str) -> None:
-            if not ok:
-                problems.append(f"{name}={getattr(self, name)!r} (expected {expected})")
-
-        for name in [f"mu_{k}" for k in range(1, 8)] + ["role_inertia", "lane_margin", "pass_lead"]:
-            need(name, _real(getattr(self, name)) and getattr(self, name) >= 0, "a finite number >= 0")
-        need(
-            "aim_points",
-            _whole(self.aim_points) and 1 <= self.aim_points <= 1000,
-            "a whole number in [1, 1000]",
-        )
-        need("aim_span", _real(self.aim_span) and 0.0 <= self.aim_span <= 1.0, "a finite number in [0, 1]")
-        need("pass_range", _real(self.pass_range) and self.pass_range > 0, "a finite number > 0")
-        need("comm", isinstance(self.comm, CommConfig), "a CommConfig")
-        need("plays", isinstance(self.plays, PlaysConfig), "a PlaysConfig")
-        _raise("MarketConfig", problems)
+        check(self)
 
     def replace(self, **changes) -> MarketConfig:
         return dataclasses.replace(self, **changes)

@@ -205,7 +205,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         self.agents: list[str] = []
 
         perceptual = self.env.observation_space("blue_0")
-        self._cost_high = cost_high(field_config, self.market.config)
+        self._cost_high = cost_high(field_config, self.market.market_config)
         low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
         high = np.concatenate([perceptual.high[:N_PERCEPTUAL], self._cost_high, [n - 1]])
         obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
@@ -325,7 +325,10 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             raise ValueError(
                 f"restore() takes a dict from MarketCoordinator.snapshot(), got {type(snapshot).__name__}"
             )
-        if snapshot["interval"] != self.interval or snapshot["market"].config != self.market.config:
+        if (
+            snapshot["interval"] != self.interval
+            or snapshot["market"].market_config != self.market.market_config
+        ):
             raise ValueError(
                 "restore(): the snapshot is of a coordinator with another decision_interval or market_config"
             )

@@ -48,14 +48,14 @@ from market import kernels
 from market.config import MarketConfig
 
 
-def t_dist(distance, field: FieldConfig):
+def t_dist(distance, field_config: FieldConfig):
     """Seconds to drive ``distance`` metres at the robot's top speed."""
-    return np.asarray(distance) / field.max_speed
+    return np.asarray(distance) / field_config.max_speed
 
 
-def t_align(angle, field: FieldConfig):
+def t_align(angle, field_config: FieldConfig):
     """Seconds to turn through ``angle`` radians (either sense) at the robot's turn rate."""
-    return np.abs(wrap(np.asarray(angle))) / field.max_turn_rate
+    return np.abs(wrap(np.asarray(angle))) / field_config.max_turn_rate
 
 
 def lane_obstruction(
@@ -104,8 +104,9 @@ class TeamCosts:
 class CostEngine:
     """The cost functions for one field and one set of weights, with their constants precomputed."""
 
-    def __init__(self, field: FieldConfig, market: MarketConfig):
-        self.field, self.market = field, market
+    def __init__(self, field_config: FieldConfig, market_config: MarketConfig):
+        self.field_config, self.market_config = field_config, market_config
+        field, market = field_config, market_config
         # aim points ordered centre first, so a tie between equally clear aims picks the centre-most
         k = np.arange(market.aim_points)
         offsets = np.where(k % 2, 1.0, -1.0) * ((k + 1) // 2)
@@ -122,7 +123,7 @@ class CostEngine:
     def team_costs(self, view: TeamView) -> TeamCosts:
         """C_ES and C_defender of every player of ``view``'s team, each from its own position;
         every other robot, of either team, is an obstacle."""
-        f = self.field
+        f = self.field_config
         n = len(view.own_pos)
         c_es, c_def, clear, aim = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2))
         kernels.team_costs(
@@ -154,7 +155,7 @@ class CostEngine:
     def _reception_points(self, view: TeamView, players: list[int]) -> list[tuple[float, float]]:
         """The reception points of ``players``, in Python floats: Python's math.hypot may round
         differently from the kernels' (libm's)."""
-        own, goal_x, lead = view.own_pos.tolist(), self.field.half_length, self.market.pass_lead
+        own, goal_x, lead = view.own_pos.tolist(), self.field_config.half_length, self.market_config.pass_lead
         points = []
         for i in players:
             x, y = own[i]
@@ -166,7 +167,7 @@ class CostEngine:
     def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
         """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own
         sensing; inf for a teammate out of pass range."""
-        f, m = self.field, self.market
+        f, m = self.field_config, self.market_config
         targets = np.array(self._reception_points(view, bidders))
         out = np.empty(len(bidders))
         kernels.bidder_costs(

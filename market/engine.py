@@ -66,13 +66,13 @@ class Decision:
 class Market:
     """The market-driven decision engine of one team (shared by MarketTeam and MarketCoordinator)."""
 
-    def __init__(self, field: FieldConfig, config: MarketConfig | None = None):
-        self.field = field
-        self.config = config or MarketConfig()
-        self.costs = CostEngine(field, self.config)
-        self.plays = Plays(field, self.config)
-        self.radio = Radio(field.n_players, self.config.comm)
-        self.at_ball = field.touching + REACH
+    def __init__(self, field_config: FieldConfig, market_config: MarketConfig | None = None):
+        self.field_config = field_config
+        self.market_config = market_config or MarketConfig()
+        self.costs = CostEngine(field_config, self.market_config)
+        self.plays = Plays(field_config, self.market_config)
+        self.radio = Radio(field_config.n_players, self.market_config.comm)
+        self.at_ball = field_config.touching + REACH
         """A receiver this close to the ball (centre to centre) has it, m."""
         self.reset(np.random.default_rng(0))
 
@@ -83,7 +83,7 @@ class Market:
         self.awards_out: dict[int, Award] = {}
         """Each robot's own pass in the air, broadcast until it expires."""
         self.last: Decision | None = None
-        self.previous: list[list[Role] | None] = [None] * self.field.n_players
+        self.previous: list[list[Role] | None] = [None] * self.field_config.n_players
         """Each robot's assignment of the previous step, for role inertia."""
 
     def decide(self, view: TeamView) -> Decision:
@@ -124,7 +124,7 @@ class Market:
                         break
                 else:
                     assignment = assign_roles(
-                        box.c_es, box.c_defender, playing, winner, previous, self.config.role_inertia
+                        box.c_es, box.c_defender, playing, winner, previous, self.market_config.role_inertia
                     )
                     solved.append((box.c_es, box.c_defender, winner, previous, assignment))
                 beliefs[k] = assignment
@@ -155,8 +155,8 @@ class Market:
         motors = self.plays.motors(view, roles, decision.aims, passing)
         if passing is not None and motors[a, 2] >= 0.5:
             distance = float(np.hypot(*(decision.aims[a] - view.ball)))
-            flight = roll_time(distance, self.field.kick_speed, self.field.ball_friction)
-            expires = self.step + math.ceil((flight + PASS_SLACK) / self.field.dt)
+            flight = roll_time(distance, self.field_config.kick_speed, self.field_config.ball_friction)
+            expires = self.step + math.ceil((flight + PASS_SLACK) / self.field_config.dt)
             self.awards_out[a] = Award(a, receiver, self.step, expires)
         return motors
 

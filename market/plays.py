@@ -34,19 +34,20 @@ from market.roles import Role
 class Plays:
     """Motor commands from roles and the auction's aims."""
 
-    def __init__(self, field: FieldConfig, market: MarketConfig):
-        self.field, self.market = field, market
-        self.config = market.plays
+    def __init__(self, field_config: FieldConfig, market_config: MarketConfig):
+        self.field_config, self.market_config = field_config, market_config
+        self.plays_config = market_config.plays
+        field = field_config
         n, r = field.n_players, field.robot_radius
-        self.mate_gains = self.config.mates * ~np.eye(n, dtype=bool)
-        self.opp_gains = np.full((n, n), self.config.opponents)
+        self.mate_gains = self.plays_config.mates * ~np.eye(n, dtype=bool)
+        self.opp_gains = np.full((n, n), self.plays_config.opponents)
         self.behind = r / math.sqrt(2)  # the spot behind the ball an attacker drives through
         self.around = r + 2 * field.ball_radius  # the circle it curls round the ball on
-        self.restart_back = field.touching + self.config.restart_gap  # SECOND, behind the centre
+        self.restart_back = field.touching + self.plays_config.restart_gap  # SECOND, behind the centre
 
     def motors(self, view: TeamView, roles: list[Role], aims: np.ndarray, passing: int | None) -> np.ndarray:
         """(n, 3) motor commands. ``aims[k]`` is where attacker k passes to when ``passing == k``."""
-        f, c = self.field, self.config
+        f, c = self.field_config, self.plays_config
         out = np.empty((len(view.own_pos), 3), np.float32)
         kernels.motors(
             view.own_pos,

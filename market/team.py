@@ -21,12 +21,12 @@ class MarketTeam(Team):
     name = "market"
     tags = ("market",)
 
-    def __init__(self, config: MarketConfig | None = None, **weights):
-        self.market_config = (config or MarketConfig()).replace(**weights)
+    def __init__(self, market_config: MarketConfig | None = None, **weights):
+        self.market_config = (market_config or MarketConfig()).replace(**weights)
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        self.market = Market(config, self.market_config)
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        self.market = Market(field_config, self.market_config)
         self.market.reset(rng)
 
     def act(self, view: TeamView) -> np.ndarray:

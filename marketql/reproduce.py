@@ -31,7 +31,10 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.runner import run_games, series_specs
+from configs import check, one_of, real, setting, whole
+from soccer_env.config import PHYSICS
+
+from experiments.runner import MAX_MINUTES, run_games, series_specs
 from experiments.stats import permutation_test, summarise, t_quantile
 from marketql.team import ROLE_NAMES, role_summary
 from marketql.train import TrainConfig, checkpoint_path, read_run, train
@@ -60,26 +63,23 @@ def quiet_stage(label: str, total: int, done: int):
 class ReproduceConfig:
     """The experiment's options; a run folder holds one experiment."""
 
-    games: int = 30
-    """Games per opponent in each table (the paper: 30)."""
-    train_games: int = 60
-    """MarketQL's training games against RIYTeam."""
-    minutes: float = 10.0
-    """Length of every game (TeamBots': 10 minutes)."""
-    seed: int = 0
-    physics: str = "soccerbots"
-    """The field's physics for every game, training included."""
-    workers: int = 2
-    """Games in parallel; it shapes training too (a round's games start from the same weights)."""
+    games: int = setting(30, "Games per opponent in each table (the paper: 30).", whole(ge=1, le=10**6))
+    train_games: int = setting(60, "MarketQL's training games against RIYTeam.", whole(ge=1, le=10**7))
+    minutes: float = setting(
+        10.0, "Length of every game (TeamBots': 10 minutes).", real(gt=0, le=MAX_MINUTES)
+    )
+    seed: int = setting(0, "First seed of the tables and the training run's seed.", whole(ge=0))
+    physics: str = setting(
+        "soccerbots", "The field's physics for every game, training included.", one_of(*PHYSICS)
+    )
+    workers: int = setting(
+        2,
+        "Games in parallel; it shapes training too (a round's games start from the same weights).",
+        whole(ge=1),
+    )
 
     def __post_init__(self) -> None:
-        if self.games < 1 or self.train_games < 1 or self.workers < 1:
-            raise ValueError(
-                f"games, train_games and workers must be at least 1, got "
-                f"{self.games}, {self.train_games}, {self.workers}"
-            )
-        if not self.minutes > 0:
-            raise ValueError(f"minutes must be positive, got {self.minutes}")
+        check(self)
 
     def train_config(self) -> TrainConfig:
         return TrainConfig(

@@ -83,14 +83,14 @@ class MarketQLTeam(Team):
         self.agent, self.train_config = load_policy(checkpoint)
         self.interval = self.train_config.decision_interval
 
-    def reset(self, config: FieldConfig, rng: np.random.Generator) -> None:
-        super().reset(config, rng)
-        n = config.n_players
-        self.market = Market(config, MarketConfig())
+    def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
+        super().reset(field_config, rng)
+        n = field_config.n_players
+        self.market = Market(field_config, MarketConfig())
         self.market.reset(rng)
         # one agent per field player on the shared table, each breaking its own ties
         self.agents = [self.agent.teammate(r) for r in rng.spawn(n - 1)]
-        self.cost_high = cost_high(config, self.market.config)
+        self.cost_high = cost_high(field_config, self.market.market_config)
         self.steps = 0
         self.chosen: list[Role | None] = [None] * n
         self.decisions = dict.fromkeys(SITUATIONS, 0)

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
 import os
 import time
 from collections.abc import Callable
@@ -35,7 +34,13 @@ from pathlib import Path
 
 import numpy as np
 
+from configs import check, instance, one_of, problem, real, setting, whole
+from soccer_env.config import PHYSICS
+
 from experiments.runner import MAX_MINUTES
+from learners.qlambda import ALGORITHMS
+
+PROBABILITY = real(ge=0, le=1)
 
 
 @dataclass(frozen=True)
@@ -43,78 +48,72 @@ class TrainConfig:
     """Every choice of a training run. The paper gives the learner (Q(lambda), CMAC, the state, the
     roles) and the opponent type (a moderate team); the rest is ours: docs/training.md says why."""
 
-    opponent: str = "riy"
-    """Training opponent; the paper found a moderate one trains best."""
-    games: int = 40
-    """Training games."""
-    minutes: float = 10.0
-    """Length of a training game."""
-    seed: int = 0
-    """Seed of the run: the same seed and options train the same weights."""
-    algorithm: str = "watkins"
-    """"watkins" or "peng" (the paper cites Peng and Williams); with the market's heuristic,
-    Watkins's learnt the better team (docs/training.md)."""
-    lambda_: float = 0.9
-    """Trace decay lambda."""
-    alpha: float = 0.1
-    """Step size, divided by the number of active tiles."""
-    gamma: float = 0.999
-    """Discount per field step (50 ms): a horizon of about 1,000 steps, 50 s of play."""
-    epsilon: float = 0.1
-    """Exploration at the first game, decaying linearly to ``epsilon_final`` at the last."""
-    epsilon_final: float = 0.01
-    """Exploration at the last game."""
-    tiling: str = "fine"
-    """Tile preset of learners.paper_tiling: "fine" or "paper"."""
-    decision_interval: int = 10
-    """Field steps per role decision (the paper: 1, every step). A role held for 0.5 s has time to
-    show its worth; docs/training.md compares the two."""
-    ball_progress_reward: float = 1.0
-    """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
-    reward a few times a game; docs/training.md compares)."""
-    heuristic_weight: float = 3.0
-    """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
-    one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
-    the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
-    market's role only where it has learnt that much better (docs/training.md)."""
-    physics: str = "soccerbots"
-    """The field's physics (soccer_env.FieldConfig.physics): "soccerbots" (its rules) or "rigid"."""
-    workers: int = 1
-    """Games played in parallel per round, each in its own process. Part of the experiment: a round's
-    games all start from the same weights, so 2 workers train other weights than 1 (each setting
-    replays exactly)."""
+    opponent: str = setting(
+        "riy", "Training opponent; the paper found a moderate one trains best.", instance(str)
+    )
+    games: int = setting(40, "Training games.", whole(ge=1, le=10**7))
+    minutes: float = setting(10.0, "Length of a training game.", real(gt=0, le=MAX_MINUTES))
+    seed: int = setting(0, "Seed of the run: the same seed and options train the same weights.", whole(ge=0))
+    algorithm: str = setting(
+        "watkins",
+        """"watkins" or "peng" (the paper cites Peng and Williams); with the market's heuristic,
+        Watkins's learnt the better team (docs/training.md).""",
+        one_of(*ALGORITHMS),
+    )
+    lambda_: float = setting(0.9, "Trace decay lambda.", PROBABILITY)
+    alpha: float = setting(0.1, "Step size, divided by the number of active tiles.", real(gt=0, le=10))
+    gamma: float = setting(
+        0.999, "Discount per field step (50 ms): a horizon of about 1,000 steps, 50 s of play.", PROBABILITY
+    )
+    epsilon: float = setting(
+        0.1, "Exploration at the first game, decaying linearly to ``epsilon_final`` at the last.", PROBABILITY
+    )
+    epsilon_final: float = setting(0.01, "Exploration at the last game.", PROBABILITY)
+    tiling: str = setting(
+        "fine", 'Tile preset of learners.paper_tiling: "fine" or "paper".', one_of("fine", "paper")
+    )
+    decision_interval: int = setting(
+        10,
+        """Field steps per role decision (the paper: 1, every step). A role held for 0.5 s has time to
+        show its worth; docs/training.md compares the two.""",
+        whole(ge=1, le=12_000),
+    )
+    ball_progress_reward: float = setting(
+        1.0,
+        """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
+        reward a few times a game; docs/training.md compares).""",
+        real(ge=-1e3, le=1e3),
+    )
+    heuristic_weight: float = setting(
+        3.0,
+        """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
+        one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
+        the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
+        market's role only where it has learnt that much better (docs/training.md).""",
+        real(ge=0, le=1e6),
+    )
+    physics: str = setting(
+        "soccerbots",
+        'The field\'s physics (soccer_env.FieldConfig.physics): "soccerbots" (its rules) or "rigid".',
+        one_of(*PHYSICS),
+    )
+    workers: int = setting(
+        1,
+        """Games played in parallel per round, each in its own process. Part of the experiment: a
+        round's games all start from the same weights, so 2 workers train other weights than 1 (each
+        setting replays exactly).""",
+        whole(ge=1, le=1024),
+    )
 
     def __post_init__(self) -> None:
-        problems = []
-        if self.games < 1:
-            problems.append(f"games must be at least 1, got {self.games}")
-        if self.workers < 1:
-            problems.append(f"workers must be at least 1, got {self.workers}")
-        if not (math.isfinite(self.minutes) and 0 < self.minutes <= MAX_MINUTES):
-            problems.append(f"minutes must be a number of minutes in (0, {MAX_MINUTES}], got {self.minutes}")
-        if self.seed < 0:
-            problems.append(f"seed must be a whole number >= 0, got {self.seed}")
-        try:
-            _ = self.field_config  # FieldConfig validates the physics
-        except ValueError as err:
-            problems.append(str(err))
-        if not (math.isfinite(self.ball_progress_reward) and math.isfinite(self.heuristic_weight)):
-            problems.append(
-                f"ball_progress_reward and heuristic_weight must be finite, got "
-                f"{self.ball_progress_reward} and {self.heuristic_weight}"
-            )
-        if self.tiling not in ("fine", "paper"):
-            problems.append(f"tiling must be 'fine' or 'paper', got {self.tiling!r}")
-        if self.decision_interval < 1:
-            problems.append(f"decision_interval must be at least 1, got {self.decision_interval}")
-        if not 0 <= self.epsilon_final <= self.epsilon <= 1:
-            problems.append(
-                f"epsilon schedule must satisfy 0 <= epsilon_final <= epsilon <= 1, "
-                f"got {self.epsilon} -> {self.epsilon_final}"
-            )
-        if problems:
-            raise ValueError("; ".join(problems))
-        self.qlambda()  # the learner checks its own values (algorithm, alpha, gamma, lambda)
+        more = []
+        if (
+            PROBABILITY.ok(self.epsilon)
+            and PROBABILITY.ok(self.epsilon_final)
+            and self.epsilon_final > self.epsilon
+        ):
+            more.append(problem(self, "epsilon_final", f"<= epsilon ({self.epsilon})"))
+        check(self, more)
 
     def tile_coder(self):
         """MarketQL's tiling of the state: the preset ``tiling`` over STATE_LAYOUT."""

@@ -15,6 +15,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from configs import Rule, check, flag, one_of, problem, problems, real, setting, whole
+
 #: Kick-off spots of the team that defends the *west* goal, in its own frame (its own goal at -x).
 #: SoccerBots lists the east team's spots; the west team uses them with x negated, which in a
 #: team's own frame (see sensing.py) gives the same spots for both teams.
@@ -64,191 +66,220 @@ class Constants(NamedTuple):
     west_end_slip: bool
 
 
+def _spot_pairs(value) -> bool:
+    return (
+        isinstance(value, tuple)
+        and len(value) == N_PLAYERS
+        and all(
+            isinstance(s, tuple)
+            and len(s) == 2
+            and all(isinstance(v, (int, float)) and math.isfinite(v) for v in s)
+            for s in value
+        )
+    )
+
+
+SPOTS = Rule(_spot_pairs, f"{N_PLAYERS} (x, y) pairs of finite numbers")
+PAIR = Rule(
+    lambda v: (
+        isinstance(v, tuple)
+        and len(v) == 2
+        and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v)
+    ),
+    "a pair of finite numbers",
+)
+
+
 @dataclass(frozen=True)
 class FieldConfig:
     """Geometry, robots, ball, time and rules of the field.
 
-    Every number has SoccerBots' value as its default (soccerbots.md); the fields marked "rigid"
+    Every number has SoccerBots' value as its default (docs/rules.md); the fields marked "rigid"
     are read only by the rigid-body physics, those marked "ours" are our choices (docs/env.md).
-    Every field is validated: a bad value raises ValueError naming it and the expected range.
+    Every field is checked: a bad value raises one ValueError naming it and what was expected,
+    and so are settings the rules cannot keep their invariants under (``invariants``).
     """
 
     # --- physics --------------------------------------------------------------------------------
-    physics: str = "soccerbots"
-    """"soccerbots": SoccerBots' own kinematic rules (soccer_env/rules.py); "rigid": a pymunk
-    rigid-body field with momentum and restitution (soccer_env/rigid.py)."""
-    update_order: str = "west_first"
-    """Who acts and moves first in a step. "west_first" is SoccerBots' order, in which the east
-    team, updated last, wins contested pushes and kicks (games alternate ends to even it out);
-    "alternate" swaps the teams every step, which favours neither end but lets two robots nose
-    to nose over the centre spot hold the ball there for minutes (docs/env.md)."""
-    west_end_slip: bool = False
-    """SoccerBots' west end wall reflects the ball 4 cm deeper than the east one (a sign slip,
-    soccerbots.md 6.2); True reproduces it (ours: off, so the two ends are the same). A rule of
-    the soccerbots physics only."""
+    physics: str = setting(
+        "soccerbots",
+        """"soccerbots": SoccerBots' own kinematic rules (soccer_env/rules.py); "rigid": a pymunk
+        rigid-body field with momentum and restitution (soccer_env/rigid.py).""",
+        one_of(*PHYSICS),
+    )
+    update_order: str = setting(
+        "west_first",
+        """Who acts and moves first in a step. "west_first" is SoccerBots' order, in which the east
+        team, updated last, wins contested pushes and kicks (games alternate ends to even it out);
+        "alternate" swaps the teams every step, which favours neither end but lets two robots nose
+        to nose over the centre spot hold the ball there for minutes (docs/env.md).""",
+        one_of(*UPDATE_ORDERS),
+    )
+    west_end_slip: bool = setting(
+        False,
+        """SoccerBots' west end wall reflects the ball 4 cm deeper than the east one (a sign slip,
+        docs/rules.md); True reproduces it (ours: off, so the two ends are the same). A rule of
+        the soccerbots physics only.""",
+        flag(),
+    )
 
     # --- geometry -------------------------------------------------------------------------------
-    half_length: float = 1.37
-    """Half the length of the playing area inside the walls (x in [-1.37, 1.37])."""
-    half_width: float = 0.7625
-    """Half the width of the playing area (y in [-0.7625, 0.7625])."""
-    goal_half_width: float = 0.25
-    """Half the width of each goal mouth (a goal needs abs(y) < 0.25 at the line)."""
-    corner_radius: float = 1.0
-    """Radius of the circle that cuts each corner."""
-    corner_centre: tuple[float, float] = (2.047, 1.4396)
-    """Centre of the north-east corner circle; the other three are its mirror images."""
-    goal_depth: float = 0.10
-    """Depth of the shallow net behind each goal line (rigid; SoccerBots has none)."""
-    corner_segments: int = 6
-    """Straight pieces approximating each corner arc (rigid)."""
+    half_length: float = setting(
+        1.37,
+        "Half the length of the playing area inside the walls (x in [-1.37, 1.37]).",
+        real(ge=0.5, le=10),
+    )
+    half_width: float = setting(
+        0.7625, "Half the width of the playing area (y in [-0.7625, 0.7625]).", real(ge=0.3, le=10)
+    )
+    goal_half_width: float = setting(
+        0.25, "Half the width of each goal mouth (a goal needs abs(y) < 0.25 at the line).", real(gt=0, le=9)
+    )
+    corner_radius: float = setting(1.0, "Radius of the circle that cuts each corner.", real(ge=0, le=100))
+    corner_centre: tuple[float, float] = setting(
+        (2.047, 1.4396),
+        "Centre of the north-east corner circle; the other three are its mirror images.",
+        PAIR,
+    )
+    goal_depth: float = setting(
+        0.10, "Depth of the shallow net behind each goal line (rigid; SoccerBots has none).", real(gt=0, le=1)
+    )
+    corner_segments: int = setting(
+        6, "Straight pieces approximating each corner arc (rigid).", whole(ge=1, le=64)
+    )
 
     # --- robots ---------------------------------------------------------------------------------
-    robot_radius: float = 0.06
-    max_speed: float = 0.30
-    """Top speed along the heading, m/s."""
-    max_turn_rate: float = 2 * math.pi
-    """Heading slew limit, rad/s."""
-    kick_zone: float = 0.02
-    """A robot can kick when the ball's centre is within this of its kick spot: the point on its
-    rim straight ahead (with the rigid physics, where the ball is a disc, the point where the
-    centre of a ball touching its front lies)."""
-    kick_speed: float = 0.5
-    """A kick sets the ball's speed to this, along the robot's heading."""
-    kick_noise: float = 0.1
-    """A kick's direction turns counter-clockwise by U * kick_noise rad, U uniform in [0, 1)."""
-    push_noise: float = 0.1
-    """The same for every push of the ball by a robot (soccerbots; the rigid physics' contacts
-    have no noise)."""
-    bench_gap: float = 0.3
-    """A robot removed from the game waits this far outside the south wall, out of every robot's
-    reach (ours: the observations' y range extends down to it)."""
+    robot_radius: float = setting(0.06, "A robot's radius, m.", real(gt=0, le=0.2))
+    max_speed: float = setting(0.30, "Top speed along the heading, m/s.", real(gt=0, le=10))
+    max_turn_rate: float = setting(2 * math.pi, "Heading slew limit, rad/s.", real(gt=0, le=100))
+    kick_zone: float = setting(
+        0.02,
+        """A robot can kick when the ball's centre is within this of its kick spot: the point on its
+        rim straight ahead (with the rigid physics, where the ball is a disc, the point where the
+        centre of a ball touching its front lies).""",
+        real(ge=0, le=0.2),
+    )
+    kick_speed: float = setting(
+        0.5, "A kick sets the ball's speed to this, along the robot's heading.", real(gt=0, le=10)
+    )
+    kick_noise: float = setting(
+        0.1,
+        "A kick's direction turns counter-clockwise by U * kick_noise rad, U uniform in [0, 1).",
+        real(ge=0, le=math.pi),
+    )
+    push_noise: float = setting(
+        0.1,
+        """The same for every push of the ball by a robot (soccerbots; the rigid physics' contacts
+        have no noise).""",
+        real(ge=0, le=math.pi),
+    )
+    bench_gap: float = setting(
+        0.3,
+        """A robot removed from the game waits this far outside the south wall, out of every robot's
+        reach (ours: the observations' y range extends down to it).""",
+        real(gt=0, le=10),
+    )
 
     # --- ball -----------------------------------------------------------------------------------
-    ball_radius: float = 0.02
-    """Counts against walls and goal lines only: to a robot the ball is a point (soccerbots)."""
-    ball_friction: float = 0.10
-    """Rolling friction as a linear deceleration, m/s^2."""
-    ball_mass: float = 0.046
-    """A golf ball's mass (rigid)."""
-    ball_wall_elasticity: float = 1.0
-    """Restitution of the ball against walls (rigid; SoccerBots' walls are elastic)."""
-    ball_robot_elasticity: float = 0.0
-    """Restitution of the ball against robots (rigid): 0 lets a moving robot push the ball at its
-    own speed and a standing one trap it."""
+    ball_radius: float = setting(
+        0.02,
+        "Counts against walls and goal lines only: to a robot the ball is a point (soccerbots).",
+        real(gt=0, le=0.2),
+    )
+    ball_friction: float = setting(
+        0.10, "Rolling friction as a linear deceleration, m/s^2.", real(ge=0, le=100)
+    )
+    ball_mass: float = setting(0.046, "A golf ball's mass (rigid).", real(gt=0, le=1e4))
+    ball_wall_elasticity: float = setting(
+        1.0, "Restitution of the ball against walls (rigid; SoccerBots' walls are elastic).", real(ge=0, le=1)
+    )
+    ball_robot_elasticity: float = setting(
+        0.0,
+        """Restitution of the ball against robots (rigid): 0 lets a moving robot push the ball at its
+        own speed and a standing one trap it.""",
+        real(ge=0, le=1),
+    )
 
     # --- time -----------------------------------------------------------------------------------
-    dt: float = 0.05
-    """One step: every controller acts once per 50 ms."""
-    substeps: int = 4
-    """Physics sub-steps per step, so nothing tunnels at any reachable speed (rigid)."""
-    max_cycles: int = 12_001
-    """Steps per game: SoccerBots plays 12,001 steps in a ten-minute game."""
+    dt: float = setting(0.05, "One step: every controller acts once per 50 ms.", real(gt=0, le=1))
+    substeps: int = setting(
+        4,
+        "Physics sub-steps per step, so nothing tunnels at any reachable speed (rigid).",
+        whole(ge=1, le=100),
+    )
+    max_cycles: int = setting(
+        12_001, "Steps per game: SoccerBots plays 12,001 steps in a ten-minute game.", whole(ge=1, le=10**9)
+    )
 
     # --- rules ----------------------------------------------------------------------------------
-    shot_clock: float = 60.0
-    """Seconds without a restart before the ball is put back at the centre (robots stay)."""
-    stall_decay: float = 0.9
-    """Per-step decay of the stall average of the ball's own movement."""
-    stall_threshold: float = 0.01
-    """The ball is put back at the centre whenever the stall average is under 1 cm."""
-    kickoff_spots: tuple[tuple[float, float], ...] = KICKOFF_SPOTS
-    receive_spots: tuple[tuple[float, float], ...] = RECEIVE_SPOTS
+    shot_clock: float = setting(
+        60.0,
+        "Seconds without a restart before the ball is put back at the centre (robots stay).",
+        real(gt=0, le=1e6),
+    )
+    stall_decay: float = setting(
+        0.9, "Per-step decay of the stall average of the ball's own movement.", real(ge=0, le=1)
+    )
+    stall_threshold: float = setting(
+        0.01, "The ball is put back at the centre whenever the stall average is under 1 cm.", real(ge=0, le=1)
+    )
+    kickoff_spots: tuple[tuple[float, float], ...] = setting(
+        KICKOFF_SPOTS, "The kicking team's spots at a kick-off, in its own frame (player 0 first).", SPOTS
+    )
+    receive_spots: tuple[tuple[float, float], ...] = setting(
+        RECEIVE_SPOTS, "The other team's spots at a kick-off, in its own frame.", SPOTS
+    )
 
     def __post_init__(self) -> None:
-        problems = []
+        found = problems(self)
+        check(self, [] if found else self.invariants())
 
-        def need(name: str, ok: bool, expected: str) -> None:
-            if not ok:
-                problems.append(f"{name}={getattr(self, name)!r} (expected {expected})")
+    def invariants(self) -> list[str]:
+        """What the rules need of the numbers together (each check's reason beside it)."""
+        found = []
+        R = self.robot_radius
+        if not 2 * R < min(self.half_width, 4 * self.goal_half_width):
+            found.append(problem(self, "robot_radius", "small enough for robots to fit on the field"))
+        if not self.goal_half_width < 0.9 * self.half_width:
+            found.append(problem(self, "goal_half_width", f"< 0.9 half_width ({0.9 * self.half_width:g})"))
+        # the rules test where a move ends: a ball or a robot moving further than a robot's radius
+        # in one step could pass through a robot, a wall or a corner arc
+        for name, speed in (("kick_speed", self.kick_speed), ("max_speed", self.max_speed)):
+            if not speed * self.dt < R:
+                found.append(problem(self, name, f"a speed under robot_radius / dt = {R / self.dt:g} m/s"))
+        cx, cy = self.corner_centre
+        r = self.corner_radius
+        if self.physics == "rigid" and (
+            r * r < (self.half_length - cx) ** 2 or r * r < (self.half_width - cy) ** 2
+        ):
+            expected = "a circle that cuts both walls of its corner (rigid: the walls follow the arc)"
+            found.append(problem(self, "corner_radius", expected))
+        found += self._spot_problems()
+        return found
 
-        def real(name: str, lo: float, hi: float = math.inf, lo_open: bool = True) -> None:
-            v = getattr(self, name)
-            ok = (
-                isinstance(v, (int, float))
-                and not isinstance(v, bool)
-                and math.isfinite(v)
-                and (lo < v if lo_open else lo <= v)
-                and v <= hi
-            )
-            need(name, ok, f"a finite number in {'(' if lo_open else '['}{lo}, {hi}]")
-
-        def whole(name: str, lo: int, hi: int) -> None:
-            v = getattr(self, name)
-            need(
-                name,
-                isinstance(v, int) and not isinstance(v, bool) and lo <= v <= hi,
-                f"a whole number in [{lo}, {hi}]",
-            )
-
-        need("physics", self.physics in PHYSICS, f"one of {PHYSICS}")
-        need("update_order", self.update_order in UPDATE_ORDERS, f"one of {UPDATE_ORDERS}")
-        need(
-            "west_end_slip",
-            isinstance(self.west_end_slip, bool) and not (self.west_end_slip and self.physics == "rigid"),
-            "True or False; True only with physics='soccerbots'",
-        )
-        real("half_length", 0.5, 10.0)
-        real("half_width", 0.3, 10.0)
-        real("goal_half_width", 0.0, 0.9 * self.half_width if math.isfinite(self.half_width) else 0)
-        real("corner_radius", 0.0, 100.0, lo_open=False)
-        pair = self.corner_centre
-        need(
-            "corner_centre",
-            isinstance(pair, tuple)
-            and len(pair) == 2
-            and all(isinstance(v, (int, float)) and math.isfinite(v) for v in pair),
-            "a pair of finite numbers",
-        )
-        real("goal_depth", 0.0, 1.0)
-        whole("corner_segments", 1, 64)
-        real("robot_radius", 0.0, 0.2)
-        real("max_speed", 0.0, 10.0)
-        real("max_turn_rate", 0.0, 100.0)
-        real("kick_zone", 0.0, 0.2, lo_open=False)
-        real("kick_speed", 0.0, 10.0)
-        real("kick_noise", 0.0, math.pi, lo_open=False)
-        real("push_noise", 0.0, math.pi, lo_open=False)
-        real("bench_gap", 0.0, 10.0)
-        real("ball_radius", 0.0, 0.2)
-        real("ball_friction", 0.0, 100.0, lo_open=False)
-        real("ball_mass", 0.0, 1e4)
-        real("ball_wall_elasticity", 0.0, 1.0, lo_open=False)
-        real("ball_robot_elasticity", 0.0, 1.0, lo_open=False)
-        real("dt", 0.0, 1.0)
-        whole("substeps", 1, 100)
-        whole("max_cycles", 1, 10**9)
-        real("shot_clock", 0.0, 1e6)
-        real("stall_decay", 0.0, 1.0, lo_open=False)
-        real("stall_threshold", 0.0, 1.0, lo_open=False)
+    def _spot_problems(self) -> list[str]:
+        """Every robot on its kick-off spot stands inside the field, clear of the corner circles and
+        of every other robot: the rules cancel every move of robots that overlap."""
+        R, found = self.robot_radius, []
+        x_max, y_max = self.half_length - R, self.half_width - R
         for name in ("kickoff_spots", "receive_spots"):
-            spots = getattr(self, name)
-            need(
-                name,
-                isinstance(spots, tuple)
-                and len(spots) == N_PLAYERS
-                and all(
-                    len(s) == 2 and all(isinstance(v, (int, float)) and math.isfinite(v) for v in s)
-                    for s in spots
-                ),
-                f"{N_PLAYERS} (x, y) pairs",
-            )
-        if not problems:
-            need(
-                "robot_radius",
-                2 * self.robot_radius < min(self.half_width, self.goal_half_width * 4),
-                "small enough for robots to fit on the field",
-            )
-            x_max, y_max = self.half_length - self.robot_radius, self.half_width - self.robot_radius
-            for name in ("kickoff_spots", "receive_spots"):
-                need(
-                    name,
-                    all(abs(x) <= x_max and abs(y) <= y_max for x, y in getattr(self, name)),
-                    f"spots on the field, within |x| <= {x_max:.3f} and |y| <= {y_max:.4f} "
-                    "(half_length or half_width too small for them?)",
-                )
-        if problems:
-            raise ValueError("FieldConfig: invalid " + "; ".join(problems))
+            spots = np.abs(np.array(getattr(self, name), float))  # mirrored into the north-east corner
+            inside = (spots[:, 0] <= x_max) & (spots[:, 1] <= y_max)
+            clear = np.hypot(*(spots - self.corner_centre).T) >= self.corner_radius + R
+            if not (inside & clear).all():
+                where = f"within |x| <= {x_max:.3f}, |y| <= {y_max:.4f}, clear of the corner circles"
+                found.append(problem(self, name, f"spots on the field, {where}"))
+        # a kick-off puts one team on kickoff_spots and the other, mirrored, on receive_spots
+        both = np.concatenate(
+            [np.array(self.kickoff_spots, float), np.array(self.receive_spots, float) * [-1, 1]]
+        )
+        gaps = np.hypot(*(both[:, None] - both[None, :]).transpose(2, 0, 1)) + np.diag(
+            np.full(len(both), np.inf)
+        )
+        if gaps.min() < 2 * R:
+            expected = f"no two robots closer than 2 robot_radius ({2 * R:g}) at a kick-off, the receivers' spots mirrored"
+            found.append(problem(self, "kickoff_spots", expected))
+        return found
 
     @functools.cached_property
     def constants(self) -> Constants:

@@ -56,12 +56,7 @@ def _corner_arc(c) -> list[tuple[float, float]]:
     the side wall (y = W); the other three corners are its mirror images."""
     L, W = c.half_length, c.half_width
     cx, cy = c.corner_centre
-    r = c.corner_radius
-    if r * r < (L - cx) ** 2 or r * r < (W - cy) ** 2:
-        raise ValueError(
-            f"FieldConfig: corner_centre={c.corner_centre} with corner_radius={r} "
-            f"does not cut the corners of a {2 * L} x {2 * W} m field"
-        )
+    r = c.corner_radius  # FieldConfig checks that the circle cuts both walls
     a0 = math.atan2(-math.sqrt(r * r - (L - cx) ** 2), L - cx)
     a1 = math.atan2(W - cy, -math.sqrt(r * r - (W - cy) ** 2))
     return [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in np.linspace(a0, a1, c.corner_segments + 1)]

@@ -353,13 +353,15 @@ def test_the_plays_are_configured_through_market_config_and_share_riy_teams_gain
         RIYWeights().arrive,
     )
     wide = MarketConfig(plays=PlaysConfig(hold_y=0.6))
-    assert Market(FIELD, wide).plays.config.hold_y == 0.6
+    assert Market(FIELD, wide).plays.plays_config.hold_y == 0.6
     roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
     scene = view(PARKED_OWN[:4] + [(0.4, 0.0)], PARKED_OPP, (0.5, 0.6))
     third = Market(FIELD, wide).plays.motors(scene, roles, np.zeros((5, 2)), None)[4]
     assert abs(third[0] * math.pi - math.atan2(-0.6, -0.274 - 0.4)) < math.radians(10)
     assert make_team("market", plays=PlaysConfig(near=0.2)).market_config.plays.near == 0.2  # the CLI's way
-    with pytest.raises(ValueError, match="PlaysConfig.*mates=-1"):
+    with pytest.raises(
+        ValueError, match=r"PlaysConfig\.mates: expected a finite number >= 0 and <= 1, got -1"
+    ):
         PlaysConfig(mates=-1)
-    with pytest.raises(ValueError, match="invalid plays=.*expected a PlaysConfig"):
+    with pytest.raises(ValueError, match=r"MarketConfig\.plays: expected a PlaysConfig, got \{"):
         MarketConfig(plays={"near": 0.2})

@@ -149,13 +149,13 @@ def test_max_cycles_and_interval_must_be_whole_numbers(name, bad):
     ],
 )
 def test_market_config_validates_every_field(field, bad):
-    with pytest.raises(ValueError, match=f"MarketConfig: invalid {field}="):
+    with pytest.raises(ValueError, match=rf"MarketConfig\.{field}: expected "):
         MarketConfig(**{field: bad})
 
 
 @pytest.mark.parametrize("field, bad", [("loss", math.nan), ("loss", 1.0), ("latency", -1), ("latency", 1.5)])
 def test_comm_config_validates_every_field(field, bad):
-    with pytest.raises(ValueError, match=f"CommConfig: invalid {field}="):
+    with pytest.raises(ValueError, match=rf"CommConfig\.{field}: expected "):
         CommConfig(**{field: bad})
 
 

@@ -59,7 +59,7 @@ def obstruction(start, end, obstacles, half_width: float, spread: float) -> floa
 def score_cost(engine, view: TeamView, j: int, ball) -> tuple[float, np.ndarray, float]:
     """Eq. (1) for player j with the ball at ``ball``: the clearest aim point (the first, centre
     out, of the clearest), the kick spot touching the ball opposite it."""
-    m, f = engine.market, engine.field
+    m, f = engine.market_config, engine.field_config
     robots = np.concatenate([view.own_pos, view.opp_pos])
     others = np.delete(robots, j, axis=0)
     me = view.own_pos[j]
@@ -75,7 +75,7 @@ def score_cost(engine, view: TeamView, j: int, ball) -> tuple[float, np.ndarray,
 
 def defence_cost(engine, view: TeamView, j: int) -> float:
     """Eq. (4): to the point halfway between the own goal's centre and the ball."""
-    m, f = engine.market, engine.field
+    m, f = engine.market_config, engine.field_config
     others = np.delete(np.concatenate([view.own_pos, view.opp_pos]), j, axis=0)
     me, point = view.own_pos[j], 0.5 * (f.own_goal + view.ball)
     t_dist = math.hypot(*(point - me)) / f.max_speed
@@ -87,7 +87,7 @@ def defence_cost(engine, view: TeamView, j: int) -> float:
 def bidder_cost(engine, view: TeamView, auctioneer: int, i: int) -> float:
     """Eq. (2) as the auctioneer prices teammate i: the pass to i's reception point, the
     auctioneer's turn to it, its lane (the two excluded), and i's C_ES with the ball there."""
-    m, f = engine.market, engine.field
+    m, f = engine.market_config, engine.field_config
     me = view.own_pos[i]
     to_goal = f.opponents_goal - me
     target = me + m.pass_lead * to_goal / math.hypot(*to_goal)
@@ -196,7 +196,7 @@ def test_the_plays_kernel_matches_its_python():
     watch: after an edit of skills.py a stale cached kernel would differ from its own Python
     (then delete market/__pycache__)."""
     plays = Market(FIELD).plays
-    c = plays.config
+    c = plays.plays_config
     rng = np.random.default_rng(0)
     box = np.array([FIELD.half_length, FIELD.half_width]) - FIELD.robot_radius
     for _ in range(200):

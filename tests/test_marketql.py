@@ -51,9 +51,9 @@ def test_the_nearest_player_4_has_a_tile_of_its_own():
 def test_market_state_is_the_envs_perception_plus_the_mailboxes():
     env = soccer_env.parallel_env(opponent="riy", max_cycles=60)
     obs, _ = env.reset(seed=4)
-    field = env.field_config
-    team = Market(field, MarketConfig())
-    ceiling = cost_high(field, team.config)
+    field_config = env.field_config
+    team = Market(field_config, MarketConfig())
+    ceiling = cost_high(field_config, team.market_config)
     for _ in range(60):
         view = env.view()
         team.decide(view)
@@ -129,7 +129,7 @@ def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
         ),
         "bad_value.npz": (
             {"train_config": {**asdict(config), "games": 0}},
-            r"extra\.train_config: games must be at least 1",
+            r"extra\.train_config: TrainConfig\.games: expected a whole number >= 1",
         ),
     }
     for name, (extra, message) in cases.items():

@@ -75,7 +75,7 @@ def test_every_bad_config_value_is_refused_with_its_name():
         dict(west_end_slip="yes"),
     ]:
         name = next(iter(bad))
-        with pytest.raises(ValueError, match=f"FieldConfig: invalid.*{name}="):
+        with pytest.raises(ValueError, match=rf"FieldConfig\.{name}: expected "):
             FieldConfig(**bad)
-    with pytest.raises(ValueError, match="kickoff_spots=.*half_length or half_width too small"):
+    with pytest.raises(ValueError, match=r"FieldConfig\.kickoff_spots: expected spots on the field"):
         FieldConfig(half_length=1.0)  # the goalie's spot at x = -1.2 would be outside the walls
