@@ -8,9 +8,9 @@ import re
 
 import pytest
 
+import configs
 from soccer_env import FieldConfig
 
-import configs
 from learners import QLambdaConfig
 from market import CommConfig, MarketConfig, PlaysConfig
 from marketql.reproduce import ReproduceConfig
