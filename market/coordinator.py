@@ -87,14 +87,9 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
+from soccer_env.envkit import CopiesCarryState, action_array, check_agents, whole_number
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
-from soccer_env.soccer import (
-    CopiesCarryState,
-    SoccerEnv,
-    check_action_dict,
-    real_array,
-    whole_number,
-)
+from soccer_env.soccer import SoccerEnv
 from soccer_env.teams import Team
 
 from market.config import MarketConfig
@@ -182,11 +177,11 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         if field_config is not None and not isinstance(field_config, FieldConfig):
             raise ValueError(f"field_config must be a FieldConfig, got {type(field_config).__name__}")
         field_config = field_config or FieldConfig()
-        self.interval = whole_number("decision_interval", decision_interval)
+        self.interval = whole_number("MarketCoordinator", "decision_interval", decision_interval)
         self.max_cycles = (
             field_config.max_cycles // self.interval
             if max_cycles is None
-            else whole_number("max_cycles", max_cycles)
+            else whole_number("MarketCoordinator", "max_cycles", max_cycles)
         )
         self.env = SoccerEnv(
             opponent=opponent,
@@ -262,13 +257,13 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
 
     def _roles(self, actions: dict) -> dict[int, Role]:
         """Checked actions as roles by player number."""
-        check_action_dict(actions, self.possible_agents)
+        check_agents(actions, self.possible_agents)
         expected = (
             f"a role 0..{N_ACTIONS - 1} (ATTACKER, SECOND, THIRD, DEFENDER), a whole number of shape ()"
         )
         chosen = {}
         for agent, action in actions.items():
-            a = real_array(agent, action, (), expected)
+            a = action_array(agent, action, (), expected)
             if not (np.isfinite(a) and a == np.round(a) and 0 <= a < N_ACTIONS):
                 raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
             chosen[int(agent.split("_")[1])] = Role(int(a))
@@ -306,8 +301,13 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         return self.env.state()
 
     # ------------------------------------------------------------------ branching a game
-    def _started(self) -> bool:
-        return self.env._started()
+    @property
+    def started(self) -> bool:
+        return self.env.started
+
+    def view(self) -> TeamView:
+        """What the home team senses now, in its own frame (``SoccerEnv.view``)."""
+        return self.env.view()
 
     def snapshot(self) -> dict:
         """The whole state of the game and the market (module docstring), picklable."""

@@ -223,7 +223,7 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
     roles_taken = np.zeros(4, dtype=np.int64)
     while env.agents:
         chosen = [actions[a] for a in names if not infos[a]["overridden"]]
-        situation = "attack" if env.env.view().ball[0] > 0 else "defence"
+        situation = "attack" if env.view().ball[0] > 0 else "defence"
         shared[situation][0] += len(chosen) != len(set(chosen))
         shared[situation][1] += 1
         np.add.at(roles_taken, chosen, 1)

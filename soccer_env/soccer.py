@@ -92,15 +92,16 @@ setting to begin learning with (docs/env.md, "Where to start").
 from __future__ import annotations
 
 import copy
-import numbers
 
 import numpy as np
 from gymnasium import spaces
-from gymnasium.utils import EzPickle, seeding
+from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
+from configs import real
 from soccer_env.config import FieldConfig
 from soccer_env.engines import make_field
+from soccer_env.envkit import CopiesCarryState, action_array, check_agents, whole_number
 from soccer_env.field import SIDES, WEST
 from soccer_env.match import game_streams
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
@@ -112,57 +113,6 @@ TEAM_NAMES = ("blue", "red")
 #: potential-based shaping (docs/env.md, "Where to start").
 SHORT_GAME = {"max_cycles": 1200, "ball_progress_reward": 1.0}
 NO_GOAL = NO_TOUCHER = ""  # the infos' sentinels: strings, never None
-
-
-def whole_number(name: str, value, low: int = 1) -> int:
-    """``value`` as an int, if it is a whole number >= ``low`` (an int, or a float such as 600.0);
-    otherwise a ValueError naming ``name``."""
-    ok = isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
-    if isinstance(value, (float, np.floating)) and np.isfinite(value) and float(value).is_integer():
-        ok = True
-    if not ok or value < low:
-        raise ValueError(f"{name} must be a whole number >= {low}, got {value!r}")
-    return int(value)
-
-
-def check_action_dict(actions, agents: list[str]) -> None:
-    """The checks every env's ``step`` shares: a dict whose keys are agents of the env."""
-    if not isinstance(actions, dict):
-        raise ValueError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
-    for agent in actions:
-        if agent not in agents:
-            raise ValueError(f"unknown agent {agent!r}: expected one of {agents}")
-
-
-def real_array(agent: str, action, shape: tuple, expected: str) -> np.ndarray:
-    """One agent's action as a float64 array of real numbers of ``shape`` (a list, tuple or
-    array; no string, complex or None), else a ValueError naming the agent and ``expected``."""
-    try:
-        a = np.asarray(action)
-    except (TypeError, ValueError):  # a ragged list
-        a = np.asarray(None)
-    if a.dtype.kind not in "biuf" or a.shape != shape:
-        raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
-    return a.astype(np.float64)
-
-
-class CopiesCarryState(EzPickle):
-    """Pickling, ``copy.copy`` and ``copy.deepcopy`` rebuild an env from its arguments (EzPickle)
-    and then ``restore`` its ``snapshot``, so a live env's copy plays on from the same moment."""
-
-    def _started(self) -> bool:
-        raise NotImplementedError
-
-    def __getstate__(self):
-        state = EzPickle.__getstate__(self)
-        state["snapshot"] = self.snapshot() if self._started() else None
-        return state
-
-    def __setstate__(self, state):
-        snapshot = state.pop("snapshot", None)
-        EzPickle.__setstate__(self, state)
-        if snapshot is not None:
-            self.restore(snapshot)
 
 
 class SoccerEnv(ParallelEnv, CopiesCarryState):
@@ -195,71 +145,77 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             opponent_kwargs,
             strict_actions,
         )
-        if home_side not in SIDES:
-            raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(
-                f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}"
-            )
-        if field_config is not None and not isinstance(field_config, FieldConfig):
-            raise ValueError(f"field_config must be a FieldConfig, got {type(field_config).__name__}")
-        self.field_config = field_config or FieldConfig()
+        self.field_config = self._checked(home_side, render_mode, field_config, ball_progress_reward)
         self.max_cycles = (
-            self.field_config.max_cycles if max_cycles is None else whole_number("max_cycles", max_cycles)
+            self.field_config.max_cycles
+            if max_cycles is None
+            else whole_number("SoccerEnv", "max_cycles", max_cycles)
         )
         self.render_mode = render_mode
-        if (
-            isinstance(ball_progress_reward, bool)
-            or not isinstance(ball_progress_reward, numbers.Real)
-            or not np.isfinite(ball_progress_reward)
-        ):
-            raise ValueError(f"ball_progress_reward must be a finite number, got {ball_progress_reward!r}")
         self.ball_progress_reward = float(ball_progress_reward)
         self.strict_actions = bool(strict_actions)
         self.opponent = None if opponent is None else make_team(opponent, **(opponent_kwargs or {}))
         self.home = SIDES.index(home_side)
-        n = self.field_config.n_players
-        self.n = n
+        n = self.n = self.field_config.n_players
         # controlled sides: the home side, and the away side in self-play
         self.sides = [self.home] if self.opponent is not None else [self.home, 1 - self.home]
         self.possible_agents = [f"{TEAM_NAMES[t]}_{k}" for t in range(len(self.sides)) for k in range(n)]
         self._agent_slot = {
             a: (t, k) for t in range(len(self.sides)) for k in range(n) for a in [f"{TEAM_NAMES[t]}_{k}"]
         }
-
-        c = self.field_config
-        x_max = c.half_length + c.goal_depth
-        y_min = c.half_width + c.bench_gap  # a robot removed from the game sits on the bench
-        low = np.concatenate(
-            [np.tile([0.0, -np.pi], N_PERCEPTUAL // 2), [-x_max, -y_min, -1, -1, 0, 0, 0]]
-        ).astype(np.float32)
-        high = np.concatenate(
-            [np.tile([c.diagonal, np.pi], N_PERCEPTUAL // 2), [x_max, c.half_width, 1, 1, 1, 1, 1]]
-        ).astype(np.float32)
-        obs_space = spaces.Box(low, high, dtype=np.float32)
-        act_space = spaces.Box(
-            np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32), dtype=np.float32
-        )
-        self.observation_spaces = {a: obs_space for a in self.possible_agents}
-        self.action_spaces = {a: act_space for a in self.possible_agents}
+        obs_space, act_space, self.state_space = self._spaces()
+        self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
+        self.action_spaces = dict.fromkeys(self.possible_agents, act_space)
         self._action_form = (
             f"a float array of shape (3,) inside {act_space} (heading/pi in [-1, 1], "
             f"speed in [0, 1], kick in [0, 1])"
             f"{'' if self.strict_actions else '; out-of-range values are clipped'}"
         )
-        robot = [-x_max, -y_min, -1, -1, 0]
-        robot_hi = [x_max, c.half_width, 1, 1, c.max_speed]
-        v = c.kick_speed * 2
-        self.state_space = spaces.Box(
-            np.array([-x_max, -c.half_width, -v, -v] + robot * 2 * n + [0], np.float32),
-            np.array([x_max, c.half_width, v, v] + robot_hi * 2 * n + [1], np.float32),
-            dtype=np.float32,
-        )
-        self.field = make_field(c)
+        self.field = make_field(self.field_config)
         self.agents: list[str] = []
         self._views: list[TeamView] | None = None  # None until the first reset
         self._renderer = None
         self.np_random, _ = seeding.np_random(None)
+
+    def _checked(self, home_side, render_mode, field_config, ball_progress_reward) -> FieldConfig:
+        """The arguments that are not counts, checked; the field's config."""
+        if home_side not in SIDES:
+            raise ValueError(f"SoccerEnv.home_side: expected 'west' or 'east', got {home_side!r}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            modes = self.metadata["render_modes"]
+            raise ValueError(f"SoccerEnv.render_mode: expected one of {modes} or None, got {render_mode!r}")
+        if field_config is not None and not isinstance(field_config, FieldConfig):
+            raise ValueError(
+                f"SoccerEnv.field_config: expected a FieldConfig, got {type(field_config).__name__}"
+            )
+        if not real().ok(ball_progress_reward):
+            raise ValueError(
+                f"SoccerEnv.ball_progress_reward: expected a finite number, got {ball_progress_reward!r}"
+            )
+        return field_config or FieldConfig()
+
+    def _spaces(self) -> tuple[spaces.Box, spaces.Box, spaces.Box]:
+        """Each agent's observation and action space, and the state's (module docstring)."""
+        c, n = self.field_config, self.n
+        x_max = c.half_length + c.goal_depth
+        y_min = c.half_width + c.bench_gap  # a robot removed from the game sits on the bench
+        low = [*np.tile([0.0, -np.pi], N_PERCEPTUAL // 2), -x_max, -y_min, -1, -1, 0, 0, 0]
+        high = [*np.tile([c.diagonal, np.pi], N_PERCEPTUAL // 2), x_max, c.half_width, 1, 1, 1, 1, 1]
+        observation = spaces.Box(np.array(low, np.float32), np.array(high, np.float32), dtype=np.float32)
+        action = spaces.Box(
+            np.array([-1, 0, 0], np.float32), np.array([1, 1, 1], np.float32), dtype=np.float32
+        )
+        robot, robot_hi, v = (
+            [-x_max, -y_min, -1, -1, 0],
+            [x_max, c.half_width, 1, 1, c.max_speed],
+            c.kick_speed * 2,
+        )
+        state = spaces.Box(
+            np.array([-x_max, -c.half_width, -v, -v] + robot * 2 * n + [0], np.float32),
+            np.array([x_max, c.half_width, v, v] + robot_hi * 2 * n + [1], np.float32),
+            dtype=np.float32,
+        )
+        return observation, action, state
 
     def observation_space(self, agent):
         return self.observation_spaces[agent]
@@ -322,7 +278,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
     # ------------------------------------------------------------------ actions
     def _motors(self, actions: dict) -> list[np.ndarray]:
         """Checked motor commands, indexed by side. Nothing is applied if any action is bad."""
-        check_action_dict(actions, self.possible_agents)
+        check_agents(actions, self.possible_agents)
         done = [a for a in actions if a not in self.agents]
         if done:
             raise ValueError(f"agent {done[0]!r} is done: it takes no more actions")
@@ -332,7 +288,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             motors[side][:, 0] = self._views[t].own_heading / np.pi  # a silent agent keeps its heading
         if not actions:
             return motors
-        batch = np.array([real_array(a, action, (3,), expected) for a, action in actions.items()])
+        batch = np.array([action_array(a, action, (3,), expected) for a, action in actions.items()])
         bad = ~np.isfinite(batch).all(axis=1)
         if self.strict_actions:
             bad |= ((batch < space.low) | (batch > space.high)).any(axis=1)
@@ -400,7 +356,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         }
 
     def _require_reset(self, what: str) -> None:
-        if not self._started():
+        if not self.started:
             raise RuntimeError(f"{what} called before reset(): call reset() first")
 
     def state(self) -> np.ndarray:
@@ -458,7 +414,9 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self._just_scored = snapshot["just_scored"]
         self._views = self._team_views()
 
-    def _started(self) -> bool:
+    @property
+    def started(self) -> bool:
+        """Whether ``reset`` has been called: only a started env has a state to snapshot."""
         return self._views is not None
 
     # ------------------------------------------------------------------ rendering

@@ -48,7 +48,7 @@ def test_state_layout_masks_and_overrides():
     env = market.parallel_env(opponent="chaser", max_cycles=200)
     obs, infos = env.reset(seed=4)
     for _ in range(200):
-        view = env.env.view()
+        view = env.view()
         perceptual = env.env._observations()
         attackers = [a for a in env.agents if infos[a]["role"] == Role.ATTACKER]
         assert len(attackers) == 1  # the market always has one primary attacker among four

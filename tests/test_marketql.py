@@ -175,7 +175,7 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
             for i, a in enumerate(env.agents)
         }
         passive = [actions[a] for a in env.agents if not infos[a]["overridden"]]
-        situation = "attack" if env.env.view().ball[0] > 0 else "defence"
+        situation = "attack" if env.view().ball[0] > 0 else "defence"
         decisions[situation] += 1
         shared[situation] += len(passive) != len(set(passive))
         obs, _, _, _, infos = env.step(actions)
