@@ -171,12 +171,11 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             mask_in_observation,
         )
         if opponent is None:
-            raise ValueError("MarketCoordinator needs a scripted opponent (a team name or a Team)")
+            raise ValueError("MarketCoordinator.opponent: expected a scripted team (a name or a Team), got None")
         if market_config is not None and not isinstance(market_config, MarketConfig):
-            raise ValueError(f"market_config must be a MarketConfig, got {type(market_config).__name__}")
-        if field_config is not None and not isinstance(field_config, FieldConfig):
-            raise ValueError(f"field_config must be a FieldConfig, got {type(field_config).__name__}")
-        field_config = field_config or FieldConfig()
+            kind = type(market_config).__name__
+            raise ValueError(f"MarketCoordinator.market_config: expected a MarketConfig, got {kind}")
+        field_config = field_config or FieldConfig()  # the field's env checks its type
         self.interval = whole_number("MarketCoordinator", "decision_interval", decision_interval)
         self.max_cycles = (
             field_config.max_cycles // self.interval
@@ -199,20 +198,21 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         self.possible_agents = [f"blue_{k}" for k in range(1, n)]
         self.agents: list[str] = []
 
-        perceptual = self.env.observation_space("blue_0")
         self._cost_high = cost_high(field_config, self.market.market_config)
+        self.mask_in_observation = bool(mask_in_observation)
+        self.observation_spaces = dict.fromkeys(self.possible_agents, self._observation_space())
+        self.action_spaces = dict.fromkeys(self.possible_agents, spaces.Discrete(N_ACTIONS))
+        self.state_space = self.env.state_space
+
+    def _observation_space(self) -> spaces.Space:
+        """The 33-value state's Box (module docstring), in a Dict with the mask if asked."""
+        perceptual, n = self.env.observation_space("blue_0"), self.n
         low = np.concatenate([perceptual.low[:N_PERCEPTUAL], np.zeros(2 * (n - 1)), [1]])
         high = np.concatenate([perceptual.high[:N_PERCEPTUAL], self._cost_high, [n - 1]])
-        obs_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
-        self.mask_in_observation = bool(mask_in_observation)
-        if self.mask_in_observation:
-            obs_space = spaces.Dict(
-                {"observation": obs_space, "action_mask": spaces.Box(0, 1, (N_ACTIONS,), np.int8)}
-            )
-        act_space = spaces.Discrete(N_ACTIONS)
-        self.observation_spaces = dict.fromkeys(self.possible_agents, obs_space)
-        self.action_spaces = dict.fromkeys(self.possible_agents, act_space)
-        self.state_space = self.env.state_space
+        box = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        if not self.mask_in_observation:
+            return box
+        return spaces.Dict({"observation": box, "action_mask": spaces.Box(0, 1, (N_ACTIONS,), np.int8)})
 
     def observation_space(self, agent):
         return self.observation_spaces[agent]

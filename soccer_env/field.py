@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -26,6 +27,29 @@ SIDES = ("west", "east")
 SIDE_SIGN = np.array([1.0, -1.0])
 #: SoccerBots' update order within a team: players 1, 2, 3, 4, then the goalie, 0.
 TEAM_ORDER = (1, 2, 3, 4, 0)
+
+
+class Robots(NamedTuple):
+    """The field's robot arrays, as the kernels change them in place (absolute frame)."""
+
+    pos: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    active: np.ndarray
+    present: np.ndarray
+    """Not removed from the game: a disabled robot still present is an obstacle."""
+
+
+class Ball(NamedTuple):
+    pos: np.ndarray
+    vel: np.ndarray
+
+
+class Commands(NamedTuple):
+    """Every robot's commanded heading (rad, absolute) and speed fraction."""
+
+    heading: np.ndarray
+    speed: np.ndarray
 
 
 @dataclass

@@ -32,7 +32,7 @@ import math
 import numpy as np
 import pymunk
 
-from soccer_env.field import EAST, WEST, Field, StepEvents
+from soccer_env.field import EAST, WEST, Commands, Field, Robots, StepEvents
 from soccer_env.geometry import wrap
 from soccer_env.jit import njit
 
@@ -142,81 +142,77 @@ def ball_room(ball, ux, uy, pos, skip, walls, radius, ball_radius, reach, with_r
 
 
 @njit
-def drive(
-    pos,
-    heading,
-    speed,
-    active,
-    cmd_heading,
-    cmd_speed,
-    ball,
-    walls,
-    radius,
-    ball_radius,
-    slew,
-    max_speed,
-    dt,
-    vel,
-):
-    """Slew headings towards their commands (at most ``slew`` rad), set speeds and velocities,
-    then keep robots from pushing into anything that cannot give way. pymunk moves a body by the
-    velocity it is given before it solves contacts, so a velocity-driven robot would sink into
-    what it drives at by a sub-step's move every step (11 mm into a wall at equilibrium). So in
-    a step a robot closes on another robot at most the gap between them (half of it if the other
-    is active too), on a wall (``walls``: (k, 4) segments) at most the gap, and on the ball at
-    most the gap plus the ball's ``ball_room``: the part of its velocity that would go further is
-    removed, so it slides along them as a frictionless heavy body would, and pushes a free ball
-    as before. A robot found overlapping one of them backs out of it within the step. Writes
-    ``heading``, ``speed`` (m/s, along the resulting velocity) and ``vel`` in place."""
-    n = pos.shape[0]
-    reach = max_speed * dt
+def _limits(i, pos, active, ball, walls, k, reach, normal, allowed):
+    """Robot i's constraints this step (move . normal <= allowed): the robots and walls it could
+    reach, and the ball, with the room the ball has to give way (``drive``); returns their count."""
+    radius, ball_radius = k.robot_radius, k.ball_radius
+    m = 0
+    for j in range(pos.shape[0]):
+        dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
+        dist = math.hypot(dx, dy)
+        gap = dist - 2.0 * radius
+        if j != i and gap < 2.0 * reach:  # else too far apart to touch this step
+            normal[m, 0], normal[m, 1] = dx / dist, dy / dist
+            allowed[m] = 0.5 * gap if active[j] else gap
+            m += 1
+    for w in range(walls.shape[0]):
+        ux, uy, dist = _segment_normal(pos[i, 0], pos[i, 1], walls, w)
+        if dist - radius < reach:
+            normal[m, 0], normal[m, 1], allowed[m] = ux, uy, dist - radius
+            m += 1
+    dx, dy = ball[0] - pos[i, 0], ball[1] - pos[i, 1]
+    dist = math.hypot(dx, dy)
+    gap = dist - radius - ball_radius
+    if gap < reach:
+        ux, uy = dx / dist, dy / dist
+        room = ball_room(ball, ux, uy, pos, i, walls, radius, ball_radius, reach, True)
+        if room < reach:
+            # a room another robot limits, that robot may close on the ball too: share it
+            if room < ball_room(ball, ux, uy, pos, i, walls, radius, ball_radius, reach, False):
+                gap, room = 0.5 * gap, 0.5 * room
+            normal[m, 0], normal[m, 1], allowed[m] = ux, uy, gap + room
+            m += 1
+    return m
+
+
+@njit
+def drive(robots, commands, ball, walls, k, vel):
+    """Slew headings towards their commands (at most ``max_turn_rate * dt``), set speeds and
+    velocities, then keep robots from pushing into anything that cannot give way. pymunk moves a
+    body by the velocity it is given before it solves contacts, so a velocity-driven robot would
+    sink into what it drives at by a sub-step's move every step (11 mm into a wall at
+    equilibrium). So in a step a robot closes on another robot at most the gap between them (half
+    of it if the other is active too), on a wall (``walls``: (k, 4) segments) at most the gap,
+    and on the ball at most the gap plus the ball's ``ball_room`` (``_limits``): the part of its
+    velocity that would go further is removed, so it slides along them as a frictionless heavy
+    body would, and pushes a free ball as before. A robot found overlapping one of them backs out
+    of it within the step. Writes the robots' heading and speed (m/s, along the resulting
+    velocity) and ``vel`` in place."""
+    pos, heading, speed, active = robots.pos, robots.heading, robots.speed, robots.active
+    n, dt, slew = pos.shape[0], k.dt, k.max_turn_rate * k.dt
+    reach = k.max_speed * dt
     normal = np.empty((n + walls.shape[0], 2))  # robot i's constraints: move . normal <= allowed
     allowed = np.empty(n + walls.shape[0])
     for i in range(n):
         vel[i, 0] = vel[i, 1] = speed[i] = 0.0
         if not active[i]:
             continue
-        turn = min(max(wrap(cmd_heading[i] - heading[i]), -slew), slew)
+        turn = min(max(wrap(commands.heading[i] - heading[i]), -slew), slew)
         heading[i] = wrap(heading[i] + turn)
-        s = min(max(cmd_speed[i], 0.0), 1.0) * max_speed
+        s = min(max(commands.speed[i], 0.0), 1.0) * k.max_speed
         vel[i, 0], vel[i, 1] = s * math.cos(heading[i]), s * math.sin(heading[i])
-        m = 0
-        for j in range(n):
-            dx, dy = pos[j, 0] - pos[i, 0], pos[j, 1] - pos[i, 1]
-            dist = math.hypot(dx, dy)
-            gap = dist - 2.0 * radius
-            if j != i and gap < 2.0 * reach:  # else too far apart to touch this step
-                normal[m, 0], normal[m, 1] = dx / dist, dy / dist
-                allowed[m] = 0.5 * gap if active[j] else gap
-                m += 1
-        for k in range(walls.shape[0]):
-            ux, uy, dist = _segment_normal(pos[i, 0], pos[i, 1], walls, k)
-            if dist - radius < reach:
-                normal[m, 0], normal[m, 1], allowed[m] = ux, uy, dist - radius
-                m += 1
-        dx, dy = ball[0] - pos[i, 0], ball[1] - pos[i, 1]
-        dist = math.hypot(dx, dy)
-        gap = dist - radius - ball_radius
-        if gap < reach:
-            ux, uy = dx / dist, dy / dist
-            room = ball_room(ball, ux, uy, pos, i, walls, radius, ball_radius, reach, True)
-            if room < reach:
-                # a room another robot limits, that robot may close on the ball too: share it
-                if room < ball_room(ball, ux, uy, pos, i, walls, radius, ball_radius, reach, False):
-                    gap, room = 0.5 * gap, 0.5 * room
-                normal[m, 0], normal[m, 1], allowed[m] = ux, uy, gap + room
-                m += 1
+        m = _limits(i, pos, active, ball, walls, k, reach, normal, allowed)
         for _ in range(3):  # slide off each in turn: a slide off one may lead into another
-            for k in range(m):
-                excess = (vel[i, 0] * normal[k, 0] + vel[i, 1] * normal[k, 1]) * dt - allowed[k]
+            for c in range(m):
+                excess = (vel[i, 0] * normal[c, 0] + vel[i, 1] * normal[c, 1]) * dt - allowed[c]
                 if excess > 0.0:
-                    vel[i, 0] -= excess / dt * normal[k, 0]
-                    vel[i, 1] -= excess / dt * normal[k, 1]
+                    vel[i, 0] -= excess / dt * normal[c, 0]
+                    vel[i, 1] -= excess / dt * normal[c, 1]
         scale = 1.0  # wedged between obstacles the slides disagree: then slow down until all hold
-        for k in range(m):
-            closing = (vel[i, 0] * normal[k, 0] + vel[i, 1] * normal[k, 1]) * dt
-            if closing > max(allowed[k], 0.0):
-                scale = min(scale, max(allowed[k], 0.0) / closing)
+        for c in range(m):
+            closing = (vel[i, 0] * normal[c, 0] + vel[i, 1] * normal[c, 1]) * dt
+            if closing > max(allowed[c], 0.0):
+                scale = min(scale, max(allowed[c], 0.0) / closing)
         vel[i, 0] *= scale
         vel[i, 1] *= scale
         speed[i] = math.hypot(vel[i, 0], vel[i, 1])
@@ -340,6 +336,22 @@ def _try(x, y, ball, best, robots, walls, radius, ball_radius):
 
 
 @njit
+def _offset_walls(ball, walls, ball_radius, near):
+    """(m, 4) a point and a unit direction of each wall within ``near`` of the ball, moved
+    ``ball_radius`` into the field: the lines the ball's centre may not cross."""
+    lines = np.empty((walls.shape[0], 4))
+    m = 0
+    for w in range(walls.shape[0]):
+        if _segment_normal(ball[0], ball[1], walls, w)[2] < near:
+            ex, ey = walls[w, 2] - walls[w, 0], walls[w, 3] - walls[w, 1]
+            length = math.hypot(ex, ey)
+            ex, ey = ex / length, ey / length
+            lines[m] = walls[w, 0] - ball_radius * ey, walls[w, 1] + ball_radius * ex, ex, ey
+            m += 1
+    return lines[:m]
+
+
+@njit
 def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
     """Move ``ball`` to the nearest point clear of the ``robots`` ((k, 2) centres) and the walls,
     if it overlaps one and there is such a point within ``limit``; returns whether it is clear.
@@ -349,69 +361,35 @@ def free_spot(ball, robots, walls, radius, ball_radius, near, limit):
     if _clear(ball[0], ball[1], robots, walls, radius, ball_radius):
         return True
     reach = radius + ball_radius
-    k = robots.shape[0]
-    lines = np.empty((walls.shape[0], 4))  # a point and a unit direction of each wall's offset line
-    m = 0
-    for w in range(walls.shape[0]):
-        if _segment_normal(ball[0], ball[1], walls, w)[2] < near:
-            ex, ey = walls[w, 2] - walls[w, 0], walls[w, 3] - walls[w, 1]
-            length = math.hypot(ex, ey)
-            ex, ey = ex / length, ey / length
-            lines[m] = walls[w, 0] - ball_radius * ey, walls[w, 1] + ball_radius * ex, ex, ey
-            m += 1
+    lines = _offset_walls(ball, walls, ball_radius, near)
     best = np.array([limit, ball[0], ball[1]])
-    for j in range(k):
+    for j in range(robots.shape[0]):
         cx, cy = robots[j, 0], robots[j, 1]
         d = math.hypot(ball[0] - cx, ball[1] - cy)
         if d > 0.0:
-            _try(
-                cx + reach * (ball[0] - cx) / d,
-                cy + reach * (ball[1] - cy) / d,
-                ball,
-                best,
-                robots,
-                walls,
-                radius,
-                ball_radius,
-            )
-        for q in range(j + 1, k):  # touching robots j and q
+            x, y = cx + reach * (ball[0] - cx) / d, cy + reach * (ball[1] - cy) / d
+            _try(x, y, ball, best, robots, walls, radius, ball_radius)
+        for q in range(j + 1, robots.shape[0]):  # touching robots j and q
             ex, ey = robots[q, 0] - cx, robots[q, 1] - cy
             d = math.hypot(ex, ey)
             if 0.0 < d < 2.0 * reach:
                 h = math.sqrt(reach * reach - 0.25 * d * d)
                 for sgn in (-1.0, 1.0):
-                    _try(
-                        cx + 0.5 * ex - sgn * h * ey / d,
-                        cy + 0.5 * ey + sgn * h * ex / d,
-                        ball,
-                        best,
-                        robots,
-                        walls,
-                        radius,
-                        ball_radius,
-                    )
-        for w in range(m):  # touching robot j and a wall
-            px, py, ux, uy = lines[w]
+                    x, y = cx + 0.5 * ex - sgn * h * ey / d, cy + 0.5 * ey + sgn * h * ex / d
+                    _try(x, y, ball, best, robots, walls, radius, ball_radius)
+        for px, py, ux, uy in lines:  # touching robot j and a wall
             along = (cx - px) * ux + (cy - py) * uy
             off = (cx - px) * uy - (cy - py) * ux
             if abs(off) < reach:
                 h = math.sqrt(reach * reach - off * off)
                 for sgn in (-1.0, 1.0):
-                    _try(
-                        px + (along + sgn * h) * ux,
-                        py + (along + sgn * h) * uy,
-                        ball,
-                        best,
-                        robots,
-                        walls,
-                        radius,
-                        ball_radius,
-                    )
-    for w in range(m):
+                    x, y = px + (along + sgn * h) * ux, py + (along + sgn * h) * uy
+                    _try(x, y, ball, best, robots, walls, radius, ball_radius)
+    for w in range(lines.shape[0]):
         px, py, ux, uy = lines[w]
         along = (ball[0] - px) * ux + (ball[1] - py) * uy
         _try(px + along * ux, py + along * uy, ball, best, robots, walls, radius, ball_radius)
-        for v in range(w + 1, m):  # touching two walls
+        for v in range(w + 1, lines.shape[0]):  # touching two walls
             qx, qy, vx, vy = lines[v]
             det = ux * vy - uy * vx
             if abs(det) > 1e-9:
@@ -593,51 +571,49 @@ class RigidField(Field):
         return pinched
 
     def step(self, heading_cmd, speed_cmd, kick_cmd) -> StepEvents:
-        c = self.config
         events = StepEvents()
         order = self.order()
         # a robot kicks with what it sensed: the kick zone and the heading of the step's start
         if self._kick(order, kick_cmd, self.rng.random(2 * self.n), events):
             self.ball.velocity = tuple(self.ball_vel)
-        # out of any robot a placement put the ball in (a restart), before pymunk throws it out
-        xy = self.ball_pos.copy()
-        free_spot(
-            self.ball_pos,
-            self.robot_pos[~self.removed],
-            self._walls,
-            c.robot_radius,
-            c.ball_radius,
-            c.ball_radius + c.robot_radius,
-            math.inf,
-        )
+        self._free_the_ball()
+        commands = Commands(np.asarray(heading_cmd, np.float64), np.asarray(speed_cmd, np.float64))
+        robots = Robots(self.robot_pos, self.heading, self.speed, self.active, ~self.removed)
+        drive(robots, commands, self.ball_pos, self._walls, self.constants, self._velocities)
+        # circles are rotation-invariant, so the heading lives here and the bodies never turn
+        for body, v in zip(self.robots, self._velocities.tolist()):
+            body.velocity = v
+        before = self.ball_pos.copy()
+        self._roll(events)
+        self.cycle += 1
+        self.clock_steps += 1
+        self._read_state()
+        toucher = self.toucher()
+        if toucher is not None:
+            events.pusher = self.last_toucher = toucher
+        self._restart(events, before)
+        if events.goal is not None:
+            self.place_teams(kicking_side=1 - events.goal)  # the conceding team kicks off
+        else:
+            self.ball.position = tuple(self.ball_pos)  # a restart may have moved it
+            self.ball.velocity = tuple(self.ball_vel)
+            self.kickable = self.can_kick()
+        return events
+
+    def _free_the_ball(self) -> None:
+        """Out of any robot a placement put the ball in (a restart), before pymunk throws it out."""
+        c, xy = self.config, self.ball_pos.copy()
+        reach = c.ball_radius + c.robot_radius
+        present = self.robot_pos[~self.removed]
+        free_spot(self.ball_pos, present, self._walls, c.robot_radius, c.ball_radius, reach, math.inf)
         if (xy != self.ball_pos).any():
             self.ball.position = tuple(self.ball_pos)
-        velocities = self._velocities
-        drive(
-            self.robot_pos,
-            self.heading,
-            self.speed,
-            self.active,
-            np.asarray(heading_cmd, dtype=np.float64),
-            np.asarray(speed_cmd, dtype=np.float64),
-            self.ball_pos,
-            self._walls,
-            c.robot_radius,
-            c.ball_radius,
-            c.max_turn_rate * c.dt,
-            c.max_speed,
-            c.dt,
-            velocities,
-        )
-        # circles are rotation-invariant, so the heading lives here and the bodies never turn
-        for body, v in zip(self.robots, velocities.tolist()):
-            body.velocity = v
 
+    def _roll(self, events: StepEvents) -> None:
+        """pymunk's sub-steps, each followed by ``unsink`` on what the ball could touch, the rolling
+        friction and the goal test (the ball's centre past a goal line inside the mouth)."""
+        c, ball = self.config, self.ball
         h = c.dt / c.substeps
-        slow = c.ball_friction * h
-        L, g = c.half_length, c.goal_half_width
-        ball, step = self.ball, self.space.step
-        before = self.ball_pos.copy()
         speed = math.hypot(*ball.velocity)
         reach = max(speed, c.max_speed) * c.dt
         count, walls_near = ball_neighbours(
@@ -657,7 +633,7 @@ class RigidField(Field):
             if guard:
                 start = np.array(ball.position)
                 starts = np.array([body.position for body in near]).reshape(-1, 2)
-            step(h)
+            self.space.step(h)
             if guard:
                 ends = np.array([body.position for body in near]).reshape(-1, 2)
                 if self._unsink(start, np.array(ball.position), starts, ends, near, reach, pushed):
@@ -668,25 +644,11 @@ class RigidField(Field):
             if s > 0.0:
                 # contacts may slow the ball or bring it up to a pusher's speed, never more: a ball
                 # squeezed between a robot and a wall would otherwise shoot out faster than a kick
-                speed = min(s, max(speed, c.max_speed)) - slow
+                speed = min(s, max(speed, c.max_speed)) - c.ball_friction * h
                 f = max(speed, 0.0) / s
                 ball.velocity = (vx * f, vy * f)
                 speed = max(speed, 0.0)
             x, y = ball.position
-            if abs(x) > L and abs(y) < g:
+            if abs(x) > c.half_length and abs(y) < c.goal_half_width:
                 events.goal = WEST if x > 0 else EAST
-                break
-        self.cycle += 1
-        self.clock_steps += 1
-        self._read_state()
-        toucher = self.toucher()
-        if toucher is not None:
-            events.pusher = self.last_toucher = toucher
-        self._restart(events, before)
-        if events.goal is not None:
-            self.place_teams(kicking_side=1 - events.goal)  # the conceding team kicks off
-        else:
-            self.ball.position = tuple(self.ball_pos)  # a restart may have moved it
-            self.ball.velocity = tuple(self.ball_vel)
-            self.kickable = self.can_kick()
-        return events
+                return

@@ -30,36 +30,12 @@ order is SoccerBots' (players 1, 2, 3, 4, 0 of the west team, then of the east t
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 
-from soccer_env.field import EAST, WEST, Field, StepEvents
+from soccer_env.field import EAST, WEST, Ball, Commands, Field, Robots, StepEvents
 from soccer_env.geometry import TAU, wrap
 from soccer_env.jit import njit
-
-
-class Robots(NamedTuple):
-    """The field's robot arrays, as the kernels change them in place (absolute frame)."""
-
-    pos: np.ndarray
-    heading: np.ndarray
-    speed: np.ndarray
-    active: np.ndarray
-    present: np.ndarray
-    """Not removed from the game: a disabled robot still present is an obstacle."""
-
-
-class Ball(NamedTuple):
-    pos: np.ndarray
-    vel: np.ndarray
-
-
-class Commands(NamedTuple):
-    """Every robot's commanded heading (rad, absolute) and speed fraction."""
-
-    heading: np.ndarray
-    speed: np.ndarray
 
 
 @njit

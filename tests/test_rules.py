@@ -12,8 +12,8 @@ from fields import parked_field, run
 
 from soccer_env import FieldConfig, play_match
 from soccer_env.engines import make_field
-from soccer_env.field import EAST, WEST, Field
-from soccer_env.rules import Ball, Commands, Robots, RulesField, ball_update, robots_update
+from soccer_env.field import EAST, WEST, Ball, Commands, Field, Robots
+from soccer_env.rules import RulesField, ball_update, robots_update
 
 CFG = FieldConfig()
 QUIET = CFG.replace(kick_noise=0.0, push_noise=0.0)

@@ -70,6 +70,25 @@ def insert(order, length, at, value):
 
 
 @njit
+def arc(p, g, d):
+    """The (left, right) edges of the arc that the robot at ``p`` (a vector from me) blocks for a
+    heading towards ``g``: 99 degrees either side of it when it is within ``d``, else from ``d``
+    beside it to as far short of it, on the side of ``g`` it stands."""
+    r = abs(p)
+    p_t = math.atan2(p.imag, p.real)
+    if r <= d:
+        lt, rt = p_t + 0.55 * math.pi, p_t - 0.55 * math.pi
+        return math.atan2(math.sin(lt), math.cos(lt)), math.atan2(math.sin(rt), math.cos(rt))
+    g_t = math.atan2(g.imag, g.real)
+    back = p - d * g / abs(g)
+    if g.real * p.imag - g.imag * p.real >= 0.0:
+        side = p + d * complex(math.cos(g_t - math.pi / 2), math.sin(g_t - math.pi / 2))
+        return math.atan2(back.imag, back.real), math.atan2(side.imag, side.real)
+    side = p + d * complex(math.cos(g_t + math.pi / 2), math.sin(g_t + math.pi / 2))
+    return math.atan2(side.imag, side.real), math.atan2(back.imag, back.real)
+
+
+@njit
 def free_direction(g, others, R, reach):
     """The original's getFreeDirection: the heading nearest ``g`` (a vector from me) past the
     robots ``others`` (vectors from me to their centres, opponents first) that block it.
@@ -91,20 +110,7 @@ def free_direction(g, others, R, reach):
         r = abs(p)
         if not (r < d or (r < reach and r < g_len + R and abs(g - p) < g_len)):
             continue
-        cp = g.real * p.imag - g.imag * p.real
-        p_t = math.atan2(p.imag, p.real)
-        if r <= d:
-            lt, rt = p_t + 0.55 * math.pi, p_t - 0.55 * math.pi
-            left[j] = math.atan2(math.sin(lt), math.cos(lt))
-            right[j] = math.atan2(math.sin(rt), math.cos(rt))
-        else:
-            back = p - d * g / g_len
-            if cp >= 0.0:
-                side = p + d * complex(math.cos(g_t - math.pi / 2), math.sin(g_t - math.pi / 2))
-                left[j], right[j] = math.atan2(back.imag, back.real), math.atan2(side.imag, side.real)
-            else:
-                side = p + d * complex(math.cos(g_t + math.pi / 2), math.sin(g_t + math.pi / 2))
-                left[j], right[j] = math.atan2(side.imag, side.real), math.atan2(back.imag, back.real)
+        left[j], right[j] = arc(p, g, d)
         o = j
         if length == 0:
             order[0] = o
@@ -177,6 +183,47 @@ def goalie_spot(ball, fwd, R, half_length, goal_half_width):
 
 
 @njit
+def chase(g, b, others, can_kick, forward, R):
+    """A chaser's heading and kick (vectors from me: ``g`` to the goal, ``b`` to the ball): along
+    the free direction to the goal (the goal itself when that is more than 30 degrees off
+    ``forward``), turning to the free direction's mirror image while the ball is off it."""
+    free = free_direction(g, others, R, abs(g))
+    f = abs(g) * complex(math.cos(free), math.sin(free))
+    aim = g if angdist(free, forward) > math.pi / 6 else f
+    if not can_kick:
+        return free_direction(kick_position(b, aim, R), others, R, RANGE), False
+    if angdist(free, math.atan2(b.imag, b.real)) > math.pi / 12:
+        return -free, False  # the original's: the free direction reflected in the x-axis
+    spot = kick_position(b, f, R)  # the original's: along f even when aiming at the goal
+    return math.atan2(spot.imag, spot.real), True
+
+
+@njit
+def spot_force(me, mates, spots, half_length, half_width):
+    """The potential field of a player that does not chase: away from its teammates and the walls,
+    towards the spots no teammate holds; none at all on a spot it holds itself."""
+    force = 0j
+    for T in mates:
+        force -= TEAMMATE_G / abs(T) ** 3 * T
+    y, x = me.imag, me.real
+    force += complex(
+        WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
+        WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2,
+    )
+    for s in spots:
+        v = s - me
+        if abs(v) < MARGIN:  # I hold this spot
+            return 0j
+        held = False
+        for T in mates:
+            if abs(T - v) < MARGIN:
+                held = True
+        if not held:
+            force += SPOT_G / abs(v) ** 3 * v
+    return force
+
+
+@njit
 def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goal_half_width, out):
     """out (n, 3): every player's motor command, all in absolute coordinates; ``fwd`` is +1 for the
     west team and -1 for the east; ``alone``: the first step, seeing no other robot."""
@@ -213,41 +260,11 @@ def decide(pos, opp, ball, can_kick, fwd, alone, R, half_length, half_width, goa
                 chaser = False
                 break
         if chaser:
-            g = goal - me
-            free = free_direction(g, others[:k], R, abs(g))
-            f = abs(g) * complex(math.cos(free), math.sin(free))
-            aim = g if angdist(free, forward) > math.pi / 6 else f
-            kick = False
-            if not can_kick[i]:
-                heading = free_direction(kick_position(b, aim, R), others[:k], R, RANGE)
-            elif angdist(free, math.atan2(b.imag, b.real)) > math.pi / 12:
-                heading = -free  # the original's: the free direction reflected in the x-axis
-            else:
-                kick = True
-                spot = kick_position(b, f, R)  # the original's: along f even when aiming at the goal
-                heading = math.atan2(spot.imag, spot.real)
+            heading, kick = chase(goal - me, b, others[:k], can_kick[i], forward, R)
             speed = 1.0
         else:
-            force = 0j
-            for T in mates:
-                force -= TEAMMATE_G / abs(T) ** 3 * T
-            y, x = me.imag, me.real
-            force += complex(
-                WALL_G / (half_length + x) ** 2 - WALL_G / (half_length - x) ** 2,
-                WALL_G / (half_width + y) ** 2 - WALL_G / (half_width - y) ** 2,
-            )
             spots = (goalie_spot(ball, fwd, R, half_length, goal_half_width), strikers[0], strikers[1])
-            for s in spots:
-                v = s - me
-                if abs(v) < MARGIN:  # I hold this spot
-                    force = 0j
-                    break
-                held = False
-                for T in mates:
-                    if abs(T - v) < MARGIN:
-                        held = True
-                if not held:
-                    force += SPOT_G / abs(v) ** 3 * v
+            force = spot_force(me, mates, spots, half_length, half_width)
             if abs(force) < FORCE_LIMIT:
                 heading, speed = math.atan2(b.imag, b.real), 0.0
             else:

@@ -168,6 +168,24 @@ def goalie(me, ball, last, now, last_time, current, c):
 
 
 @njit
+def goalie_seen(opps, m, ratio, steps, c):
+    """Player 4's average of the steps in which it saw an opposing goalie (a robot within
+    ``goalie_zone`` of the opponents' goal line), updated by this step's sighting."""
+    keeper = False
+    for j in range(m):
+        keeper = keeper or abs(opps[j].real - c.goal) < c.goalie_zone
+    return ratio * (1 - 1 / steps) + (1.0 if keeper else 0.0) / steps
+
+
+@njit
+def shove(me, c):
+    """The blocker's heading along the opponents' goal line: to its low end until it is near the
+    line, then to its high end."""
+    low = abs(c.goal - me.real) >= c.block_turn
+    return angle(complex(c.goal, c.block_low if low else c.block_high) - me)
+
+
+@njit
 def decide(
     own_pos,
     opp_pos,
@@ -227,13 +245,9 @@ def decide(
         if i == GOALIE:
             heading, speed = goalie(me, seen, last_ball[i], now, last_time, headings[i], c)
         if i == BLOCKER:
-            keeper = False
-            for j in range(m):
-                keeper = keeper or abs(opps[j].real - c.goal) < c.goalie_zone
-            ratio = ratio * (1 - 1 / steps) + (1.0 if keeper else 0.0) / steps
+            ratio = goalie_seen(opps, m, ratio, steps, c)
             if ratio > c.blocking:
-                low = abs(c.goal - me.real) >= c.block_turn
-                heading, speed = angle(complex(c.goal, c.block_low if low else c.block_high) - me), 1.0
+                heading, speed = shove(me, c), 1.0
         motor_row(out, i, heading, speed, kick and can_kick[i])
         last_ball[i] = seen
     return ratio
