@@ -171,7 +171,9 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
             mask_in_observation,
         )
         if opponent is None:
-            raise ValueError("MarketCoordinator.opponent: expected a scripted team (a name or a Team), got None")
+            raise ValueError(
+                "MarketCoordinator.opponent: expected a scripted team (a name or a Team), got None"
+            )
         if market_config is not None and not isinstance(market_config, MarketConfig):
             kind = type(market_config).__name__
             raise ValueError(f"MarketCoordinator.market_config: expected a MarketConfig, got {kind}")

@@ -9,9 +9,11 @@ import numpy as np
 
 from soccer_env.config import FieldConfig
 from soccer_env.engines import make_field
+from soccer_env.envkit import whole_number
 from soccer_env.field import EAST, SIDES, WEST, Field, StepEvents
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, make_team
+from soccer_env.teams.base import commands_of
 
 
 @dataclass
@@ -54,6 +56,18 @@ def game_streams(rng: np.random.Generator) -> tuple[np.random.Generator, ...]:
     return tuple(rng.spawn(3))
 
 
+def count(result: MatchResult, events: StepEvents, field: Field, home: int, kicks: list[int]) -> None:
+    """One step's events into the result: kicks by side, goal times, the ball's restarts."""
+    if events.kicker is not None:
+        kicks[events.kicker // field.n] += 1
+    if events.goal is not None:
+        result.goal_times.append((field.cycle * field.config.dt, "home" if events.goal == home else "away"))
+    if events.ball_reset == "shot_clock":
+        result.shot_clock_resets += 1
+    elif events.ball_reset == "stalled":
+        result.stalled_resets += 1
+
+
 def play_match(
     home: str | Team,
     away: str | Team,
@@ -68,17 +82,20 @@ def play_match(
     """Play one game between two scripted teams and return the result.
 
     ``home`` and ``away`` are registered team names or Team instances; ``max_cycles`` defaults to
-    the field_config's (12,001 steps: ten minutes); ``field_config`` is the field, any physics. The same seed gives the same game. ``on_step``, if
-    given, is called after every step with the field and the step's events (for measurements that
-    the result does not carry); it sees the field after the rules ran: after a goal the robots are
-    back on their kick-off spots, after a reset the ball is at the centre.
+    the field's (12,001 steps: ten minutes); ``field_config`` is the field, any physics. The same
+    seed gives the same game. ``on_step``, if given, is called after every step with the field and
+    the step's events (for measurements that the result does not carry); it sees the field after
+    the rules ran: after a goal the robots are back on their kick-off spots, after a reset the
+    ball is at the centre. A team's command that is not finite is a ValueError naming the team.
     """
     if home_side not in SIDES:
-        raise ValueError(f"home_side must be 'west' or 'east', got {home_side!r}")
+        raise ValueError(f"play_match.home_side: expected 'west' or 'east', got {home_side!r}")
     field_config = field_config or FieldConfig()
-    steps = field_config.max_cycles if max_cycles is None else int(max_cycles)
-    if steps < 1:
-        raise ValueError(f"max_cycles must be a positive number of steps, got {max_cycles!r}")
+    steps = (
+        field_config.max_cycles
+        if max_cycles is None
+        else whole_number("play_match", "max_cycles", max_cycles)
+    )
     home_team = make_team(home, **(home_kwargs or {}))
     away_team = make_team(away, **(away_kwargs or {}))
     field_rng, home_rng, away_rng = game_streams(np.random.default_rng(seed))
@@ -100,20 +117,13 @@ def play_match(
     )
     just_scored = False
     for _ in range(steps):
-        west = teams[WEST].act(team_view(pitch, WEST, just_scored))
-        east = teams[EAST].act(team_view(pitch, EAST, just_scored))
+        west = commands_of(teams[WEST], team_view(pitch, WEST, just_scored))
+        east = commands_of(teams[EAST], team_view(pitch, EAST, just_scored))
         events = pitch.step_teams(west, east)
         if on_step is not None:
             on_step(pitch, events)
         just_scored = events.goal is not None
-        if events.kicker is not None:
-            kicks[events.kicker // pitch.n] += 1
-        if just_scored:
-            result.goal_times.append((pitch.cycle * field_config.dt, "home" if events.goal == h else "away"))
-        if events.ball_reset == "shot_clock":
-            result.shot_clock_resets += 1
-        elif events.ball_reset == "stalled":
-            result.stalled_resets += 1
+        count(result, events, pitch, h, kicks)
     result.score = (int(pitch.score[h]), int(pitch.score[1 - h]))
     result.kicks = (kicks[h], kicks[1 - h])
     result.home_stats, result.away_stats = (

@@ -106,6 +106,7 @@ from soccer_env.field import SIDES, WEST
 from soccer_env.match import game_streams
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
 from soccer_env.teams import Team, make_team
+from soccer_env.teams.base import commands_of
 
 N_KINEMATIC = 7
 TEAM_NAMES = ("blue", "red")
@@ -246,7 +247,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             raise RuntimeError("step() called on a finished episode: call reset() first")
         motors = self._motors(actions)
         if self.opponent is not None:
-            motors[1 - self.home] = self.opponent.act(self._views[1])
+            motors[1 - self.home] = commands_of(self.opponent, self._views[1])
         ball_before = self.field.ball_pos.copy()
         events = self.field.step_teams(motors[0], motors[1])
         self._just_scored = events.goal is not None
