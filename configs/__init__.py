@@ -81,10 +81,11 @@ def instance(cls: type) -> Rule:
     return Rule(lambda v: isinstance(v, cls), f"a {cls.__name__}")
 
 
-def setting(default, doc: str, rule: Rule | None = None, **options):
+def setting(default, doc: str, rule: Rule | None = None, tune: tuple | None = None, **options):
     """A dataclass field with its doc and rule in its metadata; ``options`` go to ``field``
-    (``default_factory`` replaces a mutable ``default``)."""
-    metadata = {"doc": " ".join(doc.split()), "rule": rule}
+    (``default_factory`` replaces a mutable ``default``). ``tune=(low, high)`` or
+    ``(low, high, "log")`` marks a number a tuner may search, within those bounds."""
+    metadata = {"doc": " ".join(doc.split()), "rule": rule, "tune": tune}
     if "default_factory" in options:
         return dataclasses.field(metadata=metadata, **options)
     return dataclasses.field(default=default, metadata=metadata, **options)
@@ -96,6 +97,11 @@ def doc_of(field: dataclasses.Field) -> str:
 
 def rule_of(field: dataclasses.Field) -> Rule | None:
     return field.metadata.get("rule")
+
+
+def tunable(cls) -> dict[str, tuple]:
+    """The fields of a config class a tuner may search: name -> (low, high[, "log"])."""
+    return {f.name: f.metadata["tune"] for f in dataclasses.fields(cls) if f.metadata.get("tune")}
 
 
 def problem(obj, name: str, expected: str, value=dataclasses.MISSING) -> str:
@@ -133,5 +139,6 @@ __all__ = [
     "real",
     "rule_of",
     "setting",
+    "tunable",
     "whole",
 ]

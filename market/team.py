@@ -8,7 +8,7 @@ from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 
-from market.config import MarketConfig
+from market.config import CommConfig, MarketConfig, PlaysConfig
 from market.engine import Market
 
 
@@ -21,7 +21,13 @@ class MarketTeam(Team):
     name = "market"
     tags = ("market",)
 
+    gains = ("plays", PlaysConfig)
+    """What ``marketsoccer tune`` tunes: the plays' potential field (a dict works too)."""
+
     def __init__(self, market_config: MarketConfig | None = None, **weights):
+        for name, cls in (("plays", PlaysConfig), ("comm", CommConfig)):
+            if isinstance(weights.get(name), dict):  # as a game's spec carries them, in JSON
+                weights[name] = cls(**weights[name])
         self.market_config = (market_config or MarketConfig()).replace(**weights)
 
     def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:

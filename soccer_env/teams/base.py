@@ -57,6 +57,9 @@ class Team:
 
     name = "team"
     tags: tuple[str, ...] = ()
+    gains: tuple[str, type] | None = None
+    """What a tuner may search, if anything: the keyword argument of the team's constructor and
+    the config class it takes (its fields marked ``tune``); the argument also takes a dict."""
 
     def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
         """Called at the start of every game with the field and the team's own generator."""

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from configs import check, real, setting
 from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
@@ -33,35 +34,76 @@ from soccer_env.teams.skills import (
     wall_forces,
 )
 
+GAIN = real(ge=0, le=1.0)
+DISTANCE = real(ge=0, le=3.0)
+ANGLE = real(ge=0, le=math.pi)
+
 
 @dataclass(frozen=True)
 class RIYWeights:
-    """The potential field's weights and the task geometry (docs/teams.md gives the reasons)."""
+    """The potential field's weights and the task geometry (docs/teams.md gives the reasons);
+    ``tune`` marks what ``marketsoccer tune`` searches, within its bounds."""
 
-    target: float = 1.0
-    """Attraction to the task's target, at full strength beyond ``arrive``."""
-    arrive: float = 0.1
-    """Within this of its target the attraction fades linearly, so a player settles there."""
-    mates: float = 0.0036
-    """Repulsion gain / d^2 from each teammate (d from my centre to its rim): 1, the full
-    attraction, at contact (d = R), so a player never keeps driving into a robot it touches
-    (SoccerBots robots do not slide: such a move is cancelled every step); 0.1 at 19 cm."""
-    opponents: float = 0.0036
-    """The same from each opponent."""
-    walls: float = 0.0005
-    """Repulsion gain / r^2 from each wall: 0.2 at 5 cm from it, nothing much beyond 20 cm."""
-    attack_offset: float = 0.06
-    """The attacker's target behind the ball (one robot radius: driving through it pushes)."""
-    attack_swing: float = math.pi / 2
-    """The attacker circles the ball when more than this off straight behind it."""
-    support_side: float = 0.35
-    """Supporters stand this far beside the ball ..."""
-    support_back: float = 0.15
-    """... and this far behind it, for the rebound."""
-    defend: float = 0.45
-    """The defender's share of the way from the own goal to the ball."""
-    kick_cone: float = math.radians(20)
-    """The attacker kicks when it can and faces the goal within this."""
+    target: float = setting(
+        1.0,
+        "Attraction to the task's target, at full strength beyond ``arrive``.",
+        real(gt=0, le=10),
+        tune=(0.5, 2.0),
+    )
+    arrive: float = setting(
+        0.1,
+        "Within this of its target the attraction fades linearly, so a player settles there.",
+        DISTANCE,
+        tune=(0.02, 0.4),
+    )
+    mates: float = setting(
+        0.0036,
+        """Repulsion gain / d^2 from each teammate (d from my centre to its rim): 1, the full
+        attraction, at contact (d = R), so a player never keeps driving into a robot it touches
+        (SoccerBots robots do not slide: such a move is cancelled every step); 0.1 at 19 cm.""",
+        GAIN,
+        tune=(1e-4, 0.05, "log"),
+    )
+    opponents: float = setting(0.0036, "The same from each opponent.", GAIN, tune=(1e-4, 0.05, "log"))
+    walls: float = setting(
+        0.0005,
+        "Repulsion gain / r^2 from each wall: 0.2 at 5 cm from it, nothing much beyond 20 cm.",
+        GAIN,
+        tune=(1e-5, 0.01, "log"),
+    )
+    attack_offset: float = setting(
+        0.06,
+        "The attacker's target behind the ball (one robot radius: driving through it pushes).",
+        DISTANCE,
+        tune=(0.03, 0.12),
+    )
+    attack_swing: float = setting(
+        math.pi / 2,
+        "The attacker circles the ball when more than this off straight behind it.",
+        ANGLE,
+        tune=(0.5, 2.5),
+    )
+    support_side: float = setting(
+        0.35, "Supporters stand this far beside the ball ...", DISTANCE, tune=(0.1, 0.6)
+    )
+    support_back: float = setting(
+        0.15, "... and this far behind it, for the rebound.", DISTANCE, tune=(0.0, 0.4)
+    )
+    defend: float = setting(
+        0.45,
+        "The defender's share of the way from the own goal to the ball.",
+        real(ge=0, le=1),
+        tune=(0.2, 0.8),
+    )
+    kick_cone: float = setting(
+        math.radians(20),
+        "The attacker kicks when it can and faces the goal within this.",
+        ANGLE,
+        tune=(0.1, 0.8),
+    )
+
+    def __post_init__(self) -> None:
+        check(self)
 
 
 ATTACKER, SUPPORTER, DEFENDER, SECOND_SUPPORTER = range(4)
@@ -76,8 +118,11 @@ class RIYTeam(Team):
     name = "riy"
     tags = ("paper",)
 
-    def __init__(self, weights: RIYWeights | None = None):
-        self.weights = weights or RIYWeights()
+    gains = ("weights", RIYWeights)
+    """What ``marketsoccer tune`` tunes: the keyword argument and its config (a dict works too)."""
+
+    def __init__(self, weights: RIYWeights | dict | None = None):
+        self.weights = RIYWeights(**weights) if isinstance(weights, dict) else weights or RIYWeights()
 
     def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(field_config, rng)
