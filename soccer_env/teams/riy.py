@@ -47,7 +47,7 @@ class RIYWeights:
     target: float = setting(
         1.0,
         "Attraction to the task's target, at full strength beyond ``arrive``.",
-        real(gt=0, le=10),
+        real(ge=0, le=10),
         tune=(0.5, 2.0),
     )
     arrive: float = setting(
