@@ -12,7 +12,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-from configs import check, instance, real, setting, whole
+from configs import check, instance, one_of, real, setting, whole
 from soccer_env.teams.riy import RIYWeights
 
 
@@ -41,60 +41,132 @@ DISTANCE = real(ge=0, le=3.0)
 ANGLE = real(ge=0, le=math.pi)
 
 
+SECOND_PLAYS = ("mirror", "restart")
+"""SECOND's plays: the paper's (the ball mirrored in the long axis), or the old field's (behind the
+centre spot, for the restarted ball)."""
+THIRD_PLAYS = ("ball", "midfield")
+"""THIRD's plays: the paper's (to the ball), or the old field's (midfield on the ball's far side,
+to the ball within ``help_reach``)."""
+
+
 @dataclass(frozen=True)
 class PlaysConfig:
-    """The plays' potential field and the attacker's geometry (plays.py). The field's gains are
-    RIYTeam's (``RIYWeights``), the attacker's cones AIKHomoG's."""
+    """The plays (plays.py): the roles' spots as we read the paper, and the potential field that
+    drives to them; ``tune`` marks what ``marketsoccer tune`` searches. The field's gains start
+    from RIYTeam's (``RIYWeights``), the attacker's cones from AIKHomoG's."""
 
-    mates: float = setting(RIYWeights.mates, "Repulsion gain / d^2 from each teammate (d to its rim).", GAIN)
-    opponents: float = setting(RIYWeights.opponents, "Repulsion gain / d^2 from each opponent.", GAIN)
-    walls: float = setting(RIYWeights.walls, "Repulsion gain / r^2 from each wall.", GAIN)
+    second: str = setting(
+        "mirror",
+        """SECOND's play: "mirror" (the paper's: the ball mirrored in the long axis) or "restart"
+        (behind the centre spot: the old field's variant).""",
+        one_of(*SECOND_PLAYS),
+    )
+    third: str = setting(
+        "ball",
+        """THIRD's play: "ball" (the paper's: to the ball, playing it as the attacker does) or
+        "midfield" (holds midfield on the ball's far side: the old field's variant).""",
+        one_of(*THIRD_PLAYS),
+    )
+    attract: float = setting(
+        1.0,
+        "Attraction to the role's spot, at full strength beyond ``arrive``.",
+        real(ge=0, le=10),
+        tune=(0.3, 3.0),
+    )
+    mates: float = setting(
+        RIYWeights.mates,
+        "Repulsion gain / d^2 from each teammate (d to its rim).",
+        GAIN,
+        tune=(1e-4, 0.05, "log"),
+    )
+    opponents: float = setting(
+        RIYWeights.opponents, "Repulsion gain / d^2 from each opponent.", GAIN, tune=(1e-4, 0.05, "log")
+    )
+    walls: float = setting(
+        RIYWeights.walls, "Repulsion gain / r^2 from each wall.", GAIN, tune=(1e-5, 0.01, "log")
+    )
     arrive: float = setting(
         RIYWeights.arrive,
         "Within this of its spot the attraction fades linearly, so a robot settles there, m.",
         DISTANCE,
+        tune=(0.02, 0.4),
+    )
+    second_back: float = setting(
+        0.1,
+        "SECOND ('mirror') stands this far behind the ball's x, m.",
+        real(ge=-1.0, le=1.5),
+        tune=(-0.3, 0.6),
+    )
+    second_wide: float = setting(
+        0.25,
+        """... and at least this far off the long axis, so it never stands on the ball's line, m.""",
+        DISTANCE,
+        tune=(0.0, 0.6),
     )
     restart_gap: float = setting(
         0.002,
-        """SECOND waits behind the centre spot, facing the opponents' goal, this far from touching a
-        ball put back there, so a restarted ball lands in its kick zone, m.""",
+        """SECOND ('restart') waits behind the centre spot, facing the opponents' goal, this far from
+        touching a ball put back there, so a restarted ball lands in its kick zone, m.""",
         DISTANCE,
     )
     stand_within: float = setting(
-        0.01, "Within this of its spot SECOND stands still and faces the opponents' goal, m.", DISTANCE
+        0.01,
+        "Within this of its spot SECOND ('restart') stands still and faces the opponents' goal, m.",
+        DISTANCE,
     )
     hold_x: float = setting(
-        -0.274, "THIRD holds midfield at this x (0.274 m behind the halfway line) ...", real(ge=-3, le=3)
+        -0.274,
+        "THIRD ('midfield') holds midfield at this x (0.274 m behind the halfway line) ...",
+        real(ge=-3, le=3),
     )
     hold_y: float = setting(
         0.31, "... and this far off the long axis on the far side of the ball, m.", DISTANCE
     )
+    help_reach: float = setting(
+        0.5, "Within this of the ball THIRD ('midfield') plays it as the attacker does, m.", DISTANCE
+    )
     near: float = setting(
-        0.3, "Robots within this count for the attacker's free direction and steering, m.", DISTANCE
+        0.3,
+        "Robots within this count for the attacker's free direction and steering, m.",
+        DISTANCE,
+        tune=(0.1, 0.6),
     )
     free_cone: float = setting(
         math.radians(30),
         "A free direction further than this off the goal gives way to the goal centre, rad.",
         ANGLE,
+        tune=(0.1, 1.2),
     )
     kick_cone: float = setting(
-        math.radians(15), "The attacker kicks when the ball's bearing is this close to its aim, rad.", ANGLE
+        math.radians(15),
+        "The attacker kicks when the ball's bearing is this close to its aim, rad.",
+        ANGLE,
+        tune=(0.05, 0.8),
     )
     goalie_depth: float = setting(
         0.03,
         """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
         line, so a ball pushed along the line meets it instead of slipping behind it.""",
         DISTANCE,
+        tune=(0.0, 0.15),
     )
     goalie_reach: float = setting(
-        0.5, "Within this of its goal's centre the goalie plays the ball as the attacker does, m.", DISTANCE
-    )
-    help_reach: float = setting(
-        0.5, "Within this of the ball THIRD plays it as the attacker does, m.", DISTANCE
+        0.5,
+        "Within this of its goal's centre the goalie plays the ball as the attacker does, m.",
+        DISTANCE,
+        tune=(0.2, 0.9),
     )
 
     def __post_init__(self) -> None:
         check(self)
+
+
+VARIANTS = {
+    "paper": PlaysConfig(),
+    "restart": PlaysConfig(second="restart", third="midfield"),
+}
+"""The named plays: the paper's reading (the default), and the plays our market used on the old
+field (docs/market.md measures both)."""
 
 
 WEIGHT = real(ge=0, le=1000)
@@ -167,4 +239,4 @@ class MarketConfig:
         return dataclasses.replace(self, **changes)
 
 
-__all__ = ["CommConfig", "MarketConfig", "PlaysConfig"]
+__all__ = ["SECOND_PLAYS", "THIRD_PLAYS", "VARIANTS", "CommConfig", "MarketConfig", "PlaysConfig"]

@@ -36,7 +36,6 @@ What each term measures:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -46,6 +45,7 @@ from soccer_env.sensing import TeamView
 
 from market import kernels
 from market.config import MarketConfig
+from market.kernels import CostParams, TeamCosts
 
 
 def t_dist(distance, field_config: FieldConfig):
@@ -87,20 +87,6 @@ def lane_obstruction(
     return out
 
 
-@dataclass
-class TeamCosts:
-    """One step's costs of every player of a team (arrays indexed by player number)."""
-
-    c_es: np.ndarray
-    """(n,) score cost C_ES, eq. (1)."""
-    c_defender: np.ndarray
-    """(n,) defence cost C_defender, eq. (4)."""
-    aim: np.ndarray
-    """(n, 2) each player's clearest aim point in the mouth (the one clear_goal priced)."""
-    clear_goal: np.ndarray
-    """(n,) the clearance of that aim."""
-
-
 class CostEngine:
     """The cost functions for one field and one set of weights, with their constants precomputed."""
 
@@ -111,42 +97,33 @@ class CostEngine:
         k = np.arange(market.aim_points)
         offsets = np.where(k % 2, 1.0, -1.0) * ((k + 1) // 2)
         scale = market.aim_span * field.goal_half_width / max(market.aim_points // 2, 1)
-        self.aims = np.column_stack([np.full(market.aim_points, field.half_length), offsets * scale])
-        self.ball_lane = field.touching + market.lane_margin
-        self.robot_lane = 2 * field.robot_radius + market.lane_margin
-        self.spread = field.kick_noise
-        self.kick_offset = field.touching  # the kicker's centre behind the ball
-        self._w_es = np.array([market.mu_1, market.mu_2, market.mu_3])
-        self._w_def = np.array([market.mu_5, market.mu_6, market.mu_7])
-        self._own_goal = field.own_goal
+        self.params = CostParams(
+            aims=np.column_stack([np.full(market.aim_points, field.half_length), offsets * scale]),
+            own_goal=field.own_goal,
+            max_speed=field.max_speed,
+            turn_rate=field.max_turn_rate,
+            ball_lane=field.touching + market.lane_margin,
+            robot_lane=2 * field.robot_radius + market.lane_margin,
+            spread=field.kick_noise,
+            kick_offset=field.touching,  # the kicker's centre behind the ball
+            mu_1=market.mu_1,
+            mu_2=market.mu_2,
+            mu_3=market.mu_3,
+            mu_4=market.mu_4,
+            mu_5=market.mu_5,
+            mu_6=market.mu_6,
+            mu_7=market.mu_7,
+            pass_range=market.pass_range,
+        )
+        self.aims = self.params.aims
 
     def team_costs(self, view: TeamView) -> TeamCosts:
         """C_ES and C_defender of every player of ``view``'s team, each from its own position;
         every other robot, of either team, is an obstacle."""
-        f = self.field_config
         n = len(view.own_pos)
-        c_es, c_def, clear, aim = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2))
-        kernels.team_costs(
-            view.own_pos,
-            view.opp_pos,
-            view.own_heading,
-            view.ball,
-            self.aims,
-            self._own_goal,
-            f.max_speed,
-            f.max_turn_rate,
-            self.ball_lane,
-            self.robot_lane,
-            self.spread,
-            self.kick_offset,
-            self._w_es,
-            self._w_def,
-            c_es,
-            c_def,
-            aim,
-            clear,
-        )
-        return TeamCosts(c_es=c_es, c_defender=c_def, aim=aim, clear_goal=clear)
+        out = TeamCosts(np.empty(n), np.empty(n), np.empty((n, 2)), np.empty(n))
+        kernels.team_costs(view.sight, self.params, out)
+        return out
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
         """Where a pass to ``player`` is aimed: ``pass_lead`` ahead of it towards the goal."""
@@ -155,7 +132,8 @@ class CostEngine:
     def _reception_points(self, view: TeamView, players: list[int]) -> list[tuple[float, float]]:
         """The reception points of ``players``, in Python floats: Python's math.hypot may round
         differently from the kernels' (libm's)."""
-        own, goal_x, lead = view.own_pos.tolist(), self.field_config.half_length, self.market_config.pass_lead
+        own, goal_x = view.own_pos.tolist(), self.field_config.half_length
+        lead = self.market_config.pass_lead
         points = []
         for i in players:
             x, y = own[i]
@@ -167,27 +145,10 @@ class CostEngine:
     def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
         """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own
         sensing; inf for a teammate out of pass range."""
-        f, m = self.field_config, self.market_config
         targets = np.array(self._reception_points(view, bidders))
         out = np.empty(len(bidders))
         kernels.bidder_costs(
-            view.own_pos,
-            view.opp_pos,
-            view.own_heading,
-            auctioneer,
-            view.ball,
-            targets,
-            np.array(bidders, dtype=np.int64),
-            self.aims,
-            f.max_speed,
-            f.max_turn_rate,
-            self.ball_lane,
-            self.spread,
-            self.kick_offset,
-            self._w_es,
-            m.mu_4,
-            m.pass_range,
-            out,
+            view.sight, auctioneer, targets, np.array(bidders, dtype=np.int64), self.params, out
         )
         return out
 

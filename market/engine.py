@@ -70,7 +70,7 @@ class Market:
         self.field_config = field_config
         self.market_config = market_config or MarketConfig()
         self.costs = CostEngine(field_config, self.market_config)
-        self.plays = Plays(field_config, self.market_config)
+        self.plays = Plays(field_config, self.market_config.plays)
         self.radio = Radio(field_config.n_players, self.market_config.comm)
         self.at_ball = field_config.touching + REACH
         """A receiver this close to the ball (centre to centre) has it, m."""

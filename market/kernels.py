@@ -1,32 +1,56 @@
-"""The cost engine's and the plays' loops over robots, compiled with numba (as soccer_env's field).
+"""The cost engine's loops over robots, compiled (costs.py documents each cost).
 
 On a team of five numpy pays about a microsecond per operation whatever the array size, and a cost
-evaluation takes a few hundred; these loops do the same arithmetic in a few microseconds. Each
-kernel is documented, as a rule, where it is used (costs.py, plays.py).
-tests/test_market_speed_equivalence.py checks them against the paper's equations written out plainly.
+evaluation takes a few hundred; these loops do the same arithmetic in a few microseconds. They take
+the view's arrays as one ``Sight`` and the constants as one ``CostParams``, so no two arguments can
+be swapped. tests/test_market_speed_equivalence.py checks them against the paper's equations
+written out plainly.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
-from soccer_env.geometry import heading_command, wrap
+from soccer_env.geometry import wrap
 from soccer_env.jit import njit
-from soccer_env.teams.skills import (
-    angle,
-    attraction,
-    curl_behind,
-    direction,
-    free_direction,
-    goalie_spot,
-    inverse_square,
-    steer_clear,
-    wall_forces,
-)
 
-from market.roles import Role
+
+class CostParams(NamedTuple):
+    """The cost functions' weights and constants, by name (``CostEngine`` builds it once)."""
+
+    aims: np.ndarray
+    """(k, 2) the aim points across the mouth, the centre-most first."""
+    own_goal: np.ndarray
+    max_speed: float
+    turn_rate: float
+    ball_lane: float
+    robot_lane: float
+    spread: float
+    kick_offset: float
+    mu_1: float
+    mu_2: float
+    mu_3: float
+    mu_4: float
+    mu_5: float
+    mu_6: float
+    mu_7: float
+    pass_range: float
+
+
+class TeamCosts(NamedTuple):
+    """One step's costs of every player of a team (arrays indexed by player number)."""
+
+    c_es: np.ndarray
+    """(n,) score cost C_ES, eq. (1)."""
+    c_defender: np.ndarray
+    """(n,) defence cost C_defender, eq. (4)."""
+    aim: np.ndarray
+    """(n, 2) each player's clearest aim point in the mouth (the one clear_goal priced)."""
+    clear_goal: np.ndarray
+    """(n,) the clearance of that aim."""
 
 
 @njit
@@ -41,7 +65,7 @@ def block(ux, uy, length, rx, ry, half_width, spread):
 
 
 @njit
-def lane(sx, sy, ex, ey, robots, skip_a, skip_b, half_width, spread, bound=np.inf):
+def lane(sx, sy, ex, ey, robots, skip_a, skip_b, half_width, spread, bound):
     """The obstruction of the lane from (sx, sy) to (ex, ey) by every robot but ``skip_a`` and
     ``skip_b``; its length and direction are worked out once for all the robots. The count stops
     once it reaches ``bound`` (it only grows): the caller wants only lanes clearer than that."""
@@ -72,229 +96,75 @@ def lane_obstruction(start, end, obstacles, counts, half_width, spread, out):
                 ux, uy = dx / length, dy / length
                 for c in range(obstacles.shape[0]):
                     if counts[a, c]:
-                        s += block(
-                            ux, uy, length, obstacles[c, 0] - sx, obstacles[c, 1] - sy, half_width, spread
-                        )
+                        rx, ry = obstacles[c, 0] - sx, obstacles[c, 1] - sy
+                        s += block(ux, uy, length, rx, ry, half_width, spread)
             out[a, b] = s
 
 
 @njit
-def score_cost(j, x, y, h, bx, by, robots, aims, max_speed, turn_rate, ball_lane, spread, kick_offset, w_es):
+def score_cost(j, x, y, h, bx, by, robots, k):
     """Eq. (1) for robot ``j`` at (x, y) heading ``h`` with the ball at (bx, by): the cost, the
     index of the clearest aim point and its clearance; every robot but ``j`` is an obstacle."""
+    aims = k.aims
     best, best_k = np.inf, 0
-    for k in range(aims.shape[0]):
-        s = lane(x, y, aims[k, 0], aims[k, 1], robots, j, j, ball_lane, spread, best)
+    for a in range(aims.shape[0]):
+        s = lane(x, y, aims[a, 0], aims[a, 1], robots, j, j, k.ball_lane, k.spread, best)
         if s < best:
-            best, best_k = s, k
+            best, best_k = s, a
             if best == 0.0:  # a free lane: no later aim can be clearer
                 break
     shot = math.atan2(aims[best_k, 1] - by, aims[best_k, 0] - bx)
-    sx, sy = bx - kick_offset * math.cos(shot), by - kick_offset * math.sin(shot)
+    sx, sy = bx - k.kick_offset * math.cos(shot), by - k.kick_offset * math.sin(shot)
     to_ball = math.atan2(by - y, bx - x)
-    t_dist = math.hypot(sx - x, sy - y) / max_speed
-    t_align = (abs(wrap(to_ball - h)) + abs(wrap(shot - to_ball))) / turn_rate
-    return w_es[0] * t_dist + w_es[1] * t_align + w_es[2] * best, best_k, best
+    t_dist = math.hypot(sx - x, sy - y) / k.max_speed
+    t_align = (abs(wrap(to_ball - h)) + abs(wrap(shot - to_ball))) / k.turn_rate
+    return k.mu_1 * t_dist + k.mu_2 * t_align + k.mu_3 * best, best_k, best
 
 
 @njit
-def team_costs(
-    own_pos,
-    opp_pos,
-    heading,
-    ball,
-    aims,
-    own_goal,
-    max_speed,
-    turn_rate,
-    ball_lane,
-    robot_lane,
-    spread,
-    kick_offset,
-    w_es,
-    w_def,
-    c_es,
-    c_def,
-    aim,
-    clear_goal,
-):
-    """Eq. (1) and (4) for every player (see costs.py)."""
-    robots = np.concatenate((own_pos, opp_pos))  # every robot, the own players first
-    bx, by = ball[0], ball[1]
-    px_def, py_def = 0.5 * (own_goal[0] + bx), 0.5 * (own_goal[1] + by)
-    for j in range(own_pos.shape[0]):
-        x, y = own_pos[j, 0], own_pos[j, 1]
-        c_es[j], k, clear_goal[j] = score_cost(
-            j,
-            x,
-            y,
-            heading[j],
-            bx,
-            by,
-            robots,
-            aims,
-            max_speed,
-            turn_rate,
-            ball_lane,
-            spread,
-            kick_offset,
-            w_es,
-        )
-        aim[j, 0], aim[j, 1] = aims[k, 0], aims[k, 1]
-        clear = lane(x, y, px_def, py_def, robots, j, j, robot_lane, 0.0)
-        t_dist = math.hypot(px_def - x, py_def - y) / max_speed
-        t_align = abs(wrap(math.atan2(py_def - y, px_def - x) - heading[j])) / turn_rate
-        c_def[j] = w_def[0] * t_dist + w_def[1] * t_align + w_def[2] * clear
+def team_costs(sight, k, out):
+    """Eq. (1) and (4) for every player into ``out`` (a TeamCosts of arrays; see costs.py)."""
+    robots = np.concatenate((sight.own_pos, sight.opp_pos))  # every robot, the own players first
+    bx, by = sight.ball[0], sight.ball[1]
+    px_def, py_def = 0.5 * (k.own_goal[0] + bx), 0.5 * (k.own_goal[1] + by)
+    for j in range(sight.own_pos.shape[0]):
+        x, y, h = sight.own_pos[j, 0], sight.own_pos[j, 1], sight.own_heading[j]
+        out.c_es[j], a, out.clear_goal[j] = score_cost(j, x, y, h, bx, by, robots, k)
+        out.aim[j, 0], out.aim[j, 1] = k.aims[a, 0], k.aims[a, 1]
+        clear = lane(x, y, px_def, py_def, robots, j, j, k.robot_lane, 0.0, np.inf)
+        t_dist = math.hypot(px_def - x, py_def - y) / k.max_speed
+        t_align = abs(wrap(math.atan2(py_def - y, px_def - x) - h)) / k.turn_rate
+        out.c_defender[j] = k.mu_5 * t_dist + k.mu_6 * t_align + k.mu_7 * clear
 
 
 @njit
-def bidder_costs(
-    own_pos,
-    opp_pos,
-    heading,
-    auctioneer,
-    ball,
-    targets,
-    bidders,
-    aims,
-    max_speed,
-    turn_rate,
-    ball_lane,
-    spread,
-    kick_offset,
-    w_es,
-    mu_4,
-    pass_range,
-    out,
-):
+def bidder_costs(sight, auctioneer, targets, bidders, k, out):
     """Eq. (2) for each bidder as the auctioneer prices it (costs.py): the pass's t_dist, the
     auctioneer's t_align and clear_teammate, plus the bidder's C_ES with the ball at its
     reception point; inf beyond pass range."""
-    robots = np.concatenate((own_pos, opp_pos))  # every robot, the own players first
+    robots = np.concatenate((sight.own_pos, sight.opp_pos))  # every robot, the own players first
+    ball = sight.ball
     ax, ay = robots[auctioneer, 0], robots[auctioneer, 1]
     for b in range(bidders.shape[0]):
         i = bidders[b]
         tx, ty = targets[b, 0], targets[b, 1]
         dist = math.hypot(tx - ball[0], ty - ball[1])
-        if dist > pass_range:
+        if dist > k.pass_range:
             out[b] = np.inf
             continue
-        clear = lane(ball[0], ball[1], tx, ty, robots, auctioneer, i, ball_lane, spread)
-        turn = abs(wrap(math.atan2(ty - ay, tx - ax) - heading[auctioneer]))
-        c_es_i = score_cost(
-            i,
-            robots[i, 0],
-            robots[i, 1],
-            heading[i],
-            tx,
-            ty,
-            robots,
-            aims,
-            max_speed,
-            turn_rate,
-            ball_lane,
-            spread,
-            kick_offset,
-            w_es,
-        )[0]
-        out[b] = w_es[0] * dist / max_speed + w_es[1] * turn / turn_rate + mu_4 * clear + c_es_i
+        clear = lane(ball[0], ball[1], tx, ty, robots, auctioneer, i, k.ball_lane, k.spread, np.inf)
+        turn = abs(wrap(math.atan2(ty - ay, tx - ax) - sight.own_heading[auctioneer]))
+        c_es_i = score_cost(i, robots[i, 0], robots[i, 1], sight.own_heading[i], tx, ty, robots, k)[0]
+        out[b] = k.mu_1 * dist / k.max_speed + k.mu_2 * turn / k.turn_rate + k.mu_4 * clear + c_es_i
 
 
-# ------------------------------------------------------------------ the plays (plays.py)
-ATTACKER, SECOND, THIRD, DEFENDER, GOALIE, OUT = map(int, Role)  # plain ints: numba constants
-
-
-@njit
-def motors(
-    own_pos,
-    opp_pos,
-    heading,
-    ball_xy,
-    can_kick,
-    roles,
-    aims,
-    passing,
-    mate_gains,
-    opp_gains,
-    radius,
-    cover,
-    kick_zone,
-    half_length,
-    half_width,
-    goal_half_width,
-    walls,
-    near,
-    behind,
-    around,
-    free_cone,
-    kick_cone,
-    arrive,
-    restart_back,
-    hold_x,
-    hold_y,
-    stand_within,
-    goalie_depth,
-    goalie_reach,
-    help_reach,
-    out,
-):
-    """out (n, 3): the motor commands of plays.py's table for ``roles``.
-
-    It calls the skills of soccer_env.teams.skills."""
-    n = own_pos.shape[0]
-    robots = np.empty(n + opp_pos.shape[0], np.complex128)  # skills.points: own, then opponents
-    for i in range(n):
-        robots[i] = complex(own_pos[i, 0], own_pos[i, 1])
-    for i in range(opp_pos.shape[0]):
-        robots[n + i] = complex(opp_pos[i, 0], opp_pos[i, 1])
-    pos, opp_goal, own_goal = robots[:n], complex(half_length, 0.0), complex(-half_length, 0.0)
-    push = (
-        inverse_square(pos, pos, mate_gains, radius)
-        + inverse_square(pos, robots[n:], opp_gains, radius)
-        + wall_forces(pos, half_length, half_width, walls)
-    )
-    free = free_direction(pos, opp_goal, robots, radius, cover, radius + kick_zone, near)
-    ball = complex(ball_xy[0], ball_xy[1])
-    headings, reach = np.empty(n), np.empty(n)
-    for k in range(n):
-        p, hk, role = pos[k], heading[k], roles[k]
-        if (
-            role == ATTACKER
-            or (role == GOALIE and abs(ball - own_goal) < goalie_reach)
-            or (role == THIRD and abs(ball - p) < help_reach)
-        ):  # plays the ball
-            if passing == k:
-                aim = angle(complex(aims[k, 0], aims[k, 1]) - ball)
-            else:
-                aim = free[k] if abs(free[k]) <= free_cone else angle(opp_goal - p)
-            target = curl_behind(p, ball, ball + direction(aim), behind, around, math.pi / 2)
-            kick = can_kick[k] and abs(angle((ball - p) * direction(aim).conjugate())) < kick_cone
-            headings[k] = hk if kick else angle(target - p)  # a kick leaves along the heading
-            out[k, 1] = 1.0
-            out[k, 2] = 1.0 if kick else 0.0
-            reach[k] = 0.0 if kick else abs(target - p)  # steer round robots short of the ball
-            continue
-        if role == OUT:  # a disabled robot stands
-            force = 0j
-        else:
-            if role == GOALIE:
-                spot = goalie_spot(ball, half_length, goal_half_width, goalie_depth)
-            elif role == DEFENDER:
-                spot = 0.5 * (own_goal + ball)
-            elif role == SECOND:  # just behind the centre spot, where a stalled ball is put back
-                spot = complex(-restart_back, 0.0)
-                if abs(p - spot) < stand_within:  # on it: face their goal, so the ball lands on the kicker
-                    headings[k], reach[k] = 0.0, 0.0
-                    out[k, 1] = 0.0
-                    out[k, 2] = 0.0
-                    continue
-            else:  # THIRD holds midfield on the ball's far side
-                spot = complex(hold_x, -hold_y if ball.imag > 0 else hold_y)
-            force = attraction(p, spot, 0.0, arrive) + push[k]
-        headings[k] = angle(force) if force != 0j else hk
-        out[k, 1] = min(abs(force), 1.0)  # within [0, 1], where skills.commands clips it
-        out[k, 2] = 0.0
-        reach[k] = 0.0
-    headings = steer_clear(pos, headings, robots, radius, near, reach)
-    for k in range(n):  # skills.commands
-        out[k, 0] = heading_command(headings[k])
+__all__ = [
+    "CostParams",
+    "TeamCosts",
+    "bidder_costs",
+    "block",
+    "lane",
+    "lane_obstruction",
+    "score_cost",
+    "team_costs",
+]

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -39,6 +40,17 @@ PERCEPTUAL_NAMES = tuple(
     + [f"opp{k}" for k in range(5)]
     for q in ("r", "theta")
 )
+
+
+class Sight(NamedTuple):
+    """A view's arrays, as kernels take them: one record, so no two can be swapped."""
+
+    own_pos: np.ndarray
+    own_heading: np.ndarray
+    opp_pos: np.ndarray
+    ball: np.ndarray
+    can_kick: np.ndarray
+    active: np.ndarray
 
 
 @dataclass
@@ -72,6 +84,10 @@ class TeamView:
     statics: dict = dataclass_field(default_factory=dict)
     """The game's shared memory, one dict per game (the field's), for what the original's robots
     share through Java static fields: every team in the game sees the same dict (DTeam's SIDE)."""
+
+    @property
+    def sight(self) -> Sight:
+        return Sight(self.own_pos, self.own_heading, self.opp_pos, self.ball, self.can_kick, self.active)
 
 
 def to_own_frame(points: np.ndarray, side: int) -> np.ndarray:

@@ -21,19 +21,23 @@ import numpy as np
 from soccer_env import play_match
 
 from market import CommConfig
+from market.config import VARIANTS
 
 PATH = Path(__file__).parent / "data" / "market_games.json"
 STEPS = 1200
 """One minute of play."""
 MARKS = (1, 10, 50, 200)
 """Steps after which the positions are recorded: early, before a rounding difference could grow."""
-LOSSY = {"comm": CommConfig(loss=0.2, latency=2)}
+RESTART = {"plays": VARIANTS["restart"]}
+"""The market's plays of the old field, kept as the named variant "restart": these records span
+the changes of the default plays."""
+LOSSY = {**RESTART, "comm": CommConfig(loss=0.2, latency=2)}
 CASES = {
-    "riy seed 0 west": ("riy", 0, "west", None),
-    "riy seed 0 east": ("riy", 0, "east", None),
-    "riy seed 1 west": ("riy", 1, "west", None),
+    "riy seed 0 west": ("riy", 0, "west", RESTART),
+    "riy seed 0 east": ("riy", 0, "east", RESTART),
+    "riy seed 1 west": ("riy", 1, "west", RESTART),
     "riy seed 0 west, lossy late radio": ("riy", 0, "west", LOSSY),
-    "chaser seed 0 west": ("chaser", 0, "west", None),
+    "chaser seed 0 west": ("chaser", 0, "west", RESTART),
 }
 
 

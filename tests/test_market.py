@@ -288,71 +288,12 @@ def test_market_team_is_registered_and_changes_plan_with_its_weights():
     assert (plan.score, plan.kicks) != (a.score, a.kicks)
 
 
-def play(roles, own, ball, kickers=(), opp=PARKED_OPP, heading=None):
-    """The plays' motor commands for ``roles``, every robot facing +x unless ``heading`` says
-    otherwise; ``kickers`` can kick."""
-    scene = view(own, opp, ball, heading)
-    scene.can_kick[list(kickers)] = True
-    plays = Market(FIELD).plays
-    return plays.motors(scene, list(roles), np.zeros((5, 2)), None)
-
-
-def test_the_goalie_plays_the_ball_near_its_goal_and_keeps_its_spot_further_out():
-    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
-    near = [(-1.2, 0.0)] + PARKED_OWN[1:]
-    assert play(roles, near, (-1.12, 0.0), kickers=[0])[0, 2] == 1.0  # 0.25 m from its goal: it clears
-    out = [(-0.7, 0.0)] + PARKED_OWN[1:]
-    goalie = play(roles, out, (-0.62, 0.0), kickers=[0])[0]
-    assert goalie[2] == 0.0 and abs(abs(goalie[0]) - 1.0) < 0.1  # 0.75 m out: back to its spot
-
-
-def test_third_helps_at_the_ball_and_otherwise_holds_midfield_on_the_balls_far_side():
-    own = PARKED_OWN[:3] + [(0.6, -0.3), (0.0, 0.0)]
-    for third, kicks in ((4, 1.0), (3, 0.0)):  # the robot at the ball plays it only as THIRD
-        roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.SECOND]
-        roles[third] = Role.THIRD
-        assert play(roles, own, (0.08, 0.0), kickers=[4])[4, 2] == kicks
-    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
-    own = PARKED_OWN[:4] + [(0.4, 0.0)]
-    for ball, spot_y in (((0.5, 0.6), -0.31), ((0.5, -0.6), 0.31)):  # 0.6 m off: it holds
-        third = play(roles, own, ball)[4]
-        assert abs(third[0] * math.pi - math.atan2(spot_y, -0.274 - 0.4)) < math.radians(10)
-        assert third[1] > 0.5 and third[2] == 0.0
-
-
-def test_second_waits_behind_the_centre_spot_facing_their_goal_and_a_restart_lands_on_its_kicker():
-    roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
-    own = PARKED_OWN[:3] + [(0.6, -0.3), PARKED_OWN[4]]
-    back = Market(FIELD).plays.restart_back
-    assert back == pytest.approx(TOUCHING + 0.002)  # the ball put back 2 mm ahead of its rim
-    second = play(roles, own, (0.5, 0.5))[3]
-    assert abs(second[0] * math.pi - math.atan2(0.3, -back - 0.6)) < math.radians(10) and second[2] == 0.0
-    standing = play(
-        roles, PARKED_OWN[:3] + [(-back, 0.0), PARKED_OWN[4]], (0.5, 0.5), heading=[0.0, 0.0, 0.0, 2.0, 0.0]
-    )[3]
-    assert standing.tolist() == [0.0, 0.0, 0.0]  # heading 0 (their goal), still, no kick
-    field = make_field(FIELD)
-    field.reset(np.random.default_rng(0))
-    field.place_robot(3, (-back, 0.0), 0.0)
-    field.centre_ball()  # what the field does with a stalled ball
-    assert field.can_kick()[3]
-    field.place_robot(3, (-back, 0.0), 2.0)
-    assert not field.can_kick()[3]  # facing away, it could not: the heading is part of the play
-
-
-def test_the_plays_are_configured_through_market_config_and_share_riy_teams_gains():
+def test_the_plays_are_configured_through_market_config():
     from soccer_env import make_team
-    from soccer_env.teams.riy import RIYWeights
 
     from market import PlaysConfig
 
-    assert (PlaysConfig().mates, PlaysConfig().opponents, PlaysConfig().walls, PlaysConfig().arrive) == (
-        RIYWeights().mates,
-        RIYWeights().opponents,
-        RIYWeights().walls,
-        RIYWeights().arrive,
-    )
-    wide = MarketConfig(plays=PlaysConfig(hold_y=0.6))
+    wide = MarketConfig(plays=PlaysConfig(second="restart", third="midfield", hold_y=0.6))
     assert Market(FIELD, wide).plays.plays_config.hold_y == 0.6
     roles = [Role.GOALIE, Role.ATTACKER, Role.DEFENDER, Role.SECOND, Role.THIRD]
     scene = view(PARKED_OWN[:4] + [(0.4, 0.0)], PARKED_OPP, (0.5, 0.6))

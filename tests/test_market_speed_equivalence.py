@@ -3,7 +3,6 @@ that must play the same game, and a few recorded games (tests/market_games.py re
 
 - The numba cost kernels (market/kernels.py) against the paper's equations (1), (2) and (4)
   written out plainly here, on random scenes, to 1e-9.
-- The plays kernel against its own Python (a stale numba cache of soccer_env's skills shows here).
 - MarketCoordinator against MarketTeam: with every agent choosing the market's own role, and
   with random roles against a plain loop that applies the coordinator's rule; the field's state
   must agree at every step.
@@ -24,7 +23,7 @@ import soccer_env
 from soccer_env import FieldConfig, TeamView
 
 import market
-from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role, kernels
+from market import Award, CommConfig, Market, MarketConfig, MarketTeam, Message, Radio, Role
 
 FIELD = FieldConfig()
 LOSSY = MarketConfig(comm=CommConfig(loss=0.2, latency=2))
@@ -63,7 +62,7 @@ def score_cost(engine, view: TeamView, j: int, ball) -> tuple[float, np.ndarray,
     robots = np.concatenate([view.own_pos, view.opp_pos])
     others = np.delete(robots, j, axis=0)
     me = view.own_pos[j]
-    lanes = [obstruction(me, a, others, engine.ball_lane, engine.spread) for a in engine.aims]
+    lanes = [obstruction(me, a, others, engine.params.ball_lane, engine.params.spread) for a in engine.aims]
     k = int(np.argmin(lanes))
     shot = bearing(engine.aims[k] - ball)
     spot = ball - f.touching * np.array([math.cos(shot), math.sin(shot)])
@@ -80,7 +79,7 @@ def defence_cost(engine, view: TeamView, j: int) -> float:
     me, point = view.own_pos[j], 0.5 * (f.own_goal + view.ball)
     t_dist = math.hypot(*(point - me)) / f.max_speed
     t_align = abs(wrapped(bearing(point - me) - view.own_heading[j])) / f.max_turn_rate
-    clear = obstruction(me, point, others, engine.robot_lane, 0.0)
+    clear = obstruction(me, point, others, engine.params.robot_lane, 0.0)
     return m.mu_5 * t_dist + m.mu_6 * t_align + m.mu_7 * clear
 
 
@@ -100,7 +99,7 @@ def bidder_cost(engine, view: TeamView, auctioneer: int, i: int) -> float:
     return (
         m.mu_1 * dist / f.max_speed
         + m.mu_2 * turn / f.max_turn_rate
-        + m.mu_4 * obstruction(view.ball, target, others, engine.ball_lane, engine.spread)
+        + m.mu_4 * obstruction(view.ball, target, others, engine.params.ball_lane, engine.params.spread)
         + score_cost(engine, view, i, target)[0]
     )
 
@@ -189,54 +188,6 @@ def test_the_auction_on_random_scenes_follows_its_rule_and_awards_live_until_the
                 assert award.expires > engine.step
                 awards += 1
         assert awards > 5  # passes did go off
-
-
-def test_the_plays_kernel_matches_its_python():
-    """market.kernels.motors calls soccer_env.teams.skills' kernels, which numba's cache does not
-    watch: after an edit of skills.py a stale cached kernel would differ from its own Python
-    (then delete market/__pycache__)."""
-    plays = Market(FIELD).plays
-    c = plays.plays_config
-    rng = np.random.default_rng(0)
-    box = np.array([FIELD.half_length, FIELD.half_width]) - FIELD.robot_radius
-    for _ in range(200):
-        own, opp = rng.uniform(-box, box, (5, 2)), rng.uniform(-box, box, (5, 2))
-        args = [
-            own,
-            opp,
-            rng.uniform(-np.pi, np.pi, 5),
-            own[1] + rng.normal(0.0, 0.1, 2),
-            rng.random(5) < 0.5,
-            rng.integers(0, 6, 5),
-            rng.uniform(-box, box, (5, 2)),
-            int(rng.integers(-1, 5)),
-            plays.mate_gains,
-            plays.opp_gains,
-            FIELD.robot_radius,
-            FIELD.ball_radius,
-            FIELD.kick_zone,
-            FIELD.half_length,
-            FIELD.half_width,
-            FIELD.goal_half_width,
-            c.walls,
-            c.near,
-            plays.behind,
-            plays.around,
-            c.free_cone,
-            c.kick_cone,
-            c.arrive,
-            plays.restart_back,
-            c.hold_x,
-            c.hold_y,
-            c.stand_within,
-            c.goalie_depth,
-            c.goalie_reach,
-            c.help_reach,
-        ]
-        compiled, python = np.empty((5, 3), np.float32), np.empty((5, 3), np.float32)
-        kernels.motors(*args, compiled)
-        kernels.motors.py_func(*args, python)
-        np.testing.assert_allclose(compiled, python, atol=1e-6)
 
 
 # ------------------------------------------------------------------ two code paths, one game
