@@ -15,7 +15,7 @@ After every step it checks (``Checker``):
 - ``nan``: every observation, reward, ``state()`` and the field's state finite;
 - ``obs_space``, ``state_space``: observations and ``state()`` inside their spaces;
 - ``robot_out``, ``ball_out``: robots and ball where the physics keeps them. SoccerBots' rules
-  (soccerbots.md 3.5, 6.2, 6.4): robot centres |x| <= L - r (1.31), |y| <= W - r (0.7025) and
+  (docs/rules.md, Where things can be): robot centres |x| <= L - r (1.31), |y| <= W - r (0.7025) and
   corner_radius + r (1.06) from every corner centre; the ball's centre |y| <= W and |x| <= L (a
   push leaves it at most on the wall lines, its own moves stop short, a goal puts it back at the
   centre), L + ball_radius at the west end with ``west_end_slip``. The rigid physics: no robot or

@@ -2,24 +2,24 @@
 
 SoccerBots (TeamBots 2.0e) is not a dynamics engine: nothing has mass or momentum, and every rule
 is a kinematic test on a proposed position. This module implements those rules directly, in
-SoccerBots' order (soccerbots.md, sections 2 to 6), as two compiled kernels over the 10 robots
+SoccerBots' order (docs/rules.md, One step to Restarts), as two compiled kernels over the 10 robots
 and the ball. One step of 50 ms:
 
-1. **Controllers' kicks** (section 5): each robot that asked to kick and can kick, in update
-   order, sets the ball's velocity to ``kick_speed`` along its current heading, turned
+1. **Controllers' kicks** (docs/rules.md, The kick): each robot that asked to kick and can kick,
+   in update order, sets the ball's velocity to ``kick_speed`` along its current heading, turned
    counter-clockwise by ``U * kick_noise``; the last one wins.
-2. **The ball** (``ball_update``, section 6): it moves ``v * dt``, reflected from its old position
-   by the end walls beside the mouths and by the side walls (the ball's radius counts here);
-   a move that would end within a corner circle or within ``robot_radius`` of a robot's centre is
-   dropped and the velocity reflected specularly at full speed; friction; the goal test; then
-   the shot clock and the stall average of the ball's own movement (``Field._restart``).
-3. **Robots, one by one** (``robots_update``, sections 3 and 4), each against the robots before it
-   at their new places and those after it at their old ones: turn by at most ``max_turn_rate *
-   dt``, move along the new heading, drop the axis of the move that would put the rim past a wall,
-   cancel the whole move if the new centre would come within ``2 * robot_radius`` of another
-   robot or ``robot_radius`` of a corner circle; then, from its *intended* centre (even when the
-   move was cancelled), push a ball whose centre is within ``robot_radius`` out to the rim, with
-   the robot's full speed along the line from that centre, turned by ``U * push_noise``.
+2. **The ball** (``ball_update``; docs/rules.md, The ball): it moves ``v * dt``, reflected from its
+   old position by the end walls beside the mouths and by the side walls (the ball's radius counts
+   here); a move that would end within a corner circle or within ``robot_radius`` of a robot's
+   centre is dropped and the velocity reflected specularly at full speed; friction; the goal test;
+   then the shot clock and the stall average of the ball's own movement (``Field._restart``).
+3. **Robots, one by one** (``robots_update``; docs/rules.md, Robots and Pushes), each against the
+   robots before it at their new places and those after it at their old ones: turn by at most
+   ``max_turn_rate * dt``, move along the new heading, drop the axis of the move that would put the
+   rim past a wall, cancel the whole move if the new centre would come within ``2 * robot_radius``
+   of another robot or ``robot_radius`` of a corner circle; then, from its *intended* centre (even
+   when the move was cancelled), push a ball whose centre is within ``robot_radius`` out to the
+   rim, with the robot's full speed along the line from that centre, turned by ``U * push_noise``.
 4. After a goal, every robot to its kick-off spot (the conceding team kicking off).
 
 To a robot the ball is a point; its radius counts only against walls and goal lines. The update
@@ -53,9 +53,9 @@ def _reflect(vel, qx, qy, cx, cy):
 
 @njit
 def ball_update(ball, robots, ids, k):
-    """The ball's own update (soccerbots.md 6.1, steps 4 to 10). Moves ``ball.pos`` and changes
-    ``ball.vel`` in place; robots are tried in SoccerBots' object order ``ids``. Returns the side
-    that scored (0 west, 1 east) or -1."""
+    """The ball's own update (docs/rules.md, The ball's update, in order: steps 4 to 10). Moves
+    ``ball.pos`` and changes ``ball.vel`` in place; robots are tried in SoccerBots' object order
+    ``ids``. Returns the side that scored (0 west, 1 east) or -1."""
     vel = ball.vel
     mx, my = vel[0] * k.dt, vel[1] * k.dt
     qx, qy = ball.pos[0] + mx, ball.pos[1] + my
@@ -103,7 +103,7 @@ def ball_update(ball, robots, ids, k):
 
 @njit
 def robots_update(order, robots, commands, ball, noise, k):
-    """Every robot's update in ``order`` (soccerbots.md 3 and 4.1): turn, move, walls, the
+    """Every robot's update in ``order`` (docs/rules.md, Robots; Pushes): turn, move, walls, the
     cancelled move, the push. ``noise`` holds one uniform draw per robot, used by its push.
     Writes the robots' state, the ball's position and velocity in place; returns the index of
     the last robot that pushed the ball, or -1."""

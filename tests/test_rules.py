@@ -1,7 +1,7 @@
-"""SoccerBots' rules on the default field, each worked from soccerbots.md, not from our code.
+"""SoccerBots' rules on the default field, each worked from docs/rules.md, not from our code.
 
-The numbers below come from the page: its "derived behaviour" (section 6.8) and every rule with a
-number (sections 2 to 6). Section numbers are the page's.
+The numbers below come from that page: what its stall rule does (The stall rule) and every rule
+with a number (One step to Restarts). Section names are the page's.
 """
 
 import math
@@ -40,7 +40,7 @@ def test_the_default_field_is_the_rule_engine_and_rigid_is_an_option():
     assert type(make_field(CFG.replace(physics="rigid"))).__name__ == "RigidField"
 
 
-# ------------------------------------------------------------------ the ball (section 6)
+# ------------------------------------------------------------------ the ball (docs/rules.md, The ball)
 def test_a_kick_from_rest_rolls_1_2625_m_stops_after_100_steps_and_is_put_back_at_step_109():
     f = open_field(stall_sum=0.0)
     f.place_robot(0, (-0.76, 0.3), 0.0)
@@ -75,7 +75,8 @@ def test_a_held_ball_from_a_015_goes_back_after_26_steps():
 @pytest.mark.parametrize("speed, undone", [(0.5, True), (0.6, True), (0.7, False), (1.0, False)])
 def test_a_first_push_slower_than_about_02_m_s_is_undone_at_the_centre(speed, undone):
     """At the start the stall average is 0: the ball's own next move after a push must be at
-    least 1 cm, or it snaps back to the centre (section 6.8: about 0.2 m/s, 2/3 of top speed).
+    least 1 cm, or it snaps back to the centre (docs/rules.md, The stall rule: about 0.2 m/s,
+    2/3 of top speed).
     The average then keeps that move, so a second slow push gets the ball away (docs/env.md)."""
     f = open_field(stall_sum=0.0)
     f.place_ball((0.0, 0.0))
@@ -134,7 +135,8 @@ def test_the_whole_mouth_is_open_and_beside_it_the_end_wall_reflects(y, scores):
 
 @pytest.mark.parametrize("slip, limit", [(False, -1.35), (True, -1.39)])
 def test_the_west_end_walls_sign_slip_is_an_option(slip, limit):
-    """SoccerBots' west wall test adds the ball's radius where it should subtract it (6.2)."""
+    """SoccerBots' west wall test adds the ball's radius where it should subtract it (docs/rules.md,
+    The ball's walls)."""
     f = open_field(QUIET.replace(west_end_slip=slip))
     f.place_ball((-1.2, 0.5), (-0.5, 0.0))
     deepest = 0.0
@@ -163,7 +165,7 @@ def test_friction_is_5_mm_s_a_step_and_keeps_the_direction():
     np.testing.assert_allclose(f.ball_vel, np.array([0.3, 0.1]) / math.hypot(0.3, 0.1) * speed, atol=1e-12)
 
 
-# ------------------------------------------------------------------ pushes (section 4.1)
+# ------------------------------------------------------------------ pushes (docs/rules.md, Pushes)
 def test_a_glancing_push_gives_the_pushers_full_speed_radially_from_its_intended_centre():
     f = open_field()
     f.place_robot(0, (0.0, 0.3), 0.0)
@@ -233,7 +235,7 @@ def test_dribbling_keeps_the_ball_in_front_at_the_robots_speed():
     assert f.robot_pos[0, 0] == pytest.approx(-0.5 + 60 * 0.015, abs=1e-9)
 
 
-# ------------------------------------------------------------------ the kick (section 5)
+# ------------------------------------------------------------------ the kick (docs/rules.md, The kick)
 @pytest.mark.parametrize(
     "degrees, kickable",
     [(0.0, True), (19.0, True), (-19.0, True), (19.4, False), (-19.4, False), (45.0, False)],
@@ -268,8 +270,8 @@ def test_after_a_kick_the_kicker_cannot_catch_the_ball():
 
 @pytest.mark.parametrize("order, winners", [("west_first", [7, 7]), ("alternate", [7, 2])])
 def test_contested_kicks_go_to_the_team_updated_last(order, winners):
-    """SoccerBots updates the west team, then the east: east wins a contested kick (section 8);
-    with the alternate order the west team is updated last on odd steps."""
+    """SoccerBots updates the west team, then the east: east wins a contested kick (docs/rules.md,
+    Quirks of the original); with the alternate order the west team is updated last on odd steps."""
     f = open_field(QUIET.replace(update_order=order))
     kick = np.zeros(2 * N, bool)
     kick[[2, 7]] = True
@@ -281,7 +283,7 @@ def test_contested_kicks_go_to_the_team_updated_last(order, winners):
         assert e.kicks == 2 and e.kicker == winner
 
 
-# ------------------------------------------------------------------ robots (section 3)
+# ------------------------------------------------------------------ robots (docs/rules.md, Robots)
 def test_a_robot_turns_at_most_0314_rad_a_step_and_a_half_turn_takes_10_steps():
     f = open_field()
     f.place_robot(0, (0.0, 0.3), 0.0)
@@ -298,7 +300,7 @@ def test_a_robot_turns_at_most_0314_rad_a_step_and_a_half_turn_takes_10_steps():
 )
 def test_a_half_turn_goes_the_way_soccerbots_turns_it(start, command, direction):
     """SoccerBots takes both angles into [0, 2pi) and turns by their difference unless it is more
-    than pi either way: a turn of exactly +pi is counter-clockwise, -pi clockwise (3.1)."""
+    than pi either way: a turn of exactly +pi is counter-clockwise, -pi clockwise (docs/rules.md, Turning)."""
     f = open_field()
     f.place_robot(0, (0.0, 0.3), start)
     run(f, 1, heading=one(0, command))
@@ -362,14 +364,16 @@ def test_robots_never_overlap_never_enter_a_corner_and_never_pass_x_131_in_rando
         assert abs(f.ball_pos[0]) <= 1.37 + 0.025 and abs(f.ball_pos[1]) <= 0.7625
 
 
-# ------------------------------------------------------------------ restarts (sections 3.6, 6.6 to 6.8)
+# ------------------------------------------------------------------ restarts
+# (docs/rules.md, Kick-off spots, Restarts)
 def test_the_first_kick_off_is_the_west_teams_and_robots_face_the_goal_they_attack():
     f = make_field(CFG)
     f.reset(np.random.default_rng(0))
     np.testing.assert_allclose(f.robot_pos[:N], CFG.kickoff_spots)
     np.testing.assert_allclose(f.robot_pos[N:], np.array(CFG.receive_spots) * [-1, 1])
     west = np.array([0, 0, -0.3178, 0, 0.3178])
-    east = np.pi - np.array([0, -0.1329, -0.3178, 0.1329, 0.3178])  # east = pi - west (3.6)
+    # east = pi - west (docs/rules.md, Kick-off spots)
+    east = np.pi - np.array([0, -0.1329, -0.3178, 0.1329, 0.3178])
     np.testing.assert_allclose(np.cos(f.heading), np.cos(np.concatenate([west, east])), atol=1e-4)
     np.testing.assert_allclose(np.sin(f.heading), np.sin(np.concatenate([west, east])), atol=1e-4)
     np.testing.assert_array_equal(f.ball_pos, [0.0, 0.0])
@@ -387,7 +391,8 @@ def test_after_a_goal_the_conceding_team_kicks_off_and_the_stall_average_jumps()
     np.testing.assert_allclose(f.robot_pos[:N], CFG.kickoff_spots, atol=1e-9)  # west kicks off
     np.testing.assert_allclose(f.robot_pos[N:], np.array(CFG.receive_spots) * [-1, 1], atol=1e-9)
     np.testing.assert_array_equal(f.ball_pos, [0.0, 0.0])
-    assert 1.37 < f.stall_sum < 1.6  # the goal's teleport counts (6.6): slow pushes are fine a while
+    # the goal's teleport counts (docs/rules.md, After a goal): slow pushes are fine a while
+    assert 1.37 < f.stall_sum < 1.6
 
 
 def test_the_shot_clock_expires_on_the_1201st_ball_update_unless_a_stall_reset_restarts_it():
@@ -453,11 +458,12 @@ def test_the_compiled_kernels_do_what_their_python_source_says():
 
 @pytest.mark.parametrize("config", [CFG, QUIET], ids=["noise", "quiet"])
 def test_two_robots_nose_to_nose_over_the_centre_spot_hold_the_ball_there_for_good(config):
-    """Sections 3.4, 4.1, 4.2, 6.7, 6.8 together: robots pressing at full speed at each other over a
-    stalled ball cancel their moves (3.4) but push from their intended centres (4.1), the east one
-    last; the ball's own move runs into the west robot and is dropped (4.2), so the stall average
-    stays under 0.01 and the ball goes back to the spot at every step, which restarts the shot
-    clock (6.7): a deadlock that lasts as long as the robots keep pressing."""
+    """docs/rules.md's cancelled move, pushes, obstacles in the ball's way, shot clock and stall rule
+    together: robots pressing at full speed at each other over a stalled ball cancel their moves
+    (The cancelled move) but push from their intended centres (Pushes), the east one last; the
+    ball's own move runs into the west robot and is dropped (Obstacles in the ball's way), so the
+    stall average stays under 0.01 and the ball goes back to the spot at every step, which restarts
+    the shot clock (The shot clock): a deadlock that lasts as long as the robots keep pressing."""
     f = open_field(config, stall_sum=0.0)
     f.place_robot(0, (-0.0605, 0.0), 0.0)
     f.place_robot(N, (0.0605, 0.002), math.pi)

@@ -37,7 +37,8 @@ PINNED = "no opponent avoidance: pinned against an idle robot (robots do not sli
 #: AIKHomoG's two chasers, touching at the ball, each block the other's arc of 99 degrees either
 #: side and swing between two headings without moving (docs/teams.md).
 LOCKED = "two chasers locked at the ball, each blocking the other's free directions"
-#: DTeam's blocker (player 2) drives into the opposing goalie and never backs off it (teams.md 3.3);
+#: DTeam's blocker (player 2) drives into the opposing goalie and never backs off it (docs/teams.md,
+#: DTeam: the roles);
 #: BrianTeam's player 3, seed 0, swerves north into idle's player 3 beside the centre spot, its
 #: move cancelled every step (SoccerBots' order; both measured on the rules of this field).
 STANDS_AGAINST_IDLE = {

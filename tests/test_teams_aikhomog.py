@@ -1,4 +1,4 @@
-"""AIKHomoG's rules (teams.md section 6) on hand-built scenes: who chases, the free direction with
+"""AIKHomoG's rules (docs/teams.md, AIKHomoG) on hand-built scenes: who chases, the free direction with
 the original's obstacle list, the kick position, the chaser's kick rule and the field players'
 potential field, including the quirks that make the two ends play differently."""
 
@@ -116,7 +116,7 @@ def test_a_teammate_behind_the_ball_covers_a_ball_behind_me():
 
 
 def kp(b: complex, target: complex) -> complex:
-    """The kick position of teams.md 6.4, written out from the specification."""
+    """The kick position (docs/teams.md, AIKHomoG: the kick position), written out from the specification."""
     o = R / math.sqrt(2) * -unit(target - b)
     alpha = math.acos((b.real * o.real + b.imag * o.imag) / (abs(b) * abs(o)))
     if alpha < math.pi / 2:
@@ -166,7 +166,8 @@ def test_the_kick_aims_along_the_free_direction_even_when_the_aim_fell_back_to_t
 
 
 def force(me: complex, mates: list[complex], ball: complex) -> complex:
-    """The field player's force of teams.md 6.6, written out from the specification."""
+    """The field player's force (docs/teams.md, AIKHomoG: the field players), written out from the
+    specification."""
     L, W = CONFIG.half_length, CONFIG.half_width
     f = sum(-(m - me) / abs(m - me) ** 3 for m in mates)
     f += complex(
@@ -233,7 +234,7 @@ def test_the_two_ends_play_the_same_scene_differently():
 
 def test_robots_are_sensed_in_file_order_players_1_to_4_then_0():
     # the sensors list each team's robots in description-file order, players 1, 2, 3, 4, then 0
-    # (soccerbots.md section 7), and the free direction's list depends on the order: two touching
+    # (docs/rules.md, What a robot senses), and the free direction's list depends on the order: two touching
     # opponents, 0 just south of me and 3 just north, block 99 degrees either side of each. Their
     # arcs overlap so that each covers both edges of the other, and merging the later-sensed arc
     # into the first hands the first all the later one's edges: the list holds player 0's arc,

@@ -1,4 +1,4 @@
-"""BasicTeam's rules (teams.md section 1) on hand-built scenes: targets by player number and
+"""BasicTeam's rules (docs/teams.md, BasicTeam) on hand-built scenes: targets by player number and
 distance, the teammate turn-away, full speed, kick whenever it can."""
 
 import math

@@ -1,4 +1,4 @@
-"""BrianTeam's rules, scene by scene, from shared/reference/teams.md section 4."""
+"""BrianTeam's rules, scene by scene, from docs/teams.md, BrianTeam."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""DTeam's rules, scene by scene, from shared/reference/teams.md section 3 (absolute frame)."""
+"""DTeam's rules, scene by scene, from docs/teams.md, DTeam (absolute frame)."""
 
 import cmath
 import math

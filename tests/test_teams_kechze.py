@@ -1,4 +1,4 @@
-"""Kechze's rules, scene by scene, from shared/reference/teams.md section 5."""
+"""Kechze's rules, scene by scene, from docs/teams.md, Kechze."""
 
 import cmath
 import math

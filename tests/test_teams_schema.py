@@ -1,4 +1,4 @@
-"""SchemaDemo's schemas and assemblages (teams.md section 2) on hand-built scenes."""
+"""SchemaDemo's schemas and assemblages (docs/teams.md, SchemaDemo) on hand-built scenes."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""AIKHomoG, the strongest classic SoccerBots team (docs/teams.md; teams.md section 6).
+"""AIKHomoG, the strongest classic SoccerBots team (docs/teams.md, AIKHomoG).
 
 Homogeneous: every player runs the same rule and the roles emerge each step. A player chases unless
 a teammate has the ball covered; a chaser drives at full speed to a kick position just behind the

@@ -1,4 +1,4 @@
-"""BasicTeam, the simplest complete SoccerBots team (docs/teams.md; teams.md section 1).
+"""BasicTeam, the simplest complete SoccerBots team (docs/teams.md, BasicTeam).
 
 Everyone drives at full speed and kicks whenever it can. Far from the ball (over 0.5) each player
 keeps its post: the goalie halfway between its goal and the ball, player 1 a back spot 5R behind
@@ -52,7 +52,7 @@ class BasicTeam(Team):
         spot = kick_spot(ball, self.goal, self.kick_offset)
         back = kick_spot(ball, self.goal, self.back_offset)
         crowded, away = back_away(pos, pos, self.field_config.robot_radius, self.gaps)
-        # the original's first step sees no teammates (teams.md 0.2), so nobody turns away
+        # the original's first step sees no teammates (docs/teams.md, The first step), so nobody turns away
         alone = view.time == 0
         headings = []
         for i, p in enumerate(pos.tolist()):

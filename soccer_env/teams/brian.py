@@ -1,5 +1,5 @@
-"""BrianTeam: homogeneous, always at full speed, ported rule for rule (shared/reference/teams.md
-section 4).
+"""BrianTeam: homogeneous, always at full speed, ported rule for rule (docs/teams.md,
+BrianTeam).
 
 A player that has the ball (near it, and the ball's bearing inside the angle its bearings to the
 opponents' posts span) drives straight at the ball, kicking only inside the original's shooting
@@ -71,7 +71,8 @@ def decide(own_pos, opp_pos, ball_xy, east, alone, can_kick, R, c, out):
             and ball.real > me.real
             and between_posts(angle(ball - me), angle(top - me), angle(bottom - me))
         ):
-            # it has the ball; the shot's clear-line test reduces to that (teams.md 4.1)
+            # it has the ball; the shot's clear-line test reduces to that (docs/teams.md, BrianTeam's
+            # predicates)
             kick = abs(goal - 2 * me) < c.disc or me.real < -c.goal_box
         elif closest_to(me, mates, count, ball, c.margin):
             heading = angle(ball - c.behind - me)
@@ -116,7 +117,7 @@ class BrianTeam(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
-        # the first step's sensors see no robots (teams.md 0.2)
+        # the first step's sensors see no robots (docs/teams.md, The first step)
         decide(
             view.own_pos,
             view.opp_pos,

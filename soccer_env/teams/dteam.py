@@ -1,4 +1,4 @@
-"""DTeam: fixed roles by player number, ported rule for rule (shared/reference/teams.md section 3).
+"""DTeam: fixed roles by player number, ported rule for rule (docs/teams.md, DTeam).
 
 A goalie that charges a ball behind it and otherwise shuffles along its goal line; a backup that
 gets behind a point 3R goal-side of the ball; an "offside" blocker that drives into the opponents'
@@ -180,7 +180,7 @@ class DTeam(Team):
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
-        # the first step's sensors see no robots (teams.md 0.2)
+        # the first step's sensors see no robots (docs/teams.md, The first step)
         decide(
             view.own_pos,
             view.opp_pos,

@@ -1,5 +1,5 @@
 """Kechze: a predicting goalie, a goalie blocker and a swarm, ported rule for rule
-(shared/reference/teams.md section 5).
+(docs/teams.md, Kechze).
 
 Whoever has the ball or thinks itself closest to it goes behind it on the line from (G.x, -0.12)
 through the ball (GoBehindBall); it kicks only for a shot from the strip |y| < 0.1 near the goal or
@@ -116,7 +116,8 @@ def ease_to(spot, final, current, at_spot):
 @njit
 def has_ball(me, ball, c):
     """Close to the ball, ahead of me in x, and the original's "behind" test, which measures the
-    ball's polar angle from the field centre, not its bearing from me (teams.md 5.3)."""
+    ball's polar angle from the field centre, not its bearing from me (docs/teams.md, Kechze's
+    predicates)."""
     if abs(me - ball) > c.close or ball.real <= me.real:
         return False
     polar = angle(ball) if ball != 0 else angle(ball - me)  # a zero Vec2 keeps its old angle
@@ -297,7 +298,7 @@ class Kechze(Team):
     def act(self, view: TeamView) -> np.ndarray:
         self.steps = min(self.steps + 1, MEMORY)
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
-        # the first step's sensors see no robots (teams.md 0.2)
+        # the first step's sensors see no robots (docs/teams.md, The first step)
         self.ratio = decide(
             view.own_pos,
             view.opp_pos,

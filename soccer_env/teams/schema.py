@@ -1,4 +1,4 @@
-"""SchemaDemo: Clay motor schemas, summed (docs/teams.md; teams.md section 2).
+"""SchemaDemo: Clay motor schemas, summed (docs/teams.md, SchemaDemo).
 
 Each player adds up weighted vectors and drives along the sum, clipped to length 1 (its length is
 the speed). A player not yet behind the ball (in x, by R/2) avoids its teammates, swirls round the
