@@ -35,7 +35,7 @@ LEARNERS = {  # name: (algorithm, lambda, alpha before division by the 8 tilings
 }
 REFERENCE = {
     "Sarsa(0)": {"at_100": 150, "at_500": 117.5},
-    "Sarsa(0.9)": {"first_50": 225},  # learning.md
+    "Sarsa(0.9)": {"first_50": 225},  # Sutton and Barto: about 200-250 over the first 50
     "Sarsa(0.9)@1.2": {"first_50": 225},
 }
 

@@ -1,8 +1,8 @@
 """The one configuration object of the field: every SoccerBots number, typed and documented.
 
 Units are metres, seconds and radians. The origin is the centre of the field and +x points at the
-east goal. Defaults are the facts of SoccerBots (TeamBots 2.0e); see docs/env.md for where each
-comes from and which ones are our choices.
+east goal. Defaults are the facts of SoccerBots (TeamBots 2.0e); docs/rules.md says where each
+comes from, docs/env.md which ones are our choices.
 """
 
 from __future__ import annotations
