@@ -1,4 +1,4 @@
-"""How the ball moves on our field, beside SoccerBots' own figures (docs/env.md, Ball statistics).
+"""How the ball moves here, beside SoccerBots' own figures (docs/env.md, Ball statistics beside SoccerBots').
 
     python benchmarks/ball_statistics.py [--physics soccerbots] [--mirror] [--seeds 1-16]
         [--update-order west_first] [--west-end-slip] [--minutes 10] [--workers 2]
@@ -50,8 +50,8 @@ MIRRORS = ["basic", "brian", "dteam", "kechze", "aikhomog", "schema"]
 BINS = 10
 BIN_WIDTH = 0.05
 
-#: SoccerBots' figures (its release build, seeds 1 and 2, both ends; docs/env.md, Ball statistics):
-#: the 20 pairing games, then each pairing and mirror.
+#: SoccerBots' figures (its release build, seeds 1 and 2, both ends; docs/env.md, Ball statistics
+#: beside SoccerBots'): the 20 pairing games, then each pairing and mirror.
 SOCCERBOTS = {
     "goals_per_game": 10.35,
     "kicks_per_game": 288,
