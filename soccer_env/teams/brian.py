@@ -7,7 +7,7 @@ disc or in its own goal box. The others: whoever thinks itself closest runs to 0
 in x, swerving 60 degrees when near but not behind it; an up-field player closest to its own goal
 returns to the centre spot; the rest back away from a very close opponent or teammate, else head
 for the ball. Every rule is symmetric under the mirror, so it runs in the own frame, in one numba
-kernel (classic.py).
+kernel (its helpers are skills.py's).
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ opposing goalie has been seen most of the recent time, shoves along the opponent
 
 The rules are mirror-symmetric apart from one raw angle test, so they run in the own frame; that
 test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel
-(classic.py).
+(its helpers are skills.py's).
 """
 
 from __future__ import annotations
