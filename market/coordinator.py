@@ -88,7 +88,9 @@ from pettingzoo import ParallelEnv
 
 from soccer_env.config import FieldConfig
 from soccer_env.envkit import CopiesCarryState, action_array, check_agents, whole_number
-from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception
+from soccer_env.jit import njit
+from soccer_env.kernels import perceive
+from soccer_env.sensing import N_PERCEPTUAL, TeamView
 from soccer_env.soccer import SoccerEnv
 from soccer_env.teams import Team
 
@@ -99,6 +101,11 @@ from market.roles import N_ACTIONS, Role
 N_LOGICAL = 9
 N_STATE = N_PERCEPTUAL + N_LOGICAL
 
+
+ROLES = tuple(Role(a) for a in range(N_ACTIONS))
+ANY_ROLE = np.ones(N_ACTIONS, np.int8)
+ATTACKER_ONLY = np.eye(N_ACTIONS, dtype=np.int8)[Role.ATTACKER]
+"""The action masks: the primary attacker may only attack."""
 
 MARKET_ROLES = (Role.ATTACKER, Role.GOALIE, Role.OUT)
 """Roles the market keeps whatever the learner chose: the primary attacker, the goalie, a removed player."""
@@ -121,19 +128,32 @@ def cost_high(field_config: FieldConfig, market_config: MarketConfig) -> np.ndar
 def market_state(view: TeamView, market: Market, cost_high: np.ndarray) -> np.ndarray:
     """(n - 1, 33) float32: the state of every field player (layout above), from the team's view
     and each player's radio mailbox after ``market.decide(view)``."""
-    n = len(view.own_pos)
-    gap = view.own_pos[1:] - view.ball
-    dist = np.where(view.active[1:], np.hypot(gap[:, 0], gap[:, 1]), np.inf)
+    n, c = len(view.own_pos), view.field_config
+    heard = np.array([box.c_es[1:] + box.c_defender[1:] for box in market.radio.mailboxes[1:]])
     obs = np.empty((n - 1, N_STATE), np.float32)
-    obs[:, :N_PERCEPTUAL] = perception(view)[1:]
-    for row in range(n - 1):
-        box = market.radio.mailboxes[row + 1]
-        obs[row, N_PERCEPTUAL:-1] = box.c_es[1:] + box.c_defender[1:]
-    costs = obs[:, N_PERCEPTUAL:-1]
-    costs[:, ~np.concatenate([view.active[1:]] * 2)] = np.inf  # a disabled player's costs
-    np.minimum(costs, cost_high, out=costs)
-    obs[:, -1] = np.argmin(dist) + 1
+    state_rows(view.sight, heard, cost_high, c.half_length, c.robot_radius, obs)
     return obs
+
+
+@njit
+def state_rows(sight, heard, cost_high, half_length, radius, out):
+    """The field players' rows of ``market_state``: the perceptual variables, then what each heard
+    of the field players' costs (inf for a disabled player, all capped at ``cost_high``), then the
+    number of the playing field player nearest the ball (ties: the lower number)."""
+    n = sight.own_pos.shape[0]
+    perceptual = np.empty((n, N_PERCEPTUAL))
+    perceive(sight.own_pos, sight.opp_pos, sight.ball, half_length, radius, perceptual)
+    nearest, best = 1, np.inf
+    for k in range(1, n):
+        d = math.hypot(sight.own_pos[k, 0] - sight.ball[0], sight.own_pos[k, 1] - sight.ball[1])
+        if sight.active[k] and d < best:
+            nearest, best = k, d
+    for row in range(n - 1):
+        out[row, :N_PERCEPTUAL] = perceptual[row + 1]
+        for j in range(2 * (n - 1)):
+            cost = heard[row, j] if sight.active[1 + j % (n - 1)] else np.inf
+            out[row, N_PERCEPTUAL + j] = min(cost, cost_high[j])
+        out[row, N_STATE - 1] = nearest
 
 
 class MarketCoordinator(ParallelEnv, CopiesCarryState):
@@ -238,11 +258,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         reward, steps = 0.0, 0
         while True:
             roles = played_roles(self.decision.roles, chosen)
-            motors = self.market.act(self.env.view(), self.decision, roles)
-            _, field_rewards, _, field_trunc, field_infos = self.env.step(
-                {f"blue_{k}": motors[k] for k in range(self.n)}
-            )
-            reward += field_rewards["blue_0"]
+            reward += self.env.step_team(self.market.act(self.env.view(), self.decision, roles))
             steps += 1
             self.decision = self.market.decide(self.env.view())
             if steps == self.interval or not self.env.agents:
@@ -251,7 +267,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         rewards = dict.fromkeys(self.agents, reward)
         terminations = dict.fromkeys(self.agents, False)
         truncations = dict.fromkeys(self.agents, done)
-        infos = self._infos(field_infos, steps)
+        infos = self._infos(self.env.infos(), steps)
         observations = self._observations(infos)
         if done:
             self.agents = []
@@ -265,10 +281,13 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         )
         chosen = {}
         for agent, action in actions.items():
-            a = action_array(agent, action, (), expected)
-            if not (np.isfinite(a) and a == np.round(a) and 0 <= a < N_ACTIONS):
-                raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
-            chosen[int(agent.split("_")[1])] = Role(int(a))
+            if type(action) is int and 0 <= action < N_ACTIONS:  # the common case, at a numpy call's cost
+                a = action
+            else:
+                a = action_array(agent, action, (), expected)
+                if not (np.isfinite(a) and a == np.round(a) and 0 <= a < N_ACTIONS):
+                    raise ValueError(f"bad action for agent {agent!r}: expected {expected}, got {action!r}")
+            chosen[int(agent[5:])] = ROLES[int(a)]
         return chosen
 
     # ------------------------------------------------------------------ observations
@@ -286,10 +305,7 @@ class MarketCoordinator(ParallelEnv, CopiesCarryState):
         for agent in self.possible_agents:
             role = self.decision.roles[int(agent[5:])]
             overridden = role == Role.ATTACKER
-            mask = np.ones(N_ACTIONS, np.int8)
-            if overridden:
-                mask[:] = 0
-                mask[Role.ATTACKER] = 1
+            mask = (ATTACKER_ONLY if overridden else ANY_ROLE).copy()
             out[agent] = {
                 **field_infos[agent],
                 "role": role,

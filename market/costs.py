@@ -35,8 +35,6 @@ What each term measures:
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from soccer_env.config import FieldConfig
@@ -114,6 +112,8 @@ class CostEngine:
             mu_6=market.mu_6,
             mu_7=market.mu_7,
             pass_range=market.pass_range,
+            pass_lead=market.pass_lead,
+            goal_x=field.half_length,
         )
         self.aims = self.params.aims
 
@@ -127,30 +127,18 @@ class CostEngine:
 
     def reception_point(self, view: TeamView, player: int) -> np.ndarray:
         """Where a pass to ``player`` is aimed: ``pass_lead`` ahead of it towards the goal."""
-        return np.array(self._reception_points(view, [player])[0])
+        return np.array(kernels.reception(*view.own_pos[player], self.params))
 
-    def _reception_points(self, view: TeamView, players: list[int]) -> list[tuple[float, float]]:
-        """The reception points of ``players``, in Python floats: Python's math.hypot may round
-        differently from the kernels' (libm's)."""
-        own, goal_x = view.own_pos.tolist(), self.field_config.half_length
-        lead = self.market_config.pass_lead
-        points = []
-        for i in players:
-            x, y = own[i]
-            dx, dy = goal_x - x, -y
-            ahead = lead / max(math.hypot(dx, dy), 1e-12)
-            points.append((x + ahead * dx, y + ahead * dy))
-        return points
+    def bids(self, view: TeamView, auctioneer: int) -> np.ndarray:
+        """(n,) C_bidder(i), eq. (2), of every field teammate as the auctioneer computes it from
+        its own sensing; inf for a teammate out of pass range, and for those who do not bid."""
+        out = np.empty(len(view.own_pos))
+        kernels.bidder_costs(view.sight, auctioneer, self.params, out)
+        return out
 
     def bidder_costs(self, view: TeamView, auctioneer: int, bidders: list[int]) -> np.ndarray:
-        """(len(bidders),) C_bidder(i), eq. (2), as the auctioneer computes it from its own
-        sensing; inf for a teammate out of pass range."""
-        targets = np.array(self._reception_points(view, bidders))
-        out = np.empty(len(bidders))
-        kernels.bidder_costs(
-            view.sight, auctioneer, targets, np.array(bidders, dtype=np.int64), self.params, out
-        )
-        return out
+        """(len(bidders),) C_bidder(i) of the given bidders (``bids``)."""
+        return self.bids(view, auctioneer)[bidders]
 
 
 __all__ = ["CostEngine", "TeamCosts", "lane_obstruction", "t_align", "t_dist"]

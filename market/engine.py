@@ -138,7 +138,8 @@ class Market:
             bidders = [k for k in range(1, n) if playing[k] and k != auctioneer]
             c_auctioneer = c_es[auctioneer]
             if bidders:
-                bids = self.costs.bidder_costs(view, auctioneer, bidders).tolist()
+                every = self.costs.bids(view, auctioneer).tolist()
+                bids = [every[k] for k in bidders]
                 c_bidders = dict(zip(bidders, bids))
                 receiver = auction(c_auctioneer, bidders, bids)
             if receiver is not None:

@@ -38,6 +38,9 @@ class CostParams(NamedTuple):
     mu_6: float
     mu_7: float
     pass_range: float
+    pass_lead: float
+    goal_x: float
+    """The opponents' goal line, which a pass is aimed ahead towards."""
 
 
 class TeamCosts(NamedTuple):
@@ -138,24 +141,33 @@ def team_costs(sight, k, out):
 
 
 @njit
-def bidder_costs(sight, auctioneer, targets, bidders, k, out):
-    """Eq. (2) for each bidder as the auctioneer prices it (costs.py): the pass's t_dist, the
-    auctioneer's t_align and clear_teammate, plus the bidder's C_ES with the ball at its
-    reception point; inf beyond pass range."""
+def reception(x, y, k):
+    """Where a pass to a player at (x, y) is aimed: ``pass_lead`` ahead of it towards the goal."""
+    dx, dy = k.goal_x - x, -y
+    ahead = k.pass_lead / max(math.hypot(dx, dy), 1e-12)
+    return x + ahead * dx, y + ahead * dy
+
+
+@njit
+def bidder_costs(sight, auctioneer, k, out):
+    """Eq. (2) for every bidder, as the auctioneer prices it (costs.py), into ``out`` (n,): the
+    pass's t_dist to the bidder's reception point, the auctioneer's t_align and
+    clear_teammate, plus the bidder's C_ES with the ball at that point; inf beyond pass range and
+    for the goalie, the auctioneer and a disabled player, who do not bid."""
     robots = np.concatenate((sight.own_pos, sight.opp_pos))  # every robot, the own players first
     ball = sight.ball
     ax, ay = robots[auctioneer, 0], robots[auctioneer, 1]
-    for b in range(bidders.shape[0]):
-        i = bidders[b]
-        tx, ty = targets[b, 0], targets[b, 1]
+    out[0] = np.inf
+    for i in range(1, sight.own_pos.shape[0]):
+        tx, ty = reception(robots[i, 0], robots[i, 1], k)
         dist = math.hypot(tx - ball[0], ty - ball[1])
-        if dist > k.pass_range:
-            out[b] = np.inf
+        if i == auctioneer or not sight.active[i] or dist > k.pass_range:
+            out[i] = np.inf
             continue
         clear = lane(ball[0], ball[1], tx, ty, robots, auctioneer, i, k.ball_lane, k.spread, np.inf)
         turn = abs(wrap(math.atan2(ty - ay, tx - ax) - sight.own_heading[auctioneer]))
         c_es_i = score_cost(i, robots[i, 0], robots[i, 1], sight.own_heading[i], tx, ty, robots, k)[0]
-        out[b] = k.mu_1 * dist / k.max_speed + k.mu_2 * turn / k.turn_rate + k.mu_4 * clear + c_es_i
+        out[i] = k.mu_1 * dist / k.max_speed + k.mu_2 * turn / k.turn_rate + k.mu_4 * clear + c_es_i
 
 
 __all__ = [
@@ -163,6 +175,7 @@ __all__ = [
     "TeamCosts",
     "bidder_costs",
     "block",
+    "reception",
     "lane",
     "lane_obstruction",
     "score_cost",

@@ -8,7 +8,7 @@ from soccer_env.config import FieldConfig
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 
-from market.config import CommConfig, MarketConfig, PlaysConfig
+from market.config import VARIANTS, CommConfig, MarketConfig, PlaysConfig
 from market.engine import Market
 
 
@@ -24,11 +24,15 @@ class MarketTeam(Team):
     gains = ("plays", PlaysConfig)
     """What ``marketsoccer tune`` tunes: the plays' potential field (a dict works too)."""
 
+    variant = "paper"
+    """The named plays (``market.config.VARIANTS``) the team starts from."""
+
     def __init__(self, market_config: MarketConfig | None = None, **weights):
         for name, cls in (("plays", PlaysConfig), ("comm", CommConfig)):
             if isinstance(weights.get(name), dict):  # as a game's spec carries them, in JSON
                 weights[name] = cls(**weights[name])
-        self.market_config = (market_config or MarketConfig()).replace(**weights)
+        base = market_config or MarketConfig(plays=VARIANTS[self.variant])
+        self.market_config = base.replace(**weights)
 
     def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(field_config, rng)
@@ -40,4 +44,15 @@ class MarketTeam(Team):
         return self.market.act(view, decision, decision.roles)
 
 
-__all__ = ["MarketTeam"]
+class MarketRestart(MarketTeam):
+    """MarketTeam with the old field's plays: SECOND waits behind the centre spot, THIRD holds
+    midfield.
+
+    A named variant, not a reading of the paper (docs/market.md, "Variants"): the plays our market
+    used when a ball pinned in a scrum was put back at the centre many times a game."""
+
+    name = "market-restart"
+    variant = "restart"
+
+
+__all__ = ["MarketRestart", "MarketTeam"]

@@ -25,7 +25,7 @@ from soccer_env.teams import Team
 
 from learners import QLambdaAgent, checkpoint
 from market.config import MarketConfig
-from market.coordinator import MARKET_ROLES, cost_high, market_state, played_roles
+from market.coordinator import ATTACKER_ONLY, MARKET_ROLES, cost_high, market_state, played_roles
 from market.engine import Market
 from market.roles import N_ACTIONS, Role, as_action
 from marketql.train import TrainConfig
@@ -33,8 +33,6 @@ from marketql.train import TrainConfig
 SITUATIONS = ("attack", "defence")
 """The ball in the opponents' half, and in the own half."""
 ROLE_NAMES = tuple(Role(a).name for a in range(N_ACTIONS))
-ATTACKER_ONLY = np.eye(N_ACTIONS, dtype=np.int8)[Role.ATTACKER]
-"""The primary attacker's action mask in training (MarketCoordinator's infos)."""
 
 
 def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:

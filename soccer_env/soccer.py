@@ -106,7 +106,7 @@ from soccer_env.field import SIDES, WEST
 from soccer_env.match import game_streams
 from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
 from soccer_env.teams import Team, make_team
-from soccer_env.teams.base import commands_of
+from soccer_env.teams.base import check_commands, commands_of
 
 N_KINEMATIC = 7
 TEAM_NAMES = ("blue", "red")
@@ -237,7 +237,8 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self._just_scored = False
         self._views = self._team_views()
         observations = self._observations()
-        infos = self._infos(goal=NO_GOAL)
+        self._goal = NO_GOAL
+        infos = self.infos()
         if self.render_mode == "human":
             self.render()
         return observations, infos
@@ -245,36 +246,52 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
     def step(self, actions: dict):
         if not self.agents:
             raise RuntimeError("step() called on a finished episode: call reset() first")
-        motors = self._motors(actions)
+        rewards_by_team = self._advance(self._motors(actions))
+        rewards = {f"{TEAM_NAMES[t]}_{k}": r for t, r in enumerate(rewards_by_team) for k in range(self.n)}
+        done = not self.agents
+        agents = self.possible_agents
+        terminations, truncations = dict.fromkeys(agents, False), dict.fromkeys(agents, done)
+        return self._observations(), rewards, terminations, truncations, self.infos()
+
+    def step_team(self, commands: np.ndarray) -> float:
+        """One step with the home team driven by ``commands``, (n, 3) motor commands as a
+        scripted Team's ``act`` returns them (checked as every team's are; not in self-play):
+        how envs built on the field (the market's coordinator) step it. Returns the home team's
+        reward; no observations are built (``infos()`` and ``view()`` say what follows)."""
+        if not self.agents:
+            raise RuntimeError("step_team() called on a finished episode: call reset() first")
+        if self.opponent is None:
+            raise RuntimeError(
+                "step_team() drives the home team against a scripted opponent; in self-play use step()"
+            )
+        motors = [None, None]
+        motors[self.home] = check_commands("the home team", np.asarray(commands), self.n)
+        return self._advance(motors)[0]
+
+    def _advance(self, motors: list) -> list[float]:
+        """The field's step from each side's motors (the opponent's from its team), the views of
+        the next step and, at the game's end, no more agents; each controlled team's reward."""
         if self.opponent is not None:
             motors[1 - self.home] = commands_of(self.opponent, self._views[1])
         ball_before = self.field.ball_pos.copy()
         events = self.field.step_teams(motors[0], motors[1])
         self._just_scored = events.goal is not None
-
-        rewards = {}
-        for t, side in enumerate(self.sides):
+        self._goal = NO_GOAL if events.goal is None else TEAM_NAMES[0 if events.goal == self.home else 1]
+        rewards = []
+        for side in self.sides:
             r = 0.0
             if events.goal is not None:
                 r = 1.0 if events.goal == side else -1.0
             elif self.ball_progress_reward:
                 sign = 1.0 if side == 0 else -1.0  # the west team attacks +x
                 r = self.ball_progress_reward * sign * (self.field.ball_pos[0] - ball_before[0])
-            for k in range(self.n):
-                rewards[f"{TEAM_NAMES[t]}_{k}"] = r
-
-        done = self.field.cycle >= self.max_cycles
-        terminations = dict.fromkeys(self.agents, False)
-        truncations = dict.fromkeys(self.agents, done)
+            rewards.append(r)
         self._views = self._team_views()
-        observations = self._observations()
-        goal = NO_GOAL if events.goal is None else TEAM_NAMES[0 if events.goal == self.home else 1]
-        infos = self._infos(goal)
-        if done:
+        if self.field.cycle >= self.max_cycles:
             self.agents = []
         if self.render_mode == "human":
             self.render()
-        return observations, rewards, terminations, truncations, infos
+        return rewards
 
     # ------------------------------------------------------------------ actions
     def _motors(self, actions: dict) -> list[np.ndarray]:
@@ -338,7 +355,9 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         side, k = divmod(i, self.n)
         return f"{TEAM_NAMES[0 if side == self.home else 1]}_{k}"
 
-    def _infos(self, goal: str) -> dict:
+    def infos(self) -> dict:
+        """Every agent's infos after the last step (module docstring, "Infos")."""
+        goal = self._goal
         f = self.field
         score = {"blue": int(f.score[self.home]), "red": int(f.score[1 - self.home])}
         toucher = self._robot_name(f.last_toucher)
@@ -393,6 +412,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             "opponent": copy.deepcopy(self.opponent),
             "agents": list(self.agents),
             "just_scored": self._just_scored,
+            "goal": self._goal,
         }
 
     def restore(self, snapshot: dict) -> None:
@@ -413,6 +433,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self.opponent = copy.deepcopy(snapshot["opponent"])
         self.agents = list(snapshot["agents"])
         self._just_scored = snapshot["just_scored"]
+        self._goal = snapshot["goal"]
         self._views = self._team_views()
 
     @property

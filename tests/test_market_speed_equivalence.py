@@ -148,7 +148,7 @@ def test_the_cost_kernels_compute_the_papers_equations(config):
             assert costs.aim[j] == pytest.approx(aim)
             assert costs.c_defender[j] == pytest.approx(defence_cost(engine, view, j), rel=1e-9, abs=1e-12)
         a = int(np.argmin(costs.c_es[1:])) + 1
-        bidders = [i for i in range(1, FIELD.n_players) if i != a]
+        bidders = [i for i in range(1, FIELD.n_players) if i != a and view.active[i]]  # who bids
         bids = engine.bidder_costs(view, a, bidders)
         assert bids == pytest.approx([bidder_cost(engine, view, a, i) for i in bidders], rel=1e-9, abs=1e-12)
 

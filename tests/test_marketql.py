@@ -158,16 +158,16 @@ def coordinator_game(checkpoint: Path, opponent: str, seed: int, steps: int, sid
     obs, infos = env.reset(seed=seed)
     agents = [agent.teammate(r) for r in env.env.home_rng.spawn(4)]  # the team's generators
     goals = []
-    field_step = env.env.step
+    field_step = env.env.step_team
 
-    def step_recording_goals(actions):
-        out = field_step(actions)
-        info = out[4]["blue_0"]
+    def step_recording_goals(commands):
+        reward = field_step(commands)
+        info = env.env.infos()["blue_0"]
         if info["goal"]:
             goals.append((info["time"], "home" if info["goal"] == "blue" else "away"))
-        return out
+        return reward
 
-    env.env.step = step_recording_goals
+    env.env.step_team = step_recording_goals
     decisions, shared = {"attack": 0, "defence": 0}, {"attack": 0, "defence": 0}
     while env.agents:
         actions = {

@@ -32,23 +32,24 @@ def motor(heading, speed, kick) -> np.ndarray:
     return out
 
 
-def commands_of(team: Team, view: TeamView) -> np.ndarray:
-    """``team.act(view)``, checked where the field takes it: (n, 3) finite numbers. A team's
-    NaN or infinite command would put NaN into every robot's and the ball's position, silently,
-    so it is a ValueError naming the team and the robot."""
-    out = team.act(view)
-    n = len(view.own_pos)
+def check_commands(who: str, out, n: int) -> np.ndarray:
+    """``out`` if it is (n, 3) finite motor commands, else a ValueError naming ``who`` and the
+    robot: a NaN or infinite command would put NaN into every robot's and the ball's position."""
     if not (isinstance(out, np.ndarray) and out.shape == (n, N_MOTOR)):
         shape = getattr(out, "shape", type(out).__name__)
-        raise ValueError(f"team {team.name!r}: act() returned {shape}: expected an ({n}, {N_MOTOR}) array")
+        raise ValueError(f"{who}: motor commands of shape {shape}: expected an ({n}, {N_MOTOR}) array")
     finite = np.isfinite(out).all(axis=1)
     if not finite.all():
         k = int(np.argmin(finite))
         raise ValueError(
-            f"team {team.name!r}, robot {k}: expected a finite motor command (heading/pi, speed, kick), "
-            f"got {out[k].tolist()}"
+            f"{who}, robot {k}: expected a finite motor command (heading/pi, speed, kick), got {out[k].tolist()}"
         )
     return out
+
+
+def commands_of(team: Team, view: TeamView) -> np.ndarray:
+    """``team.act(view)``, checked where the field takes it (``check_commands``)."""
+    return check_commands(f"team {team.name!r}", team.act(view), len(view.own_pos))
 
 
 class Team:
