@@ -8,7 +8,8 @@ field's centre. The backup and the centre drive when they think themselves close
 The original compares raw angles, some in (-pi, pi] and some in [0, 2pi), so it plays differently
 at each end; the rules are therefore evaluated in the absolute frame (``TeamView.side`` says which
 end), and only the headings sent back are turned into the own frame. The decision is one numba
-kernel (classic.py).
+kernel; its moves (get_behind, avoid_collision, drive_ball) are in skills.py, shared with
+JunTeamHeteroG.
 """
 
 from __future__ import annotations
@@ -22,15 +23,19 @@ from soccer_env.config import FieldConfig
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import TAU, angle, motor_row, to_points
+from soccer_env.teams.skills import (
+    angle,
+    avoid_collision,
+    clip_rad,
+    drive_ball,
+    get_behind,
+    motor_row,
+    to_points,
+)
 
 GOALIE, BACKUP, BLOCKER, DRIVER, CENTRE = range(5)
 SHUFFLE_LEAN = 7.0
 """The goalie shuffles along (SIDE, +-7): about 8 degrees off the y axis, towards its goal."""
-LINED_UP = math.pi / 10
-"""The driver charges when the ball's and the goal's bearings differ by less than this (raw)."""
-FACING = math.pi / 8
-"""... and kicks when its heading in [0, 2pi) and the goal's bearing differ by less (raw)."""
 
 
 class Constants(NamedTuple):
@@ -44,47 +49,6 @@ class Constants(NamedTuple):
     still: float  # the goalie stands when the ball is this close in y: 0.15R
     charge_bearing: float  # the original compares the ball's bearing (rad) with 4R
     shot_range: float  # the driver's shooting range, to the goal centre: 15R
-
-
-@njit
-def clip_rad(a):
-    """An angle into [0, 2pi), as the original's Vec2 stores a set or flipped angle."""
-    return a % TAU
-
-
-@njit
-def get_behind(p, a, g, beside):
-    """The move to the point ``beside`` from ``p`` on the far side from the goal, turned by +-90
-    degrees when I am on the goal's side of ``p``; ``a`` is the original's angle of ``p``. The side
-    comes from a raw, unwrapped angle difference, which differs at each end."""
-    d = p - g
-    # p exactly on the goal centre: the original's zero vector keeps the goal's angle, flipped
-    back = d / abs(d) if d != 0 else -g / abs(g)
-    delta = abs(a - clip_rad(angle(back)))
-    if math.cos(delta) > 0:
-        back *= 1j if math.sin(delta) > 0 else -1j
-    return p + beside * back
-
-
-@njit
-def avoid_collision(move, mate, opp, too_close):
-    """Away from the closest teammate within 1.4R of its rim, else the closest such opponent."""
-    for v in (mate, opp):
-        if abs(v) < too_close:
-            if v == 0:  # no robots seen: the original's Vec2 arithmetic turns the move north or
-                s = math.sin(angle(move))  # south by the sign of its y, rebuilt from its angle
-                return complex(0.0, math.copysign(1.0, s)) if s != 0 else move
-            return -v
-    return move
-
-
-@njit
-def drive_ball(b, g, rotation, mate, opp, c):
-    """Heading and kick flag: charge the goal when lined up (raw angle tests), else get behind."""
-    tb, tg = angle(b), angle(g)
-    if abs(tb - tg) < LINED_UP and tb < c.charge_bearing:
-        return tg, abs(rotation - tg) < FACING and abs(g) < c.shot_range
-    return angle(avoid_collision(get_behind(b, tb, g, c.beside), mate, opp, c.too_close)), False
 
 
 @njit
@@ -129,7 +93,9 @@ def decide(own_pos, opp_pos, ball_xy, headings, sx, side, alone, can_kick, L, R,
                 speed = 1.0 if abs(b.imag) >= c.still else 0.0
         elif i == DRIVER or ((i == BACKUP or i == CENTRE) and closest):
             rotation = clip_rad(headings[i] if sx > 0 else math.pi - headings[i])  # in [0, 2pi)
-            heading, kick = drive_ball(b, g, rotation, mate, opp_v, c)
+            heading, kick = drive_ball(
+                b, g, rotation, mate, opp_v, c.beside, c.too_close, c.charge_bearing, c.shot_range
+            )
         elif i == BLOCKER:
             move = goalie_v + R * (g - goalie_v) / abs(g - goalie_v)  # 0.06 past its rim, goal-wards
             if goalie < 0 or goalie != near_opp:  # no backing off the goalie it shoves

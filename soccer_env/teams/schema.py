@@ -14,65 +14,20 @@ import math
 import numpy as np
 
 from soccer_env.config import FieldConfig
-from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 from soccer_env.teams.skills import (
     angle,
     attraction,
+    avoid_robots,
     behind_ball_in_x,
     clip_length,
     commands,
     kick_spot,
     points,
+    swirl,
     toward,
 )
-
-INFINITE = 1e14
-"""Clay's repulsion inside the safety zone: it drowns every other schema."""
-
-
-@njit
-def avoid_teammates(pos, R, safety, sphere):
-    """(n,) Clay's AvoidArray on each player's teammates (rims, as sensed): a vector away from each,
-    INFINITE inside ``safety``, (sphere - r)/(sphere - safety) up to ``sphere``; a sum longer than 1
-    is cut to the largest single contribution (the original's normalisation)."""
-    n = pos.shape[0]
-    out = np.zeros_like(pos)
-    for i in range(n):
-        total = 0j
-        biggest = 0.0
-        for j in range(n):
-            v = pos[i] - pos[j]
-            d = abs(v)
-            if j == i or d == 0.0:
-                continue
-            r = d - R
-            if r < safety:
-                size = INFINITE
-            elif r < sphere:
-                size = (sphere - r) / (sphere - safety)
-            else:
-                continue
-            total += size / d * v
-            biggest = max(biggest, size)
-        length = abs(total)
-        out[i] = total * (biggest / length) if length > 1.0 else total
-    return out
-
-
-def swirl(to_ball: complex, to_reference: complex, sphere: float) -> complex:
-    """Clay's Swirl round the ball with safety 0: perpendicular to the ball's direction, turned to
-    the side of ``to_reference`` (zero when that is more than 90 degrees off the ball's), of length
-    (sphere - d)/sphere at ball distance d."""
-    d = abs(to_ball)
-    if d >= sphere:
-        return 0j
-    delta = math.remainder(angle(to_reference) - angle(to_ball), 2 * math.pi)
-    if abs(delta) >= math.pi / 2:
-        return 0j
-    turn = 1j if delta >= 0 else -1j
-    return (sphere - d) / sphere * turn * to_ball / d
 
 
 class SchemaDemo(Team):
@@ -109,7 +64,7 @@ class SchemaDemo(Team):
         ball = complex(view.ball[0], view.ball[1])
         spot = kick_spot(ball, self.goal, self.kick_offset)
         halfway = (self.own_goal + ball) / 2
-        apart = (self.AVOID_WEIGHT * avoid_teammates(pos, R, self.safety, self.AVOID_SPHERE)).tolist()
+        apart = (self.AVOID_WEIGHT * avoid_robots(pos, pos, R, self.safety, self.AVOID_SPHERE)).tolist()
         headings, speeds = [], []
         for i, p in enumerate(pos.tolist()):
             if not behind_ball_in_x(p, ball, self.margin):

@@ -193,6 +193,115 @@ def between_posts(bearing, top, bottom):
     return min(a, b) <= 0.0 <= max(a, b)
 
 
+# ------------------------------------------------------------------ DTeam's moves
+# DTeam and JunTeamHeteroG (whose playing strategy is DTeam's) share them. The original compares
+# raw angles, some in (-pi, pi] and some in [0, 2pi), so they take absolute-frame vectors.
+LINED_UP = math.pi / 10
+"""drive_ball charges when the ball's and the goal's bearings differ by less than this (raw)."""
+FACING = math.pi / 8
+"""... and shoots when its heading in [0, 2pi) and the goal's bearing differ by less (raw)."""
+
+
+@njit
+def clip_rad(a):
+    """An angle into [0, 2pi), as the original's Vec2 stores a set or flipped angle."""
+    return a % TAU
+
+
+@njit
+def get_behind(p, a, g, beside):
+    """The move to the point ``beside`` from ``p`` on the far side from the goal, turned by +-90
+    degrees when I am on the goal's side of ``p``; ``a`` is the original's angle of ``p``. The side
+    comes from a raw, unwrapped angle difference, which differs at each end."""
+    d = p - g
+    # p exactly on the goal centre: the original's zero vector keeps the goal's angle, flipped
+    back = d / abs(d) if d != 0 else -g / abs(g)
+    delta = abs(a - clip_rad(angle(back)))
+    if math.cos(delta) > 0:
+        back *= 1j if math.sin(delta) > 0 else -1j
+    return p + beside * back
+
+
+@njit
+def avoid_collision(move, mate, opp, too_close):
+    """Away from the closest teammate within ``too_close`` of its rim, else the closest such
+    opponent (``mate``, ``opp``: the sensed rim vectors)."""
+    for v in (mate, opp):
+        if abs(v) < too_close:
+            if v == 0:  # no robots seen: the original's Vec2 arithmetic turns the move north or
+                s = math.sin(angle(move))  # south by the sign of its y, rebuilt from its angle
+                return complex(0.0, math.copysign(1.0, s)) if s != 0 else move
+            return -v
+    return move
+
+
+@njit
+def drive_ball(b, g, rotation, mate, opp, beside, too_close, charge_bearing, shot_range):
+    """Heading and shot flag: charge the goal when lined up (raw angle tests: the bearings of the
+    ball ``b`` and the goal ``g`` within LINED_UP, the ball's bearing below ``charge_bearing``),
+    shooting when the heading ``rotation`` (in [0, 2pi)) is within FACING of the goal's bearing
+    within ``shot_range`` of it; else get behind the ball and avoid collisions."""
+    tb, tg = angle(b), angle(g)
+    if abs(tb - tg) < LINED_UP and tb < charge_bearing:
+        return tg, abs(rotation - tg) < FACING and abs(g) < shot_range
+    return angle(avoid_collision(get_behind(b, tb, g, beside), mate, opp, too_close)), False
+
+
+# ------------------------------------------------------------------ Clay's motor schemas
+# SchemaDemo and SchemaNewHetero build their assemblages from the same Clay nodes.
+INFINITE = 1e14
+"""Clay's repulsion inside the safety zone: it drowns every other schema."""
+
+
+@njit
+def avoid_robots(pos, robots, radius, safety, sphere):
+    """(n,) Clay's AvoidArray for each player on the robots (m,) round it (their rims, as sensed;
+    a robot at the player's own place is skipped): a vector away from each, INFINITE inside
+    ``safety``, (sphere - r)/(sphere - safety) up to ``sphere``; a sum longer than 1 is cut to the
+    largest single contribution (the original's normalisation)."""
+    n = pos.shape[0]
+    out = np.zeros_like(pos)
+    for i in range(n):
+        total = 0j
+        biggest = 0.0
+        for j in range(robots.shape[0]):
+            v = pos[i] - robots[j]
+            d = abs(v)
+            if d == 0.0:
+                continue
+            r = d - radius
+            if r < safety:
+                size = INFINITE
+            elif r < sphere:
+                size = (sphere - r) / (sphere - safety)
+            else:
+                continue
+            total += size / d * v
+            biggest = max(biggest, size)
+        length = abs(total)
+        out[i] = total * (biggest / length) if length > 1.0 else total
+    return out
+
+
+@njit
+def swirl(to_ball, to_reference, sphere):
+    """Clay's Swirl round the ball with safety 0: perpendicular to the ball's direction, turned to
+    the side of ``to_reference`` (zero when that is more than 90 degrees off the ball's), of length
+    (sphere - d)/sphere at ball distance d."""
+    d = abs(to_ball)
+    if d >= sphere:
+        return 0j
+    delta = angle(to_reference) - angle(to_ball)
+    if delta > math.pi:
+        delta -= TAU
+    elif delta < -math.pi:
+        delta += TAU
+    if abs(delta) >= math.pi / 2:
+        return 0j
+    turn = 1j if delta >= 0 else -1j
+    return (sphere - d) / sphere * turn * to_ball / d
+
+
 # ------------------------------------------------------------------ team skills
 @njit
 def approach(pos, ball, aim, radius):
@@ -362,20 +471,28 @@ def wall_forces(pos, half_length, half_width, gain):
 
 __all__ = [
     "BEHIND",
+    "FACING",
+    "INFINITE",
+    "LINED_UP",
     "TAU",
     "angle",
     "approach",
     "attraction",
+    "avoid_collision",
+    "avoid_robots",
     "back_away",
     "behind_ball_in_x",
     "between_posts",
     "clip_length",
+    "clip_rad",
     "closest_to",
     "commands",
     "coordinates",
     "curl_behind",
     "direction",
+    "drive_ball",
     "free_direction",
+    "get_behind",
     "goalie_spot",
     "inside",
     "inverse_square",
@@ -387,6 +504,7 @@ __all__ = [
     "rim_points",
     "slide",
     "steer_clear",
+    "swirl",
     "to_points",
     "toward",
     "wall_forces",
