@@ -35,6 +35,7 @@ TEAMS = {
     "dteam": "soccer_env.teams.dteam:DTeam",
     "kechze": "soccer_env.teams.kechze:Kechze",
     "schema": "soccer_env.teams.schema:SchemaDemo",
+    "junteam": "soccer_env.teams.junteam:JunTeamHeteroG",
     "comm": "soccer_env.teams.comm:CommTeam",
     "gotoball": "soccer_env.teams.gotoball:GoToBall",
 }
