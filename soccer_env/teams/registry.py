@@ -36,6 +36,7 @@ TEAMS = {
     "kechze": "soccer_env.teams.kechze:Kechze",
     "schema": "soccer_env.teams.schema:SchemaDemo",
     "junteam": "soccer_env.teams.junteam:JunTeamHeteroG",
+    "schemanew": "soccer_env.teams.schemanew:SchemaNewHetero",
     "comm": "soccer_env.teams.comm:CommTeam",
     "gotoball": "soccer_env.teams.gotoball:GoToBall",
 }
