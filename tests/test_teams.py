@@ -29,7 +29,14 @@ MAY_WAIT = {"dteam": {0}, "kechze": {0}}
 #: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
 #: (it kicks whenever it can, towards its own goal too).
 # BasicTeam's rule, kick whenever you can, kicks towards its own goal too (docs/teams.md)
-CONCEDES_TO_IDLE = {"basic": "kicks whenever it can, own goal included"}
+#: GoToBall's five drive straight at the ball from whichever side they are on (docs/teams.md): when
+#: the stall rule puts the ball back on the centre spot behind them, they run it into their own goal.
+AT_THE_BALL = "all five drive straight at the ball from any side: put back behind them, into their goal"
+CONCEDES_TO_IDLE = {
+    "basic": "kicks whenever it can, own goal included",
+    "comm": "BasicTeam's rule: kicks whenever it can, own goal included",
+    "gotoball": AT_THE_BALL,
+}
 #: Teams without opponent avoidance whose players drive on into a standing idle robot in their
 #: way: SoccerBots robots do not slide, so the move is cancelled every step for the rest of the game.
 PINNED = "no opponent avoidance: pinned against an idle robot (robots do not slide)"
@@ -45,9 +52,17 @@ STANDS_AGAINST_IDLE = {
     "aikhomog": LOCKED,
     "dteam": "its blocker stays on the standing goalie, as the original's rule says",
     "brian": "a player pinned against an idle robot beside the centre spot (robots do not slide)",
+    "comm": PINNED,
+    "gotoball": "all five jammed round the ball at rest on the centre spot (robots do not slide)",
 }
 #: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
-LOSES_TO_IDLE = {"basic": "pinned players, and it kicks whenever it can, own goal included"}
+#: CommTeam plays BasicTeam's games; GoToBall, seed 0: 1-5, conceding every 12 s (each time the
+#: ball, stalled by idle's goal, is put back behind them) until they jam round the centre spot at 65 s.
+LOSES_TO_IDLE = {
+    "basic": "pinned players, and it kicks whenever it can, own goal included",
+    "comm": "BasicTeam's rule: pinned players, and it kicks whenever it can, own goal included",
+    "gotoball": AT_THE_BALL,
+}
 
 
 class Recorder(Team):
