@@ -57,7 +57,8 @@ STANDS_AGAINST_IDLE = {
 }
 #: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
 #: CommTeam plays BasicTeam's games; GoToBall, seed 0: 1-5, conceding every 12 s (each time the
-#: ball, stalled by idle's goal, is put back behind them) until they jam round the centre spot at 65 s.
+#: ball, come to rest short of idle's goal, is put back behind them) until they jam round the centre
+#: spot at 65 s.
 LOSES_TO_IDLE = {
     "basic": "pinned players, and it kicks whenever it can, own goal included",
     "comm": "BasicTeam's rule: pinned players, and it kicks whenever it can, own goal included",
