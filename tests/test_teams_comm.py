@@ -1,4 +1,4 @@
-"""CommTeam: BasicTeam's source plus messages that no decision reads (docs/teams.md)."""
+"""CommTeam: BasicTeam's source plus messages that no decision reads (docs/teams.md, CommTeam)."""
 
 import numpy as np
 from scenes import CONFIG, view

@@ -1,4 +1,4 @@
-"""GoToBall: every player at the ball, full speed, kicking whenever it can (docs/teams.md)."""
+"""GoToBall: every player at the ball, full speed, kicking whenever it can (docs/teams.md, GoToBall)."""
 
 import math
 

@@ -1,5 +1,5 @@
 """JunTeamHeteroG's "dteam" strategy (the only one its takeStep plays), scene by scene, worked out
-from its source (docs/teams.md). Absolute frame: the rules compare raw angles."""
+from its source (docs/teams.md, JunTeamHeteroG). Absolute frame: the rules compare raw angles."""
 
 import cmath
 import math

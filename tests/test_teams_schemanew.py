@@ -1,5 +1,5 @@
 """SchemaNewHetero's state and assemblages, scene by scene, worked out from its source
-(docs/teams.md). Own frame (the rules are mirror-symmetric): their goal at +x.
+(docs/teams.md, SchemaNewHetero). Own frame (the rules are mirror-symmetric): their goal at +x.
 
 Its Clay state is i_Merge_ba of (closest, close, behind), the first the most significant bit:
 state = 4 closest + 2 close + behind. Player 0 selects get-behind for the even states, backfield for

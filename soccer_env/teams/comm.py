@@ -1,5 +1,5 @@
 """CommTeam, TeamBots' demonstration of robot communication, ported from its source
-(docs/teams.md).
+(docs/teams.md, CommTeam).
 
 Its source is BasicTeam's, line for line, plus messages that change nothing: every step, after
 the motor commands and the kick, player 3 sends the string "3 can kick" to robot 2 whenever it

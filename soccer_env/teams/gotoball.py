@@ -1,4 +1,4 @@
-"""GoToBall, TeamBots' simplest soccer team, ported from its source (docs/teams.md).
+"""GoToBall, TeamBots' simplest soccer team, ported from its source (docs/teams.md, GoToBall).
 
 Every player, every step, heads straight at the ball's centre at full speed and kicks whenever it
 can, whichever way it faces. There are no roles, no memory and no randomness; the rule is the same

@@ -1,4 +1,4 @@
-"""JunTeamHeteroG, ported rule for rule from its source (docs/teams.md).
+"""JunTeamHeteroG, ported rule for rule from its source (docs/teams.md, JunTeamHeteroG).
 
 The original carries several strategies (homogeneous, Kechze-like, SchemaDemo-like, ...) but plays
 only the one it calls "dteam", a variant of DTeam's roles: player 0 is a stopper that drives into

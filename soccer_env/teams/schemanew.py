@@ -1,5 +1,5 @@
 """SchemaNewHetero: SchemaDemo's Clay motor schemas with a three-bit state, ported rule for rule
-from its source (docs/teams.md).
+from its source (docs/teams.md, SchemaNewHetero).
 
 Each player sums weighted motor schemas and drives along the sum, clipped to length 1 (its length
 is the speed). The state has three bits: behind the ball (the ball at least R/2 nearer the
