@@ -8,8 +8,7 @@ field's centre. The backup and the centre drive when they think themselves close
 The original compares raw angles, some in (-pi, pi] and some in [0, 2pi), so it plays differently
 at each end; the rules are therefore evaluated in the absolute frame (``TeamView.side`` says which
 end), and only the headings sent back are turned into the own frame. The decision is one numba
-kernel; its moves (get_behind, avoid_collision, drive_ball) are in skills.py, shared with
-JunTeamHeteroG.
+kernel (its helpers are skills.py's).
 """
 
 from __future__ import annotations
