@@ -35,6 +35,10 @@ TEAMS = {
     "dteam": "soccer_env.teams.dteam:DTeam",
     "kechze": "soccer_env.teams.kechze:Kechze",
     "schema": "soccer_env.teams.schema:SchemaDemo",
+    "matti": "soccer_env.teams.matti:Matti",
+    "cdteam": "soccer_env.teams.cdteam:CDTeam",
+    "femmebots": "soccer_env.teams.femmebots:FemmeBots",
+    "loneforward": "soccer_env.teams.loneforward:LoneForward",
 }
 """The built-in teams: one line a team."""
 

@@ -193,6 +193,28 @@ def between_posts(bearing, top, bottom):
     return min(a, b) <= 0.0 <= max(a, b)
 
 
+# ------------------------------------------------------------------ the originals' vectors
+@njit
+def set_length(v, r):
+    """TeamBots' ``Vec2.setr``: ``v`` made ``r`` long (negative: reversed) along its angle, x and
+    y rebuilt from the polar form. A vector along an axis so keeps a rounding error off it (R
+    along pi has y = R sin(pi) = 7e-18), whose sign some originals' tests then read."""
+    t = angle(v)
+    return complex(r * math.cos(t), r * math.sin(t))
+
+
+@njit
+def set_angle(v, t):
+    """TeamBots' ``Vec2.sett``: ``v``'s length along the angle ``t``, taken into [0, 2pi] first
+    and x and y rebuilt from it (``Vec2.rotate`` by a is ``set_angle(v, angle(v) + a)``)."""
+    while t > TAU:
+        t -= TAU
+    while t < 0:
+        t += TAU
+    r = abs(v)
+    return complex(r * math.cos(t), r * math.sin(t))
+
+
 # ------------------------------------------------------------------ team skills
 @njit
 def approach(pos, ball, aim, radius):
@@ -385,6 +407,8 @@ __all__ = [
     "off_angle",
     "points",
     "rim_points",
+    "set_angle",
+    "set_length",
     "slide",
     "steer_clear",
     "to_points",
