@@ -23,8 +23,9 @@ BASELINES = sorted(list_teams("baseline"))
 FULL_GAME = 12_000
 STILL_FOR = 60.0
 #: Players whose rule lets them wait: DTeam's and Kechze's goalies (Kechze's centre waiter waits only
-#: while the ball is far out).
-MAY_WAIT = {"dteam": {0}, "kechze": {0}}
+#: while the ball is far out), FemmeBotsHeteroG's goalie (level with the ball) and defender (on its
+#: spot).
+MAY_WAIT = {"dteam": {0}, "kechze": {0}, "femmebots": {0, 1}}
 #: Goals they concede to idle, from the field's squeezed ball (the ball a robot pushes into a wall
 #: or a corner leaves faster than any kick: see docs/teams.md) and, for BasicTeam, its own rule
 #: (it kicks whenever it can, towards its own goal too).
@@ -39,12 +40,21 @@ LOCKED = "two chasers locked at the ball, each blocking the other's free directi
 #: DTeam's blocker (player 2) drives into the opposing goalie and never backs off it (teams.md 3.3);
 #: BrianTeam's player 3, seed 0, swerves north into idle's player 3 beside the centre spot, its
 #: move cancelled every step (SoccerBots' order; both measured on the rules of this field).
+#: Two players that both take themselves for the one to play the ball head for the same spot by the
+#: ball at rest on the centre spot and stop each other's moves for good (robots do not slide, and
+#: idle never moves the ball): MattiHetero's and LoneForwardTeamHomoG's "closest" lets several be
+#: closest; FemmeBotsHeteroG's attackers, level either side of the ball after the kick-off, both run
+#: for the kick spot (docs/teams.md).
+JAMMED = "two players blocking each other on their way to one spot by the ball at rest (robots do not slide)"
 STANDS_AGAINST_IDLE = {
     "basic": PINNED,
     "schema": PINNED,
     "aikhomog": LOCKED,
     "dteam": "its blocker stays on the standing goalie, as the original's rule says",
     "brian": "a player pinned against an idle robot beside the centre spot (robots do not slide)",
+    "matti": JAMMED,
+    "loneforward": JAMMED,
+    "femmebots": JAMMED + "; and its centre pinned against an idle robot",
 }
 #: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
 LOSES_TO_IDLE = {"basic": "pinned players, and it kicks whenever it can, own goal included"}
