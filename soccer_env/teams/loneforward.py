@@ -6,8 +6,9 @@ teammate's rim point nearer it than 0.95 of its own distance) is the forward: fr
 the ball it swirls to a point 2R north or south of the ball, on its own side; otherwise it heads for
 the kick spot R behind the ball and, once within 0.1R of that spot, drives at the ball, kicking when
 it can and their goal is within 1 m. Everyone else runs back to its own goal line, to a y that
-follows its own y and the ball's a little, side-stepping a teammate closer than 0.08 in y; a
-"trapped" rule near the goal line turns it to a fixed absolute heading.
+follows its own y and the ball's a little, stepping straight north or south away from a teammate
+whose rim is within 0.08; a "trapped" rule near the goal line turns it along (2, 1) or (-2, -1),
+absolute, at either end.
 
 The original writes its defending target into the vector of its own goal and then reads that
 vector again as the goal: its later tests see the target, not the goal, and one of them sets an
