@@ -254,7 +254,7 @@ def test_the_unknown_team_error_lists_every_team():
         capture_output=True,
         text=True,
     )
-    assert "aikhomog, basic, brian, chaser, dteam, idle, kechze, market, marketql" in library.stderr
+    assert ", ".join(list_teams()) in library.stderr  # built-in and plugin teams, sorted
 
 
 def test_the_mp4_hint_keeps_its_brackets(tmp_path, monkeypatch):

@@ -39,6 +39,10 @@ TEAMS = {
     "schemanew": "soccer_env.teams.schemanew:SchemaNewHetero",
     "comm": "soccer_env.teams.comm:CommTeam",
     "gotoball": "soccer_env.teams.gotoball:GoToBall",
+    "matti": "soccer_env.teams.matti:Matti",
+    "cdteam": "soccer_env.teams.cdteam:CDTeam",
+    "femmebots": "soccer_env.teams.femmebots:FemmeBots",
+    "loneforward": "soccer_env.teams.loneforward:LoneForward",
 }
 """The built-in teams: one line a team."""
 

@@ -302,6 +302,28 @@ def swirl(to_ball, to_reference, sphere):
     return (sphere - d) / sphere * turn * to_ball / d
 
 
+# ------------------------------------------------------------------ the originals' vectors
+@njit
+def set_length(v, r):
+    """TeamBots' ``Vec2.setr``: ``v`` made ``r`` long (negative: reversed) along its angle, x and
+    y rebuilt from the polar form. A vector along an axis so keeps a rounding error off it (R
+    along pi has y = R sin(pi) = 7e-18), whose sign some originals' tests then read."""
+    t = angle(v)
+    return complex(r * math.cos(t), r * math.sin(t))
+
+
+@njit
+def set_angle(v, t):
+    """TeamBots' ``Vec2.sett``: ``v``'s length along the angle ``t``, taken into [0, 2pi] first
+    and x and y rebuilt from it (``Vec2.rotate`` by a is ``set_angle(v, angle(v) + a)``)."""
+    while t > TAU:
+        t -= TAU
+    while t < 0:
+        t += TAU
+    r = abs(v)
+    return complex(r * math.cos(t), r * math.sin(t))
+
+
 # ------------------------------------------------------------------ team skills
 @njit
 def approach(pos, ball, aim, radius):
@@ -502,6 +524,8 @@ __all__ = [
     "off_angle",
     "points",
     "rim_points",
+    "set_angle",
+    "set_length",
     "slide",
     "steer_clear",
     "swirl",
