@@ -564,6 +564,8 @@ def watch(
     frames = []
     while env.agents:
         env.step(dict(zip(env.agents, team.act(env.view()))))
+        if hasattr(team, "annotations"):  # the market shows its roles and its pass lanes
+            env.annotate(**team.annotations())
         if record is not None and env.field.cycle % every == 0:
             frames.append(env.render())
     env.close()

@@ -83,6 +83,8 @@ class Market:
         self.awards_out: dict[int, Award] = {}
         """Each robot's own pass in the air, broadcast until it expires."""
         self.last: Decision | None = None
+        self.last_ball = np.zeros(2)
+        """The ball where the last decision saw it (own frame)."""
         self.previous: list[list[Role] | None] = [None] * self.field_config.n_players
         """Each robot's assignment of the previous step, for role inertia."""
 
@@ -145,6 +147,7 @@ class Market:
             if receiver is not None:
                 aims[auctioneer] = self.costs.reception_point(view, receiver)
         self.previous = beliefs
+        self.last_ball = view.ball
         self.last = Decision(roles, beliefs, costs, auctioneer, receiver, c_auctioneer, c_bidders, aims)
         return self.last
 

@@ -9,7 +9,8 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
 
 from market.config import VARIANTS, CommConfig, MarketConfig, PlaysConfig
-from market.engine import Market
+from market.engine import Decision, Market
+from market.roles import Role
 
 
 class MarketTeam(Team):
@@ -42,6 +43,32 @@ class MarketTeam(Team):
     def act(self, view: TeamView) -> np.ndarray:
         decision = self.market.decide(view)
         return self.market.act(view, decision, decision.roles)
+
+    def annotations(self) -> dict:
+        """What ``marketsoccer watch`` draws of the last decision (``SoccerEnv.annotate``)."""
+        return annotations(self.market.last, self.market.last_ball)
+
+
+SHORT_ROLES = {
+    Role.ATTACKER: "ATT",
+    Role.SECOND: "SEC",
+    Role.THIRD: "THD",
+    Role.DEFENDER: "DEF",
+    Role.GOALIE: "GK",
+}
+
+
+def annotations(decision: Decision | None, ball) -> dict:
+    """Each robot's role under it (the auction's winner marked "ATT>k" while it passes to k) and
+    the pass's lane, from the ball to the receiver's reception point, in the team's own frame."""
+    if decision is None:
+        return {}
+    labels = {k: SHORT_ROLES.get(r, "OUT") for k, r in enumerate(decision.roles)}
+    lines = []
+    if decision.receiver is not None:
+        labels[decision.auctioneer] = f"ATT>{decision.receiver}"
+        lines.append((tuple(ball), tuple(decision.aims[decision.auctioneer])))
+    return {"labels": labels, "lines": lines}
 
 
 class MarketRestart(MarketTeam):

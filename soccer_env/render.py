@@ -1,5 +1,6 @@
 """Drawing the field with pygame: lines, goals, robots in team colours with heading and number,
-the ball, the score and the clock. ``rgb_array`` frames are (H, W, 3) uint8."""
+the ball, the score and the clock, and what a team says of itself (labels under its robots, lines
+such as a pass's lane). ``rgb_array`` frames are (H, W, 3) uint8."""
 
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ COLOURS = {
     "ball": (255, 150, 20),
     "text": (255, 255, 255),
     "disabled": (120, 120, 120),
+    "note": (255, 235, 120),
 }
 
 
@@ -88,10 +90,16 @@ class Renderer:
             )
         return bg
 
-    def draw(self, field, home: int, team_names: tuple[str, str]) -> np.ndarray | None:
+    def draw(
+        self, field, home: int, team_names: tuple[str, str], labels: dict | None = None, lines=()
+    ) -> np.ndarray | None:
+        """One frame. ``labels`` maps a robot's absolute index to a word drawn under it; ``lines``
+        are ((x, y), (x, y)) segments in the absolute frame, drawn dashed under the robots."""
         c = self.config
         surf = self.surface
         surf.blit(self.background, (0, 0))
+        for start, end in lines:
+            self._dashed(self.px(*start), self.px(*end))
         r = max(int(c.robot_radius * SCALE), 2)
         for i in range(2 * field.n):
             side, k = divmod(i, field.n)
@@ -105,6 +113,9 @@ class Renderer:
             pygame.draw.line(surf, COLOURS["text"], centre, tip, 2)
             label = self.font.render(str(k), True, COLOURS["text"])
             surf.blit(label, label.get_rect(center=(centre[0], centre[1] - r - 6)))
+            if labels and i in labels:
+                note = self.font.render(labels[i], True, COLOURS["note"])
+                surf.blit(note, note.get_rect(center=(centre[0], centre[1] + r + 7)))
         pygame.draw.circle(
             surf, COLOURS["ball"], self.px(*field.ball_pos), max(int(c.ball_radius * SCALE), 2)
         )
@@ -121,6 +132,14 @@ class Renderer:
             self.clock.tick(self.fps)
             return None
         return np.transpose(pygame.surfarray.array3d(surf), (1, 0, 2)).copy()
+
+    def _dashed(self, start, end, dash: int = 8) -> None:
+        length = math.dist(start, end)
+        for k in range(0, int(length), 2 * dash):
+            a, b = k / max(length, 1), min((k + dash) / max(length, 1), 1.0)
+            p = (start[0] + a * (end[0] - start[0]), start[1] + a * (end[1] - start[1]))
+            q = (start[0] + b * (end[0] - start[0]), start[1] + b * (end[1] - start[1]))
+            pygame.draw.line(self.surface, COLOURS["note"], p, q, 2)
 
     def close(self) -> None:
         if self.human:

@@ -104,7 +104,7 @@ from soccer_env.engines import make_field
 from soccer_env.envkit import CopiesCarryState, action_array, check_agents, whole_number
 from soccer_env.field import SIDES, WEST
 from soccer_env.match import game_streams
-from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view
+from soccer_env.sensing import N_PERCEPTUAL, TeamView, perception, team_view, to_own_frame
 from soccer_env.teams import Team, make_team
 from soccer_env.teams.base import check_commands, commands_of
 
@@ -176,6 +176,7 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
         self.agents: list[str] = []
         self._views: list[TeamView] | None = None  # None until the first reset
         self._renderer = None
+        self._annotations: tuple[dict, list] = ({}, [])
         self.np_random, _ = seeding.np_random(None)
 
     def _checked(self, home_side, render_mode, field_config, ball_progress_reward) -> FieldConfig:
@@ -451,7 +452,21 @@ class SoccerEnv(ParallelEnv, CopiesCarryState):
             self._renderer = Renderer(
                 self.field_config, human=self.render_mode == "human", fps=self.metadata["render_fps"]
             )
-        return self._renderer.draw(self.field, home=self.home, team_names=TEAM_NAMES)
+        labels, lines = self._annotations
+        return self._renderer.draw(
+            self.field, home=self.home, team_names=TEAM_NAMES, labels=labels, lines=lines
+        )
+
+    def annotate(self, labels: dict[int, str] | None = None, lines=()) -> None:
+        """What the frames draw until the next call: ``labels`` (a word under home player k) and
+        ``lines`` (((x, y), (x, y)) in the home team's frame), as a team's ``annotations`` says
+        them (the market's roles and pass lane, for ``marketsoccer watch``)."""
+        flip = to_own_frame  # its own inverse
+        base = self.home * self.n
+        self._annotations = (
+            {base + k: word for k, word in (labels or {}).items()},
+            [tuple(tuple(flip(np.asarray(p, float), self.home)) for p in line) for line in lines],
+        )
 
     def close(self):
         if self._renderer is not None:

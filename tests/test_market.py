@@ -306,3 +306,31 @@ def test_the_plays_are_configured_through_market_config():
         PlaysConfig(mates=-1)
     with pytest.raises(ValueError, match=r"MarketConfig\.plays: expected a PlaysConfig, got \{"):
         MarketConfig(plays={"near": 0.2})
+
+
+def test_the_market_shows_its_roles_and_the_lane_of_the_pass_it_auctioned():
+    from market.team import annotations
+
+    m = Market(FIELD, BLOCKING)
+    scene = wall_scene(blocked=True)
+    shown = annotations(m.decide(scene), scene.ball)
+    assert shown["labels"] == {0: "GK", 1: "ATT>2", 2: "SEC", 3: "THD", 4: "DEF"}  # 1 passes to 2
+    assert shown["lines"] == [
+        (tuple(scene.ball), tuple(m.last.aims[1]))
+    ]  # from the ball to 2's reception point
+    free = Market(FIELD, BLOCKING)
+    shot = annotations(free.decide(wall_scene(blocked=False)), scene.ball)
+    assert shot["lines"] == [] and "ATT" in shot["labels"].values()
+
+
+def test_a_frame_draws_the_labels_and_lines_a_team_gives():
+    import soccer_env
+
+    env = soccer_env.parallel_env(opponent="idle", render_mode="rgb_array", max_cycles=5)
+    env.reset(seed=0)
+    plain = env.render()
+    env.annotate(labels={1: "ATT"}, lines=[((0.0, 0.0), (0.5, 0.3))])
+    marked = env.render()
+    note = np.array([255, 235, 120])
+    assert not (plain == note).all(axis=2).any() and (marked == note).all(axis=2).sum() > 50
+    env.close()
