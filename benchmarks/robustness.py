@@ -98,7 +98,9 @@ def play_condition(spec: GameSpec):
             active = field.active[home * field.n : (home + 1) * field.n]
             filled[0] &= expected_roles(active) <= set(decision.roles)
 
-    result = play_match(team, spec.away, seed=spec.seed, max_cycles=steps, home_side=spec.home_side, on_step=on_step)
+    result = play_match(
+        team, spec.away, seed=spec.seed, max_cycles=steps, home_side=spec.home_side, on_step=on_step
+    )
     result.home_stats = {"roles_always_filled": filled[0]}
     return result
 
@@ -132,7 +134,9 @@ def plot(rows: list[dict], path: str) -> None:
     fig, ax = plt.subplots(figsize=(8, 4.5))
     labels = list(dict.fromkeys(r["label"] for r in rows))
     for j, opponent in enumerate(OPPONENTS):
-        mine = [next(r for r in rows if r["label"] == label and r["opponent"] == opponent) for label in labels]
+        mine = [
+            next(r for r in rows if r["label"] == label and r["opponent"] == opponent) for label in labels
+        ]
         x = np.arange(len(labels)) + (j - 0.5) * 0.3
         means = np.array([r["mean_gd"] for r in mine])
         err = np.array([[r["mean_gd"] - r["ci_low"], r["ci_high"] - r["mean_gd"]] for r in mine]).T
@@ -158,7 +162,10 @@ def main() -> None:
     args = ap.parse_args()
     plan = [(c, o, specs(c, o, args.games, args.minutes, args.seed)) for c in CONDITIONS for o in OPPONENTS]
     report = run_games(
-        [s for *_, group in plan for s in group], workers=args.workers, results_path=args.results, game=play_condition
+        [s for *_, group in plan for s in group],
+        workers=args.workers,
+        results_path=args.results,
+        game=play_condition,
     )
     results = iter(report.results)
     rows = []
@@ -183,14 +190,19 @@ def main() -> None:
                 "roles_always_filled": filled,
             }
         )
-        print(f"{condition.label:34s} {opponent:9s} {len(gd):5d} {mean:+7.2f} [{lo:+6.2f}, {hi:+6.2f}]   {filled}")
+        print(
+            f"{condition.label:34s} {opponent:9s} {len(gd):5d} {mean:+7.2f} [{lo:+6.2f}, {hi:+6.2f}]   {filled}"
+        )
     intact = {r["opponent"]: r["mean_gd"] for r in rows if r["label"] == "intact"}
     graceful = all(
         r["mean_gd"] >= intact[r["opponent"]] - 1.0
         for r in rows
-        if (r["robots_lost"] == 1 and not r["message_loss"]) or (r["message_loss"] == 0.3 and not r["robots_lost"])
+        if (r["robots_lost"] == 1 and not r["message_loss"])
+        or (r["message_loss"] == 0.3 and not r["robots_lost"])
     )
-    print(f"every condition with one robot lost or 30% message loss within 1.0 of the intact team: {graceful}")
+    print(
+        f"every condition with one robot lost or 30% message loss within 1.0 of the intact team: {graceful}"
+    )
     if args.plot:
         plot(rows, args.plot)
     print(json.dumps({"conditions": [{k: v for k, v in r.items() if k != "label"} for r in rows]}))
