@@ -10,29 +10,26 @@ is skipped, reported in ``RunReport.skipped`` with its line number, and its game
 the file's other lines are kept. A results file that cannot be written fails before any game.
 A game that raises, or whose worker process dies, is retried ``retries`` times on a fresh worker;
 after that it is reported in ``RunReport.failed`` and the other games go on. Worker processes die
-with the process that started them, even under ``kill -9`` (``worker_pool``).
+with the process that started them, even under ``kill -9`` (experiments/pool.py says how).
+``play_games`` streams: it reads specs and yields results one at a time, so a series of any
+length holds only the games in flight.
 """
 
 from __future__ import annotations
 
-import ctypes
 import dataclasses
 import json
 import os
-import signal
-import socket
-import sys
+import stat
 import tempfile
-import threading
-from collections.abc import Callable
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from concurrent.futures.process import BrokenProcessPool
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import asdict, dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
 
 from soccer_env.config import FieldConfig
 from soccer_env.match import MatchResult, play_match
+
+from experiments.pool import Failure, Task, run_tasks
 
 
 @dataclass(frozen=True)
@@ -104,6 +101,11 @@ def series_specs(
     ]
 
 
+def steps_of(spec: GameSpec) -> int:
+    """The steps the game of ``spec`` lasts."""
+    return spec.field_config.max_cycles if spec.max_cycles is None else spec.max_cycles
+
+
 def play_game(spec: GameSpec) -> MatchResult:
     """Play one game from its spec (the function workers run)."""
     return play_match(
@@ -134,9 +136,6 @@ class RunReport:
     played again."""
 
 
-RESULT_FIELDS = tuple(f.name for f in dataclasses.fields(MatchResult))
-
-
 def _result_of(line: bytes) -> tuple[str, MatchResult]:
     """One line of a results file as (game key, result); ValueError saying what is wrong."""
     try:
@@ -148,23 +147,7 @@ def _result_of(line: bytes) -> tuple[str, MatchResult]:
     row = row if isinstance(row, dict) else {}
     if not (isinstance(row.get("key"), str) and isinstance(row.get("result"), dict)):
         raise ValueError('expected a JSON object with "key" (a string) and "result" (an object)')
-    result = row["result"]
-    missing = [name for name in RESULT_FIELDS if name not in result]
-    extra = sorted(set(result) - set(RESULT_FIELDS))
-    if missing or extra:
-        raise ValueError(
-            f"result: missing fields {missing}" if missing else f"result: unknown fields {extra}"
-        )
-    try:
-        result = {
-            **result,
-            "score": tuple(result["score"]),
-            "kicks": tuple(result["kicks"]),
-            "goal_times": [tuple(g) for g in result["goal_times"]],
-        }
-    except TypeError as err:
-        raise ValueError(f"result: {err}") from None
-    return row["key"], MatchResult(**result)
+    return row["key"], MatchResult.from_dict(row["result"])
 
 
 def _load(path: Path, skipped: list[str]) -> dict[str, MatchResult]:
@@ -207,11 +190,16 @@ def _append(path: Path, spec: GameSpec, result: MatchResult) -> None:
 
 def check_writable(path: str | Path, what: str, folder: bool = False) -> None:
     """Fail early if ``path`` cannot be written: a ValueError naming ``what`` and the path. ``path``
-    is a file (with ``folder``, a folder); missing folders on the way are made."""
+    is a regular file (with ``folder``, a folder), or nothing yet; missing folders on the way are
+    made. A device, a FIFO or a socket is refused: reading /dev/zero never ends."""
     path = Path(path)
     if path.exists() and path.is_dir() != folder:
         kinds = ("file", "folder") if folder else ("folder", "file")
         raise ValueError(f"{what} {path} is a {kinds[0]}: expected a {kinds[1]}")
+    if path.exists() and not folder and not stat.S_ISREG(path.stat().st_mode):
+        raise ValueError(
+            f"{what} {path} is not a regular file (a device, a FIFO or a socket): expected a file"
+        )
     home = path if folder else path.parent
     ancestor = home
     while not ancestor.exists():
@@ -238,162 +226,75 @@ def run_games(
 ) -> RunReport:
     """Play every game of ``specs`` and return their results in order.
 
-    ``workers`` > 1 uses that many processes; ``ray_address`` ("auto" or "host:port") runs the
-    games as Ray tasks instead. ``on_result`` is called in this process after each game, in the
-    order they finish (for progress bars). ``game`` is the function that plays a spec.
+    ``workers`` > 1 uses that many processes (at most what the machine holds: pool.worker_cap);
+    ``ray_address`` ("auto" or "host:port") runs the games as Ray tasks instead. ``on_result`` is
+    called in this process after each game, in the order they finish (for progress bars).
+    ``game`` is the function that plays a spec.
     """
-    if workers < 1:
-        raise ValueError(f"workers must be at least 1, got {workers}")
-    path = Path(results_path) if results_path is not None else None
     report = RunReport(results=[None] * len(specs))
-    if path is not None:
-        check_writable(path, "results file")
-    done = _load(path, report.skipped) if path is not None else {}
-    todo: dict[str, list[int]] = {}
+    where: dict[str, list[int]] = {}
     for i, spec in enumerate(specs):
-        if spec.key in done:
-            report.results[i] = done[spec.key]
-            report.resumed += 1
-        else:
-            todo.setdefault(spec.key, []).append(i)
-    pending = {key: specs[idx[0]] for key, idx in todo.items()}
-
-    def finish(spec: GameSpec, result: MatchResult) -> None:
-        for i in todo[spec.key]:
+        where.setdefault(spec.key, []).append(i)
+    for spec, result in play_games(specs, workers, results_path, retries, ray_address, game, report):
+        for i in where[spec.key]:
             report.results[i] = result
-        if path is not None:
-            _append(path, spec, result)
-        if on_result is not None:
+        if on_result is not None and result is not None:
             on_result(spec, result)
-
-    def failed_attempt(spec: GameSpec, error: BaseException) -> bool:
-        """Count a failed attempt; True if the game may be tried again."""
-        report.retried[spec.key] = report.retried.get(spec.key, 0) + 1
-        if report.retried[spec.key] > retries:
-            report.failed[spec.key] = f"{type(error).__name__}: {error}"
-            return False
-        return True
-
-    if ray_address is not None:
-        _run_on_ray(pending, ray_address, retries, game, finish, report)
-    elif workers == 1:
-        for spec in pending.values():
-            while True:
-                try:
-                    result = game(spec)
-                except Exception as err:  # noqa: BLE001  (reported, and the other games go on)
-                    if not failed_attempt(spec, err):
-                        break
-                    continue
-                finish(spec, result)  # outside the try: failing to save a result is not a failed game
-                break
-    else:
-        _run_in_processes(list(pending.values()), workers, game, finish, failed_attempt, report.retried)
-    for key in report.failed:
-        report.retried.pop(key, None)
     return report
 
 
-def _run_in_processes(
-    specs: list[GameSpec], workers: int, game, finish, failed_attempt, retried: dict[str, int]
-) -> None:
-    lost = _pool_round(specs, workers, game, finish, failed_attempt)
-    # a dead worker takes every game still in its pool down with it: replay each of those alone,
-    # so that a crash is charged to the game that caused it
-    for spec in lost:
-        retried[spec.key] = retried.get(spec.key, 0) + 1
-        while _pool_round([spec], 1, game, finish, failed_attempt) and failed_attempt(
-            spec, BrokenProcessPool("its worker process died")
-        ):
-            pass
+def play_games(
+    specs: Iterable[GameSpec],
+    workers: int = 1,
+    results_path: str | Path | None = None,
+    retries: int = 1,
+    ray_address: str | None = None,
+    game: Callable[[GameSpec], MatchResult] = play_game,
+    report: RunReport | None = None,
+) -> Iterator[tuple[GameSpec, MatchResult | None]]:
+    """Each game of ``specs`` with its result (None if it failed every attempt), the resumed ones
+    first, the others as they finish; a game that comes twice is played once. ``report`` (if
+    given) gathers what was resumed, retried, skipped and failed."""
+    if not (isinstance(workers, int) and workers >= 1):
+        raise ValueError(f"workers: expected a whole number >= 1, got {workers!r}")
+    report = report if report is not None else RunReport(results=[])
+    path = Path(results_path) if results_path is not None else None
+    if path is not None:
+        check_writable(path, "results file")
+    done = _load(path, report.skipped) if path is not None else {}
+    seen: set[str] = set()
 
+    def todo() -> Iterator[Task]:
+        for spec in specs:
+            if spec.key in seen:
+                continue
+            seen.add(spec.key)
+            found = done.pop(spec.key, None)
+            if found is not None and (found.seed, found.home_side, found.steps) != (
+                spec.seed,
+                spec.home_side,
+                steps_of(spec),
+            ):
+                report.skipped.append(
+                    f"{path}: the line of game {spec.key} holds another game's result: played again"
+                )
+                found = None
+            if found is not None:
+                report.resumed += 1
+                resumed.append((spec, found))
+                continue
+            yield Task(spec.key, game, (spec,))
 
-def _pool_round(specs: list[GameSpec], workers: int, game, finish, failed_attempt) -> list[GameSpec]:
-    """Play ``specs`` in one pool of worker processes; return the games lost to a dead worker."""
-    lost: list[GameSpec] = []
-    with worker_pool(workers) as pool:
-        running = {pool.submit(game, spec): spec for spec in specs}
-        while running:
-            finished, _ = wait(running, return_when=FIRST_COMPLETED)
-            for fut in finished:
-                spec = running.pop(fut)
-                try:
-                    result = fut.result()
-                except BrokenProcessPool:
-                    lost.append(spec)
-                except Exception as err:  # noqa: BLE001  (reported, and the other games go on)
-                    if not failed_attempt(spec, err):
-                        continue
-                    if lost:
-                        lost.append(spec)
-                    else:
-                        running[pool.submit(game, spec)] = spec
-                else:
-                    finish(spec, result)
-    return lost
-
-
-PR_SET_PDEATHSIG = 1  # linux/prctl.h
-
-
-def die_with_parent(parent: int) -> None:
-    """Make this (worker) process end when process ``parent`` does, even under ``kill -9``: on Linux
-    the kernel sends SIGKILL at the parent's death (prctl PR_SET_PDEATHSIG); everywhere a watcher
-    thread exits as soon as the parent is gone (the process is re-parented)."""
-    if sys.platform.startswith("linux"):
-        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-    if os.getppid() != parent:  # the parent died before the line above took effect
-        os._exit(1)
-
-    def watch() -> None:
-        while os.getppid() == parent:
-            threading.Event().wait(1.0)
-        os._exit(1)
-
-    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
-
-
-def worker_pool(workers: int) -> ProcessPoolExecutor:
-    """A pool of ``workers`` processes that die with this one. Spawned, not forked: a worker starts
-    clean whatever the parent has imported or opened."""
-    return ProcessPoolExecutor(
-        max_workers=workers,
-        mp_context=get_context("spawn"),
-        initializer=die_with_parent,
-        initargs=(os.getpid(),),
-    )
-
-
-def check_ray_address(address: str, timeout: float = 5.0) -> None:
-    """A host:port address must accept a connection within ``timeout`` seconds (ray.init would
-    wait minutes): a RuntimeError naming the address. "auto" and ray:// addresses are Ray's."""
-    if address == "auto" or "://" in address:
-        return
-    host, sep, port = address.rpartition(":")
-    if not sep or not port.isdigit():
-        raise ValueError(f"--ray-address {address!r}: expected auto, host:port or ray://host:port")
-    try:
-        socket.create_connection((host, int(port)), timeout=timeout).close()
-    except OSError as err:
-        raise RuntimeError(f"no Ray cluster answers at {address}: {err.strerror or err}") from None
-
-
-def _run_on_ray(pending: dict[str, GameSpec], address: str, retries: int, game, finish, report) -> None:
-    try:
-        import ray
-    except ImportError as err:
-        raise RuntimeError("--ray-address needs Ray: pip install 'marketsoccer[ray]'") from err
-    if not ray.is_initialized():
-        check_ray_address(address)
-        ray.init(address=address, log_to_driver=False)
-    remote = ray.remote(max_retries=retries, retry_exceptions=True)(game)
-    refs = {remote.remote(spec): spec for spec in pending.values()}
-    while refs:
-        ready, _ = ray.wait(list(refs), num_returns=1)
-        spec = refs.pop(ready[0])
-        try:
-            result = ray.get(ready[0])
-        except Exception as err:  # noqa: BLE001  (Ray already retried it)
-            report.failed[spec.key] = f"{type(err).__name__}: {err}"
+    resumed: list[tuple[GameSpec, MatchResult]] = []
+    for task, outcome in run_tasks(todo(), workers, retries, ray_address):
+        yield from resumed
+        resumed.clear()
+        spec = task.args[0]
+        if isinstance(outcome, Failure):
+            report.failed[spec.key] = outcome.error
+            yield spec, None
             continue
-        finish(spec, result)
+        if path is not None:
+            _append(path, spec, outcome)  # before it is counted: a crash after this loses nothing
+        yield spec, outcome
+    yield from resumed

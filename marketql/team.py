@@ -24,7 +24,7 @@ from soccer_env.sensing import TeamView
 from soccer_env.teams import Team
 
 from learners import QLambdaAgent, checkpoint
-from market.config import MarketConfig
+from market.config import VARIANTS, MarketConfig
 from market.coordinator import ATTACKER_ONLY, MARKET_ROLES, cost_high, market_state, played_roles
 from market.engine import Market
 from market.roles import N_ACTIONS, Role, as_action
@@ -42,7 +42,7 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
     if not path.is_file():
         raise FileNotFoundError(
             f"MarketQL checkpoint {path} not found (`marketsoccer train` writes "
-            f"them to RUN/checkpoints/games_NNNNN.npz)"
+            f"them to RUN/seed_K/checkpoints/games_NNNNN.npz)"
         )
     _, meta = checkpoint.read(path)  # its errors name the file
     stored = meta.get("extra", {}).get("train_config")
@@ -64,6 +64,13 @@ def load_policy(path) -> tuple[QLambdaAgent, TrainConfig]:
     found = checkpoint.first_difference(expected, {key: meta.get(key) for key in expected})
     if found:
         raise ValueError(f"checkpoint {path} does not match MarketQL's state and roles: {found}")
+    plays = json.loads(json.dumps(dataclasses.asdict(VARIANTS["paper"])))
+    found = checkpoint.first_difference(plays, meta["extra"].get("plays"))
+    if found:
+        raise ValueError(
+            f"checkpoint {path} was trained with other plays than MarketTeam's ({found}): "
+            f"its roles would be played by other motions; train it again"
+        )
     agent = QLambdaAgent.from_checkpoint(
         path, rng=0, config=dataclasses.replace(train_config.qlambda(), epsilon=0.0)
     )
@@ -95,6 +102,8 @@ class MarketQLTeam(Team):
         self.shared_role = dict.fromkeys(SITUATIONS, 0)
         self.doubled = {s: dict.fromkeys(ROLE_NAMES, 0) for s in SITUATIONS}
         self.roles = {s: dict.fromkeys(ROLE_NAMES, 0) for s in SITUATIONS}
+        self.market_role = dict.fromkeys(SITUATIONS, 0)
+        self.q_spread = dict.fromkeys(SITUATIONS, 0.0)
 
     def act(self, view: TeamView) -> np.ndarray:
         decision = self.market.decide(view)
@@ -108,14 +117,17 @@ class MarketQLTeam(Team):
         """Every field player's role for the next decision, and the game's role statistics."""
         states = market_state(view, self.market, self.cost_high)
         passive = []
+        situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]
         for k, (agent, state) in enumerate(zip(self.agents, states), start=1):
             primary = market_roles[k] == Role.ATTACKER
+            q = agent.q_values(state)
             self.chosen[k] = Role(
                 agent.greedy_action(state, ATTACKER_ONLY if primary else None, as_action(market_roles[k]))
             )
             if market_roles[k] not in MARKET_ROLES:
                 passive.append(self.chosen[k].name)
-        situation = SITUATIONS[0] if view.ball[0] > 0 else SITUATIONS[1]
+                self.market_role[situation] += self.chosen[k] == market_roles[k]
+                self.q_spread[situation] += float(q.max() - q.min())
         self.decisions[situation] += 1
         self.shared_role[situation] += len(passive) != len(set(passive))
         for role in set(passive):
@@ -126,12 +138,17 @@ class MarketQLTeam(Team):
     def stats(self) -> dict:
         """Counts over this game's decisions, by situation: ``decisions``; ``shared_role``, those in
         which two or more passive players took one role; ``doubled``, those in which a given role
-        was taken by two or more; ``roles``, the passive players' choices of each role."""
+        was taken by two or more; ``roles``, the passive players' choices of each role;
+        ``market_role``, the passive choices that were the market's own role (a learner that only
+        copies the market makes all of them so); ``q_spread``, the sum over passive choices of the
+        spread of Q between the roles (how much the learner cares)."""
         return {
             "decisions": dict(self.decisions),
             "shared_role": dict(self.shared_role),
             "doubled": {s: dict(v) for s, v in self.doubled.items()},
             "roles": {s: dict(v) for s, v in self.roles.items()},
+            "market_role": dict(self.market_role),
+            "q_spread": dict(self.q_spread),
         }
 
 
@@ -159,6 +176,8 @@ def role_summary(stats: list[dict]) -> dict:
             "shared_role": shared / max(decisions, 1),
             "doubled": {r: c / max(decisions, 1) for r, c in doubled.items()},
             "role_share": {r: c / max(chosen, 1) for r, c in roles.items()},
+            "market_role": sum(total("market_role", s) for s in which) / max(chosen, 1),
+            "q_spread": sum(total("q_spread", s) for s in which) / max(chosen, 1),
         }
     return out
 

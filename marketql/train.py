@@ -1,24 +1,30 @@
 """Training MarketQL: Q(lambda) over CMAC chooses the passive players' roles of the market team.
 
 Read it top to bottom: the hyperparameters (``TrainConfig``), one training game
-(``play_training_game``), and the loop that plays games in rounds and keeps the run folder
-(``train``).
+(``play_training_game``), the run folder, the loop that plays games in rounds (``train``), and the
+learning curves (``evaluate`` and ``plot_learning_curve``).
 
 The learner sits behind ``market.parallel_env`` (MarketCoordinator): agents ``blue_1..blue_4``
-see the paper's 33-dimensional state and choose one of four roles; the goalie and the primary
-attacker stay with the market. The four players learn one weight table together (a team learning
-as one, as in keepaway).
+see the paper's 33-value state and choose one of four roles; the goalie and the primary attacker
+stay with the market. The four players learn one weight table together (a team learning as one,
+as in keepaway). The env's reward is the goals (+1, -1); the training adds an exactly
+potential-based shaping of the ball's progress, F = gamma^k Phi(s') - Phi(s) with
+Phi = ``shaping`` * ball x / half length, which leaves the best policies what they are (Ng, Harada
+and Russell 1999).
 
-Parallel games feed one learner deterministically: each round, ``workers`` games start from the
-same weights, each in its own process, and the round's weight changes are added in game order.
-With one worker this is plain online training.
+A run trains ``seeds`` learners, each its own, so its curves can be trusted across seeds. Each
+round, every seed plays ``workers`` games that start from its current weights, in parallel worker
+processes or on a Ray cluster, and adds their weight changes in game order: the same seed and
+``workers`` train the same weights however the games are spread. At every ``eval_every`` games
+(and before the first) the greedy policy of each seed is played against ``eval_opponents`` on
+held-out seeds; ``learning_curve.png`` shows their mean and 95% band across seeds.
 
-The run folder holds ``config.json``, ``metrics.jsonl`` (a line per game), ``checkpoints/`` (one
-per round, written atomically, each carrying this config and the package version) and
-``learning_curve.png``. ``resume`` continues from the last checkpoint without replaying a game,
-with the configuration stored in the folder: a different one is refused. A last checkpoint that
-cannot be read (cut by a crash, NaN weights) is passed over, with a warning, for the one before it;
-temporary files of interrupted saves are removed.
+The run folder: ``config.json``; per seed ``seed_K/metrics.jsonl`` (a line per game) and
+``seed_K/checkpoints/`` (atomic, each carrying this config, its count of games and the package
+version; the last ``keep_checkpoints`` and those of the curve's points are kept); ``evals.jsonl``
+(every evaluation game, resumable), ``curve.json`` and ``learning_curve.png``. ``resume``
+continues from each seed's last good checkpoint with the stored configuration: a different one is
+refused, and so is a checkpoint whose config or count is not the run's (a copy from another run).
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -34,30 +41,53 @@ from pathlib import Path
 
 import numpy as np
 
-from configs import check, instance, one_of, problem, real, setting, whole
-from soccer_env.config import PHYSICS
+from configs import Rule, check, one_of, problem, real, setting, whole
+from soccer_env.config import PHYSICS, FieldConfig
+from soccer_env.teams import team_spec
 
-from experiments.runner import MAX_MINUTES
+from experiments.pool import Failure, Task, run_tasks
+from experiments.runner import MAX_MINUTES, GameSpec, kwargs_of, run_games
+from experiments.stats import mean_ci
+from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, checkpoint, paper_tiling
 from learners.qlambda import ALGORITHMS
+from market import N_ACTIONS
+from market.config import VARIANTS
+from market.roles import as_action
 
 PROBABILITY = real(ge=0, le=1)
+TRAINING_SEEDS = 10_000_000
+"""Training games are played on seeds from here on, evaluation games from ``EVAL_SEEDS``: none
+is a seed of the paper's tables (0-99 and 1000-1099) or of the tuner (1,000,000-9,999,999)."""
+EVAL_SEEDS = 20_000_000
+
+
+NAMES = Rule(
+    lambda v: isinstance(v, str) and all(name.strip() for name in v.split(",")),
+    "team names separated by commas",
+)
 
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """Every choice of a training run. The paper gives the learner (Q(lambda), CMAC, the state, the
-    roles) and the opponent type (a moderate team); the rest is ours: docs/training.md says why."""
+    """Every choice of a training run. The paper gives the learner (Peng's Q(lambda), CMAC, the
+    state, the roles) and the opponent type (a moderate team); the rest is ours: docs/training.md
+    says why each default is what it is, with the runs behind it."""
 
-    opponent: str = setting(
-        "riy", "Training opponent; the paper found a moderate one trains best.", instance(str)
+    opponents: str = setting(
+        "riy",
+        """Training opponents, registered names separated by commas, one after the other game by
+        game (a curriculum); "market" trains against MarketTeam itself. The paper: a moderate team.""",
+        NAMES,
     )
-    games: int = setting(40, "Training games.", whole(ge=1, le=10**7))
-    minutes: float = setting(10.0, "Length of a training game.", real(gt=0, le=MAX_MINUTES))
-    seed: int = setting(0, "Seed of the run: the same seed and options train the same weights.", whole(ge=0))
+    games: int = setting(200, "Training games of each seed.", whole(ge=1, le=10**6))
+    seeds: int = setting(
+        3, "Learners trained, each on its own seed: the curves' spread.", whole(ge=1, le=100)
+    )
+    minutes: float = setting(10.0, "Length of a training game.", real(gt=0.05, le=MAX_MINUTES))
+    seed: int = setting(0, "The first learner's seed; the others follow it.", whole(ge=0, le=10**6))
     algorithm: str = setting(
-        "watkins",
-        """"watkins" or "peng" (the paper cites Peng and Williams); with the market's heuristic,
-        Watkins's learnt the better team (docs/training.md).""",
+        "peng",
+        """"peng" (the paper's: Peng and Williams 1996) or "watkins" (traces cut after exploring).""",
         one_of(*ALGORITHMS),
     )
     lambda_: float = setting(0.9, "Trace decay lambda.", PROBABILITY)
@@ -70,39 +100,45 @@ class TrainConfig:
     )
     epsilon_final: float = setting(0.01, "Exploration at the last game.", PROBABILITY)
     tiling: str = setting(
-        "fine", 'Tile preset of learners.paper_tiling: "fine" or "paper".', one_of("fine", "paper")
+        "paper",
+        """Tile preset of learners.paper_tiling: "paper" (four distance bands by quadrant, the
+        paper's quantisation) or "fine" (offset tilings of each object's distance and angle).""",
+        one_of("paper", "fine"),
     )
     decision_interval: int = setting(
         10,
-        """Field steps per role decision (the paper: 1, every step). A role held for 0.5 s has time to
-        show its worth; docs/training.md compares the two.""",
+        """Field steps per role decision (the paper: 1, every step): a semi-MDP step; a role held
+        for 0.5 s has time to show its worth.""",
         whole(ge=1, le=12_000),
     )
-    ball_progress_reward: float = setting(
+    shaping: float = setting(
         1.0,
-        """Shaping: reward per metre the ball moves towards the opponents' goal (0: goals only, a
-        reward a few times a game; docs/training.md compares).""",
-        real(ge=-1e3, le=1e3),
+        """Weight of the potential-based shaping, Phi = shaping * ball x / half length (0: goals
+        only, a reward a few times a game).""",
+        real(ge=0, le=100),
     )
     heuristic_weight: float = setting(
-        3.0,
-        """HAQL's heuristic weight (learners.QLambdaConfig.heuristic_weight): the greedy role is the
-        one maximising Q plus this for the role the market itself would give (0: plain Q(lambda), as
-        the paper). 3.0 is about the return of three metres of ball progress: the learner leaves the
-        market's role only where it has learnt that much better (docs/training.md).""",
+        0.0,
+        """HAQL's heuristic weight (learners.QLambdaConfig): the greedy role maximises Q plus this
+        for the role the market itself gives (0: plain Q(lambda), the paper's).""",
         real(ge=0, le=1e6),
     )
     physics: str = setting(
-        "soccerbots",
-        'The field\'s physics (soccer_env.FieldConfig.physics): "soccerbots" (its rules) or "rigid".',
-        one_of(*PHYSICS),
+        "soccerbots", "The field's physics: SoccerBots' rules or rigid bodies.", one_of(*PHYSICS)
     )
     workers: int = setting(
-        1,
-        """Games played in parallel per round, each in its own process. Part of the experiment: a
-        round's games all start from the same weights, so 2 workers train other weights than 1 (each
-        setting replays exactly).""",
-        whole(ge=1, le=1024),
+        2,
+        """Games of each seed per round, each from the round's starting weights, in parallel. Part of
+        the experiment: the same seed and workers train the same weights however they run.""",
+        whole(ge=1, le=64),
+    )
+    eval_every: int = setting(50, "Games between two points of the learning curve.", whole(ge=1, le=10**6))
+    eval_games: int = setting(
+        6, "Games a curve point plays against each evaluation opponent, from both ends.", whole(ge=0, le=1000)
+    )
+    eval_opponents: str = setting("riy,aikhomog", "Opponents of the curve's greedy games.", NAMES)
+    keep_checkpoints: int = setting(
+        3, "Checkpoints kept of each seed besides the curve's points (the newest).", whole(ge=1, le=10**6)
     )
 
     def __post_init__(self) -> None:
@@ -113,80 +149,88 @@ class TrainConfig:
             and self.epsilon_final > self.epsilon
         ):
             more.append(problem(self, "epsilon_final", f"<= epsilon ({self.epsilon})"))
+        if self.eval_games % 2:
+            more.append(problem(self, "eval_games", "an even number: each seed from both ends"))
         check(self, more)
 
-    def tile_coder(self):
-        """MarketQL's tiling of the state: the preset ``tiling`` over STATE_LAYOUT."""
-        from learners import StateLayout, paper_tiling
-
-        # the 33-value state of market_state; the nearest player's number, 1..4, is the category
-        return paper_tiling(self.tiling, StateLayout(n_categories=5))
+    def check_teams(self) -> None:
+        """Every opponent is a registered team (a ValueError naming the unknown one)."""
+        for name in self.opponent_list + self.eval_list:
+            team_spec(name)
 
     @property
-    def field_config(self):
-        """The FieldConfig of the training games."""
-        from soccer_env import FieldConfig
+    def opponent_list(self) -> list[str]:
+        return [name.strip() for name in self.opponents.split(",")]
 
+    @property
+    def eval_list(self) -> list[str]:
+        return [name.strip() for name in self.eval_opponents.split(",")]
+
+    @property
+    def field_config(self) -> FieldConfig:
         return FieldConfig(physics=self.physics)
 
     @property
     def steps(self) -> int:
         return self.field_config.cycles(self.minutes)
 
-    def qlambda(self, game: int = 0):
-        """The learner's hyperparameters for one game, epsilon on its schedule."""
-        from learners import QLambdaConfig
+    def tile_coder(self):
+        """MarketQL's tiling of the 33-value state; the nearest player's number, 1..4, is a category."""
+        return paper_tiling(self.tiling, StateLayout(n_categories=5))
 
+    def qlambda(self, game: int = 0) -> QLambdaConfig:
+        """The learner's hyperparameters for one game, epsilon on its schedule."""
         frac = game / max(self.games - 1, 1)
-        epsilon = self.epsilon + frac * (self.epsilon_final - self.epsilon)
         return QLambdaConfig(
             algorithm=self.algorithm,
             alpha=self.alpha,
             gamma=self.gamma,
             lambda_=self.lambda_,
-            epsilon=epsilon,
+            epsilon=self.epsilon + frac * (self.epsilon_final - self.epsilon),
             heuristic_weight=self.heuristic_weight,
         )
 
     def env_kwargs(self, game: int) -> dict:
-        """Games alternate ends, so the learner meets the field from both."""
+        """Games alternate ends, so the learner meets the field from both, and go through the
+        opponents in turn."""
+        opponents = self.opponent_list
         return {
-            "opponent": self.opponent,
+            "opponent": opponents[game % len(opponents)],
             "home_side": ("west", "east")[game % 2],
             "max_cycles": max(1, self.steps // self.decision_interval),
             "decision_interval": self.decision_interval,
             "field_config": self.field_config,
-            "ball_progress_reward": self.ball_progress_reward,
         }
 
-    def game_seed(self, game: int) -> int:
-        return self.seed * 100_003 + game
+    def game_seed(self, seed_index: int, game: int) -> int:
+        return TRAINING_SEEDS + (self.seed + seed_index) * 100_000 + game
+
+    def points(self) -> list[int]:
+        """The curve's points: games done at each evaluation (0, every eval_every, the last)."""
+        return sorted({*range(0, self.games, self.eval_every), self.games})
 
 
 # ---------------------------------------------------------------------- one training game
 _SESSION: dict = {}
-"""What a process keeps between games: the tile coder and the envs (never an agent's state)."""
+"""What a worker process keeps between games: the tile coder and the envs (never an agent's state)."""
 
 
-def _coder(config: TrainConfig):
+def coder_of(config: TrainConfig) -> TileCoder:
     """This process's tile coder for ``config`` (built once: its tables take a while)."""
     key = json.dumps(asdict(config), sort_keys=True)
     if _SESSION.get("key") != key:
-        from learners import TileCoder
-
         _SESSION.update(key=key, coder=TileCoder(config.tile_coder()), envs={})
     return _SESSION["coder"]
 
 
-def agents_for(config: TrainConfig, weights: np.ndarray | None, game: int, decisions: int) -> list:
-    """The four learning agents of training game ``game``, on one table starting from ``weights``
-    (a copy: the caller's array is left alone), with the game's epsilon and generators."""
-    from learners import QLambdaAgent
-    from market import N_ACTIONS
-
-    coder = _coder(config)
+def agents_for(
+    config: TrainConfig, weights, seed_index: int, game: int, decisions: int
+) -> list[QLambdaAgent]:
+    """The four learning agents of a training game, on one table starting from a copy of
+    ``weights`` (zeros for None), with the game's epsilon and generators."""
+    coder = coder_of(config)
     table = np.zeros((coder.n_features, N_ACTIONS)) if weights is None else np.array(weights, np.float64)
-    rngs = [np.random.default_rng([config.seed, game, k]) for k in range(4)]
+    rngs = [np.random.default_rng([config.seed + seed_index, game, k]) for k in range(4)]
     first = QLambdaAgent(coder, N_ACTIONS, config.qlambda(game), rng=rngs[0], weights=table)
     agents = [first] + [first.teammate(rng=rng) for rng in rngs[1:]]
     for agent in agents:
@@ -197,58 +241,63 @@ def agents_for(config: TrainConfig, weights: np.ndarray | None, game: int, decis
 def _env(config: TrainConfig, game: int):
     import market
 
-    _coder(config)
+    coder_of(config)
     kwargs = config.env_kwargs(game)
-    envs = _SESSION["envs"]
-    if kwargs["home_side"] not in envs:
-        envs[kwargs["home_side"]] = market.parallel_env(**kwargs)
-    return envs[kwargs["home_side"]]
+    key = (kwargs["opponent"], kwargs["home_side"])
+    if key not in _SESSION["envs"]:
+        _SESSION["envs"][key] = market.parallel_env(**kwargs)
+    return _SESSION["envs"][key]
 
 
-def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, decisions: int) -> dict:
-    """Play training game number ``game`` from ``weights``; return the weight change and the game's
-    figures. Everything is seeded from (config.seed, game): a game replays exactly."""
-    from market.roles import as_action  # the market's own role: the learner's heuristic
-
-    agents = agents_for(config, weights, game, decisions)
+def play_training_game(config: TrainConfig, seed_index: int, weights, game: int, decisions: int) -> dict:
+    """Training game ``game`` of seed ``seed_index`` from ``weights``: the weight change and the
+    game's figures. Everything is seeded from (seed, game): a game replays exactly."""
+    agents = agents_for(config, weights, seed_index, game, decisions)
     env = _env(config, game)
     names = env.possible_agents
     start = time.perf_counter()
-    obs, infos = env.reset(seed=config.game_seed(game))
+    obs, infos = env.reset(seed=config.game_seed(seed_index, game))
+    phi = config.shaping * env.view().ball[0] / env.field_config.half_length
     actions = {
-        a: agent.begin_episode(obs[a], infos[a]["action_mask"], as_action(infos[a]["role"]))
+        a: agent.begin_episode(obs[a], infos[a]["action_mask"], heuristic(infos[a]))
         for a, agent in zip(names, agents)
     }
-    shared = {"attack": [0, 0], "defence": [0, 0]}  # [decisions with two players in one role, decisions]
-    roles_taken = np.zeros(4, dtype=np.int64)
+    shared = {
+        "attack": [0, 0],
+        "defence": [0, 0],
+    }  # [decisions with two passive players in one role, decisions]
     while env.agents:
-        chosen = [actions[a] for a in names if not infos[a]["overridden"]]
+        passive = [actions[a] for a in names if not infos[a]["overridden"]]
         situation = "attack" if env.view().ball[0] > 0 else "defence"
-        shared[situation][0] += len(chosen) != len(set(chosen))
+        shared[situation][0] += len(passive) != len(set(passive))
         shared[situation][1] += 1
-        np.add.at(roles_taken, chosen, 1)
         obs, rewards, terms, truncs, infos = env.step(actions)
+        steps = max(infos[names[0]]["steps"], 1)
+        phi_next = config.shaping * env.view().ball[0] / env.field_config.half_length
+        shaped = config.gamma**steps * phi_next - phi  # potential-based: the best policies stay the best
+        phi = phi_next
         actions = {}
         for a, agent in zip(names, agents):
             nxt = agent.step(
-                rewards[a],
+                rewards[a] + shaped,
                 obs[a],
                 terms[a],
                 truncs[a],
                 infos[a]["action_mask"],
-                duration=max(infos[a]["steps"], 1),
-                heuristic=as_action(infos[a]["role"]),
+                steps,
+                heuristic(infos[a]),
             )
             if nxt is not None:
                 actions[a] = nxt
     seconds = time.perf_counter() - start
     score = infos[names[0]]["score"]
     return {
-        "delta": agents[0].weights - weights,
+        "delta": agents[0].weights - (0.0 if weights is None else weights),
         "decisions": sum(agent.decisions for agent in agents) // len(agents),
         "record": {
             "game": game,
-            "seed": config.game_seed(game),
+            "seed": config.game_seed(seed_index, game),
+            "opponent": config.env_kwargs(game)["opponent"],
             "home_side": config.env_kwargs(game)["home_side"],
             "goals_for": score["blue"],
             "goals_against": score["red"],
@@ -256,44 +305,74 @@ def play_training_game(config: TrainConfig, weights: np.ndarray, game: int, deci
             "epsilon": agents[0].epsilon,
             "shared_role_attack": shared["attack"][0] / max(shared["attack"][1], 1),
             "shared_role_defence": shared["defence"][0] / max(shared["defence"][1], 1),
-            "role_share": (roles_taken / max(roles_taken.sum(), 1)).round(4).tolist(),
-            "steps_per_s": config.steps / seconds,
             "seconds": seconds,
         },
     }
 
 
+def heuristic(info: dict) -> int | None:
+    """The market's own role for a player: the learner's heuristic (HAQL), when it has a weight."""
+    return as_action(info["role"])
+
+
 # ---------------------------------------------------------------------- the run folder
-def checkpoint_path(run: Path, games_done: int) -> Path:
-    return run / "checkpoints" / f"games_{games_done:05d}.npz"
+def seed_dir(run: Path, seed_index: int) -> Path:
+    return Path(run) / f"seed_{seed_index}"
 
 
-def checkpoints(run: Path) -> list[Path]:
-    """The run's checkpoints, oldest first."""
-    return sorted((run / "checkpoints").glob("games_*.npz"))
+def checkpoint_path(run: Path, seed_index: int, games_done: int) -> Path:
+    return seed_dir(run, seed_index) / "checkpoints" / f"games_{games_done:05d}.npz"
+
+
+def checkpoints(run: Path, seed_index: int) -> list[Path]:
+    """A seed's checkpoints, oldest first."""
+    return sorted((seed_dir(run, seed_index) / "checkpoints").glob("games_*.npz"))
 
 
 def save_checkpoint(
-    run: Path, config: TrainConfig, weights: np.ndarray, games_done: int, decisions: int
+    run: Path, config: TrainConfig, seed_index: int, weights, games_done: int, decisions: int
 ) -> Path:
-    """Atomic, and carrying the run's config and the package version (learners' checkpoint format)."""
-    agent = agents_for(config, weights, max(games_done - 1, 0), decisions)[0]
-    path = checkpoint_path(run, games_done)
+    """Atomic, and carrying the run's config, the plays it trained with, its count and the version."""
+    agent = agents_for(config, weights, seed_index, max(games_done - 1, 0), decisions)[0]
+    path = checkpoint_path(run, seed_index, games_done)
     path.parent.mkdir(parents=True, exist_ok=True)
-    agent.save(
-        path,
-        extra={
-            "train_config": asdict(config),
-            "games_done": games_done,
-            "package_version": version("marketsoccer"),
-        },
-    )
+    extra = {
+        "train_config": asdict(config),
+        "seed_index": seed_index,
+        "games_done": games_done,
+        "plays": asdict(VARIANTS["paper"]),
+        "package_version": version("marketsoccer"),
+    }
+    agent.save(path, extra=extra)
     return path
+
+
+def prune(run: Path, config: TrainConfig, seed_index: int) -> None:
+    """Keep the newest ``keep_checkpoints`` of a seed and those at the curve's points."""
+    points = set(config.points())
+    found = checkpoints(run, seed_index)
+    for path in found[: -config.keep_checkpoints]:
+        if int(path.stem.split("_")[1]) not in points:
+            path.unlink(missing_ok=True)
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """A file replaced whole or not at all (a kill leaves the old one)."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def stored_config(run: Path) -> TrainConfig:
     """The configuration a run folder was started with; a ValueError naming the file if unreadable."""
-    path = run / "config.json"
+    path = Path(run) / "config.json"
     try:
         return TrainConfig(**json.loads(path.read_text()))
     except FileNotFoundError:
@@ -302,18 +381,23 @@ def stored_config(run: Path) -> TrainConfig:
         raise ValueError(f"{path}: not a training configuration ({err})") from None
 
 
-def last_good_checkpoint(run: Path, config: TrainConfig, warn: Callable[[str], None]):
-    """Weights, games done and decisions of the run's newest readable checkpoint, passing over (with
-    a warning each) those a crash or a disk left unreadable; (None, 0, 0) when there is none."""
-    from learners import checkpoint
-    from market import N_ACTIONS
-
-    shape = (_coder(config).n_features, N_ACTIONS)
-    for path in reversed(checkpoints(run)):
+def last_good_checkpoint(run: Path, config: TrainConfig, seed_index: int, warn: Callable[[str], None]):
+    """Weights, games done and decisions of a seed's newest good checkpoint, passing over (with a
+    warning each) those a crash or a disk left unreadable and those that are not this run's (another
+    config, or a count that is not its name's); (None, 0, 0) when there is none."""
+    shape = (coder_of(config).n_features, N_ACTIONS)
+    for path in reversed(checkpoints(run, seed_index)):
         try:
             arrays, meta = checkpoint.read(path)
             weights = checkpoint.weights(path, arrays, shape)
-            done, decisions = int(meta["extra"]["games_done"]), int(meta["decisions"])
+            extra = meta.get("extra", {})
+            done, decisions = int(extra["games_done"]), int(meta["decisions"])
+            if extra.get("train_config") != json.loads(json.dumps(asdict(config))):
+                raise ValueError(f"checkpoint {path} was trained with another configuration than this run's")
+            if done != int(path.stem.split("_")[1]) or extra.get("seed_index") != seed_index:
+                raise ValueError(
+                    f"checkpoint {path} says {done} games of seed {extra.get('seed_index')}, not its name's"
+                )
         except (ValueError, KeyError, TypeError) as err:
             message = str(err) if str(path) in str(err) else f"checkpoint {path}: {type(err).__name__}: {err}"
             warn(f"{message}: passed over for the checkpoint before it")
@@ -322,127 +406,256 @@ def last_good_checkpoint(run: Path, config: TrainConfig, warn: Callable[[str], N
     return None, 0, 0
 
 
-def read_run(run: Path, warn: Callable[[str], None] = lambda message: None):
-    """The run's config, and the weights, games done and decisions of its last good checkpoint."""
-    config = stored_config(run)
-    return (config, *last_good_checkpoint(run, config, warn))
-
-
 def contradictions(stored: TrainConfig, config: TrainConfig) -> list[tuple[str, object, object]]:
     """(field, stored value, given value) wherever ``config`` differs from the run's ``stored`` one."""
-    names = [f.name for f in dataclasses.fields(TrainConfig)]
-    pairs = [(n, getattr(stored, n), getattr(config, n)) for n in names]
-    return [(n, was, now) for n, was, now in pairs if was != now]
+    pairs = [
+        (f.name, getattr(stored, f.name), getattr(config, f.name)) for f in dataclasses.fields(TrainConfig)
+    ]
+    return [(name, was, now) for name, was, now in pairs if was != now]
+
+
+def read_metrics(run: Path, seed_index: int, done: int) -> list[dict]:
+    """A seed's records of its first ``done`` games; the file rewritten atomically to hold just
+    those (the games after the last checkpoint are played again). A damaged line is a ValueError
+    naming the file, the line and the way out."""
+    path = seed_dir(run, seed_index) / "metrics.jsonl"
+    lines = path.read_text().splitlines() if path.exists() else []
+    records = []
+    for number, line in enumerate(lines[:done], start=1):
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            raise ValueError(
+                f"{path} line {number} is damaged: delete the line (its game is then played again) or train into another --out"
+            ) from None
+    if len(lines) != len(records):
+        write_atomically(path, "".join(json.dumps(r) + "\n" for r in records))
+    return records
+
+
+# ---------------------------------------------------------------------- the loop
+@dataclass
+class Learner:
+    """One seed's training, as it stands between rounds."""
+
+    index: int
+    weights: np.ndarray
+    done: int
+    decisions: int
+    records: list[dict]
+
+
+def start_run(
+    config: TrainConfig | None, run: Path, resume: bool, warn: Callable[[str], None]
+) -> tuple[TrainConfig, list[Learner]]:
+    """The run's config and its learners: a new run (nothing written before the config and its teams
+    are known good) or the stored one, each seed at its last good checkpoint."""
+    run = Path(run)
+    if resume:
+        stored = stored_config(run)
+        if config is not None and contradictions(stored, config):
+            differ = "; ".join(f"{n} {was!r}, not {now!r}" for n, was, now in contradictions(stored, config))
+            raise ValueError(
+                f"{run} holds a run with another configuration ({differ}): resume it with its own, or train into another folder"
+            )
+        config = stored
+    else:
+        if config is None:
+            raise ValueError("a new training run needs a TrainConfig")
+        if (run / "config.json").exists():
+            raise FileExistsError(f"{run} already holds a training run: use --resume, or another --out")
+    config.check_teams()
+    if not resume:
+        run.mkdir(parents=True, exist_ok=True)
+        write_atomically(run / "config.json", json.dumps(asdict(config), indent=2) + "\n")
+    learners = []
+    for k in range(config.seeds):
+        folder = seed_dir(run, k) / "checkpoints"
+        if folder.is_dir():
+            for tmp in checkpoint.remove_temporary(folder):
+                warn(f"removed {tmp}, left by a save that was interrupted")
+        weights, done, decisions = last_good_checkpoint(run, config, k, warn)
+        if weights is None:
+            weights = np.zeros((coder_of(config).n_features, N_ACTIONS))
+            save_checkpoint(run, config, k, weights, 0, 0)  # the curve's first point: nothing learnt
+        learners.append(Learner(k, weights, done, decisions, read_metrics(run, k, done)))
+    return config, learners
 
 
 def train(
     config: TrainConfig | None,
     run: Path,
     resume: bool = False,
-    on_game: Callable[[dict], None] | None = None,
+    on_game: Callable[[int, dict], None] | None = None,
     on_warning: Callable[[str], None] | None = None,
-) -> list[dict]:
-    """Train (or, with ``resume``, continue) the run in folder ``run``; return every game's record.
-
-    Resuming uses the configuration stored in ``run`` (``config`` may be None); a ``config`` that
-    differs from it is a ValueError listing the differences. ``on_warning`` hears of checkpoints
-    passed over and temporary files removed (default: nothing is said)."""
-    run = Path(run)
+    ray_address: str | None = None,
+    processes: int | None = None,
+) -> list[list[dict]]:
+    """Train (or, with ``resume``, continue) the run in folder ``run``; return each seed's records.
+    ``on_game(seed_index, record)`` hears of every game as its round is saved; ``processes``
+    (default: one a game of a round, as many as the machine holds) run the rounds' games."""
     warn = on_warning or (lambda message: None)
-    metrics = run / "metrics.jsonl"
-    if resume:
-        stored = stored_config(run)
-        if config is not None and contradictions(stored, config):
-            raise ValueError(
-                f"{run} holds a run with another configuration ("
-                + "; ".join(
-                    f"{name} {was!r}, not {now!r}" for name, was, now in contradictions(stored, config)
-                )
-                + "): resume it with its own, or train into another folder"
+    config, learners = start_run(config, run, resume, warn)
+    run = Path(run)
+    while any(learner.done < config.games for learner in learners):
+        tasks = [
+            Task(
+                f"{learner.index}/{game}",
+                play_training_game,
+                (config, learner.index, learner.weights, game, learner.decisions),
             )
-        config = stored
-        weights, done, decisions = last_good_checkpoint(run, config, warn)
-        lines = metrics.read_text().splitlines() if metrics.exists() else []
-        metrics.write_text("".join(line + "\n" for line in lines[:done]))  # games past the checkpoint replay
-    else:
-        if config is None:
-            raise ValueError("a new training run needs a TrainConfig")
-        if (run / "config.json").exists():
-            raise FileExistsError(f"{run} already holds a training run: use --resume, or another --out")
-        run.mkdir(parents=True, exist_ok=True)
-        (run / "config.json").write_text(json.dumps(asdict(config), indent=2) + "\n")
-        weights, done, decisions = None, 0, 0
-    if (run / "checkpoints").is_dir():
-        from learners import checkpoint
-
-        for tmp in checkpoint.remove_temporary(run / "checkpoints"):
-            warn(f"removed {tmp}, left by a save that was interrupted")
-    if weights is None:
-        weights = agents_for(config, None, 0, 0)[0].weights
-    records = [json.loads(line) for line in metrics.read_text().splitlines()] if metrics.exists() else []
-
-    pool = None
-    if config.workers > 1:
-        from experiments.runner import worker_pool
-
-        pool = worker_pool(config.workers)
-    try:
-        while done < config.games:
-            batch = list(range(done, min(done + config.workers, config.games)))
-            if pool is None:
-                outcomes = [play_training_game(config, weights, g, decisions) for g in batch]
-            else:
-                futures = [pool.submit(play_training_game, config, weights, g, decisions) for g in batch]
-                outcomes = [f.result() for f in futures]
-            for outcome in outcomes:  # in game order, so the sum is the same however the round ran
-                weights = weights + outcome["delta"]
-            decisions = max(o["decisions"] for o in outcomes)
-            done = batch[-1] + 1
-            # metrics first: a crash before the checkpoint replays these games and trims their lines
-            with metrics.open("a") as f:
-                for outcome in outcomes:
-                    f.write(json.dumps(outcome["record"]) + "\n")
-                f.flush()
-                os.fsync(f.fileno())
-            save_checkpoint(run, config, weights, done, decisions)
-            for outcome in outcomes:
-                records.append(outcome["record"])
-                if on_game is not None:
-                    on_game(outcome["record"])
-    finally:
-        if pool is not None:
-            pool.shutdown(cancel_futures=True)
-    plot_learning_curve(records, run / "learning_curve.png", config)
-    return records
+            for learner in learners
+            for game in range(learner.done, min(learner.done + config.workers, config.games))
+        ]
+        outcomes = {}
+        for task, outcome in run_tasks(tasks, processes or len(tasks), retries=1, ray_address=ray_address):
+            if isinstance(outcome, Failure):
+                raise RuntimeError(
+                    f"training game {task.key} (seed/game) failed after a retry: {outcome.error}"
+                )
+            outcomes[task.key] = outcome
+        for learner in learners:
+            mine = [
+                outcomes[key]
+                for key in sorted(outcomes, key=lambda key: int(key.split("/")[1]))
+                if key.startswith(f"{learner.index}/")
+            ]
+            if mine:
+                finish_round(run, config, learner, mine, on_game)
+    for learner in learners:
+        prune(run, config, learner.index)
+    return [learner.records for learner in learners]
 
 
-def plot_learning_curve(records: list[dict], path: Path, config: TrainConfig) -> None:
-    """Goal difference per training game with a running mean, and the shared-role rates."""
+def finish_round(run: Path, config: TrainConfig, learner: Learner, outcomes: list[dict], on_game) -> None:
+    """A round of one seed: its weight changes added in game order, its records appended, then its
+    checkpoint (a crash between the two replays the round's games and trims their lines)."""
+    for outcome in outcomes:
+        learner.weights = learner.weights + outcome["delta"]
+    learner.decisions = max(o["decisions"] for o in outcomes)
+    learner.done += len(outcomes)
+    metrics = seed_dir(run, learner.index) / "metrics.jsonl"
+    with metrics.open("a") as f:
+        for outcome in outcomes:
+            f.write(json.dumps(outcome["record"]) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+    save_checkpoint(run, config, learner.index, learner.weights, learner.done, learner.decisions)
+    prune(run, config, learner.index)
+    for outcome in outcomes:
+        learner.records.append(outcome["record"])
+        if on_game is not None:
+            on_game(learner.index, outcome["record"])
+
+
+# ---------------------------------------------------------------------- the learning curves
+def curve_specs(config: TrainConfig, run: Path) -> list[tuple[int, int, GameSpec]]:
+    """(seed index, games done, spec) of every greedy game of the learning curve: each seed's
+    checkpoint at each point, against each evaluation opponent, on the same held-out seeds."""
+    out = []
+    for k in range(config.seeds):
+        for point in config.points():
+            kwargs = kwargs_of({"checkpoint": str(checkpoint_path(run, k, point))})
+            for opponent in config.eval_list:
+                for i in range(config.eval_games):
+                    spec = GameSpec(
+                        "marketql",
+                        opponent,
+                        seed=EVAL_SEEDS + i // 2,
+                        home_side=("west", "east")[i % 2],
+                        max_cycles=config.steps,
+                        home_kwargs=kwargs,
+                        field_config=config.field_config,
+                    )
+                    out.append((k, point, spec))
+    return out
+
+
+def evaluate(
+    config: TrainConfig,
+    run: Path,
+    workers: int = 1,
+    ray_address: str | None = None,
+    on_result=None,
+    warn=None,
+) -> dict:
+    """Play the learning curve's games (resuming ``evals.jsonl``); write and return ``curve.json``:
+    per opponent and point, each seed's mean goal difference, and their mean with its 95% CI."""
+    run = Path(run)
+    plan = curve_specs(config, run)
+    report = run_games(
+        [spec for *_, spec in plan],
+        workers,
+        run / "evals.jsonl",
+        ray_address=ray_address,
+        on_result=on_result,
+    )
+    for line in report.skipped:
+        (warn or print)(line)
+    curve: dict = {}
+    for (k, point, spec), result in zip(plan, report.results):
+        if result is not None:
+            cell = curve.setdefault(spec.away, {}).setdefault(str(point), {"by_seed": {}, "roles": []})
+            cell["by_seed"].setdefault(str(k), []).append(result.goal_difference)
+            if point == config.games:
+                cell["roles"].append(result.home_stats)
+    for opponent in curve.values():
+        for cell in opponent.values():
+            means = [float(np.mean(v)) for v in cell["by_seed"].values()]
+            cell["by_seed"] = {k: float(np.mean(v)) for k, v in cell["by_seed"].items()}
+            mean, (lo, hi) = mean_ci(means)
+            cell.update(mean=mean, ci95=[lo, hi])
+    write_atomically(run / "curve.json", json.dumps(curve, indent=1) + "\n")
+    plot_learning_curve(run, config, curve)
+    return curve
+
+
+def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
+    """learning_curve.png: the greedy policy's goal difference against each evaluation opponent at
+    each point, mean and 95% band across seeds; below, the training games' running goal
+    difference and how often two passive players shared a role."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    games = [r["game"] + 1 for r in records]
-    gd = np.array([r["goal_difference"] for r in records], dtype=float)
-    window = max(1, min(10, len(gd)))
-    running = np.convolve(gd, np.ones(window) / window, mode="valid")
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
-    top.bar(games, gd, color="#9bb7d4", label="goal difference")
-    top.plot(games[window - 1 :], running, color="#1f4e79", lw=2, label=f"running mean ({window} games)")
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+    for opponent, cells in curve.items():
+        points = sorted(int(p) for p in cells)
+        mean = np.array([cells[str(p)]["mean"] for p in points])
+        lo = np.array([cells[str(p)]["ci95"][0] for p in points])
+        hi = np.array([cells[str(p)]["ci95"][1] for p in points])
+        (line,) = top.plot(points, mean, marker="o", label=f"greedy v {opponent}")
+        top.fill_between(
+            points, np.maximum(lo, mean - 20), np.minimum(hi, mean + 20), alpha=0.2, color=line.get_color()
+        )
     top.axhline(0, color="grey", lw=0.8)
-    top.set_ylabel("goals for - against")
-    top.set_title(
-        f"MarketQL training against {config.opponent} ({config.algorithm}, lambda {config.lambda_})"
-    )
-    top.legend(loc="upper left")
-    bottom.plot(
-        games, [r["shared_role_attack"] for r in records], label="two players share a role, ball in attack"
-    )
-    bottom.plot(games, [r["shared_role_defence"] for r in records], label="... ball in defence")
-    bottom.set_xlabel("training game")
+    top.set_ylabel("mean goal difference, 95% band over seeds")
+    top.set_title(f"MarketQL: {config.seeds} seeds, {config.algorithm}, trained against {config.opponents}")
+    top.legend(loc="best", fontsize=8)
+    for k in range(config.seeds):
+        path = seed_dir(run, k) / "metrics.jsonl"
+        rows = [json.loads(line) for line in path.read_text().splitlines()] if path.exists() else []
+        if rows:
+            games = [r["game"] + 1 for r in rows]
+            window = max(1, min(10, len(rows)))
+            shared = np.convolve(
+                [(r["shared_role_attack"] + r["shared_role_defence"]) / 2 for r in rows],
+                np.ones(window) / window,
+                "same",
+            )
+            bottom.plot(games, shared, lw=1, label=f"seed {k}: two passive players share a role")
+    bottom.set_xlabel("training games")
     bottom.set_ylabel("share of decisions")
-    bottom.legend(loc="upper left", fontsize=8)
+    bottom.legend(loc="best", fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(Path(run) / "learning_curve.png", dpi=110)
     plt.close(fig)
+
+
+def latest_checkpoint(run: Path, seed_index: int = 0) -> Path:
+    """A seed's newest checkpoint (the policy Table 2 plays), or FileNotFoundError naming the run."""
+    found = checkpoints(run, seed_index)
+    if not found:
+        raise FileNotFoundError(f"no checkpoint in {seed_dir(run, seed_index) / 'checkpoints'}")
+    return found[-1]

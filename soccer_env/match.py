@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from configs import Rule, instance, one_of, real, whole
 from soccer_env.config import FieldConfig
 from soccer_env.engines import make_field
 from soccer_env.envkit import whole_number
@@ -47,6 +49,61 @@ class MatchResult:
 
     def to_dict(self) -> dict:
         return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> MatchResult:
+        """A result read back (a results file's line), each value checked as strictly as its type
+        says: a ValueError in the configs' form naming the first bad field."""
+        fields = {f.name for f in dataclasses.fields(cls)}
+        if not isinstance(d, dict) or set(d) != fields:
+            got = sorted(d) if isinstance(d, dict) else type(d).__name__
+            raise ValueError(f"MatchResult: expected the fields {sorted(fields)}, got {got}")
+        count = whole(ge=0)
+        pair = Rule(
+            lambda v: isinstance(v, (list, tuple)) and len(v) == 2 and all(count.ok(x) for x in v),
+            "two whole numbers >= 0",
+        )
+        goal = Rule(
+            lambda g: (
+                isinstance(g, (list, tuple))
+                and len(g) == 2
+                and real(ge=0).ok(g[0])
+                and g[1] in ("home", "away")
+            ),
+            "(seconds >= 0, 'home' or 'away')",
+        )
+        rules = {
+            "home": instance(str),
+            "away": instance(str),
+            "seed": whole(),
+            "home_side": one_of(*SIDES),
+            "steps": whole(ge=1),
+            "score": pair,
+            "goal_times": Rule(
+                lambda v: isinstance(v, list) and all(goal.ok(g) for g in v), f"a list of {goal.expected}"
+            ),
+            "kicks": pair,
+            "shot_clock_resets": count,
+            "stalled_resets": count,
+            "home_stats": Rule(lambda v: v is None or isinstance(v, dict), "None or an object"),
+            "away_stats": Rule(lambda v: v is None or isinstance(v, dict), "None or an object"),
+        }
+        for name, rule in rules.items():
+            if not rule.ok(d[name]):
+                raise ValueError(f"MatchResult.{name}: expected {rule.expected}, got {d[name]!r}")
+        sides = [side for _, side in d["goal_times"]]
+        if [sides.count("home"), sides.count("away")] != list(d["score"]):
+            raise ValueError(
+                f"MatchResult.goal_times: expected one a goal of the score {d['score']}, got {len(sides)}"
+            )
+        return cls(
+            **{
+                **d,
+                "score": tuple(d["score"]),
+                "kicks": tuple(d["kicks"]),
+                "goal_times": [tuple(g) for g in d["goal_times"]],
+            }
+        )
 
 
 def game_streams(rng: np.random.Generator) -> tuple[np.random.Generator, ...]:

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from experiments.runner import GameSpec, check_ray_address, play_game, run_games
+from experiments.pool import check_ray_address
+from experiments.runner import GameSpec, play_game, run_games
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -107,6 +108,11 @@ def damaged(lines: list[bytes], kind: str) -> tuple[list[bytes], int]:
         del row["result"]["kicks"]
     elif kind == "extra field":
         row["result"]["colour"] = "blue"
+    elif kind.startswith("score "):
+        row["result"]["score"] = json.loads(kind[len("score ") :])
+    elif kind == "goal times that are not the score's":
+        row["result"]["goal_times"] = []
+        row["result"]["score"] = [3, 0]
     edited = json.dumps(row).encode()
     return {
         "garbage": ([lines[0], b"no game here", *lines[1:]], 2),
@@ -115,11 +121,16 @@ def damaged(lines: list[bytes], kind: str) -> tuple[list[bytes], int]:
         "cut mid-file": ([lines[0], lines[1][: len(lines[1]) // 2], lines[2]], 2),
         "missing field": ([lines[0], edited, lines[2]], 2),
         "extra field": ([lines[0], edited, lines[2]], 2),
-    }[kind]
+    }.get(kind, ([lines[0], edited, lines[2]], 2))
+
+
+VALUES = ['score "ab"', "score [1]", "score [null, null]", "score [1e308, NaN]", "score [-5, 2]"]
 
 
 @pytest.mark.parametrize(
-    "kind", ["garbage", "blank", "binary", "cut mid-file", "missing field", "extra field"]
+    "kind",
+    ["garbage", "blank", "binary", "cut mid-file", "missing field", "extra field", *VALUES]
+    + ["goal times that are not the score's"],
 )
 def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind):
     path = tmp_path / "games.jsonl"
@@ -128,7 +139,7 @@ def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind)
     path.write_bytes(b"".join(line + b"\n" for line in lines))
     played = []
     again = run_games(specs(4), results_path=path, on_result=lambda spec, r: played.append(spec.seed))
-    lost = {"cut mid-file": [1], "missing field": [1], "extra field": [1]}.get(kind, [])
+    lost = [] if kind in ("garbage", "blank", "binary") else [1]
     assert sorted(played) == sorted(lost + [3]) and again.resumed == 4 - len(played)
     assert len(again.skipped) == 1 and f"{path} line {bad}: " in again.skipped[0]
     assert "played again" in again.skipped[0]
@@ -136,6 +147,18 @@ def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind)
     kept = path.read_bytes().splitlines()
     assert kept[: len(lines)] == lines  # nothing that was there is lost, the bad line included
     assert len(kept) == len(lines) + len(played)
+
+
+def test_a_line_that_holds_another_games_result_is_not_taken_for_its_game(tmp_path):
+    path = tmp_path / "games.jsonl"
+    run_games(specs()[:2], results_path=path)
+    lines = path.read_bytes().splitlines()
+    row = json.loads(lines[1])
+    row["result"]["seed"] = 7  # a line copied from another game under this game's key
+    path.write_bytes(lines[0] + b"\n" + json.dumps(row).encode() + b"\n")
+    again = run_games(specs(2), results_path=path)
+    assert again.resumed == 1 and "holds another game's result" in again.skipped[0]
+    assert again.results[1].to_dict() == run_games(specs(2)).results[1].to_dict()
 
 
 def test_a_cut_last_line_is_removed_and_a_whole_one_without_newline_kept(tmp_path):
@@ -232,7 +255,7 @@ def test_workers_die_with_their_parent_under_kill_9(tmp_path, command):
 def test_a_worker_whose_parent_is_gone_exits(tmp_path):
     """The watcher thread alone (as on systems without prctl): the parent exits, the worker follows."""
     worker = (
-        "import sys, time; from experiments.runner import die_with_parent; sys.platform = 'other'; "
+        "import sys, time; from experiments.pool import die_with_parent; sys.platform = 'other'; "
         "die_with_parent(int(sys.argv[1])); print('ready', flush=True); time.sleep(120)"
     )
     parent = (
