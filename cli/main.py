@@ -5,6 +5,7 @@
     marketsoccer eval --opponent riy            the paper's table: 30 games from both ends
     marketsoccer tournament --teams a,b,c       a round robin with standings and head-to-head
     marketsoccer train                          train MarketQL, then evaluate it
+    marketsoccer tune --team riy                tune a team's gains with a genetic algorithm (DEAP)
     marketsoccer reproduce                      the paper's experiment end to end, into docs/results.md
     marketsoccer watch market riy --record g.gif  a game on screen, or recorded headless
 
@@ -44,6 +45,7 @@ from cli.common import (
     warn,
 )
 from experiments.runner import series_specs
+from experiments.tune import TuneConfig
 from marketql.train import TrainConfig
 
 app = typer.Typer(
@@ -282,7 +284,7 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
     from marketql.train import contradictions, stored_config
     from marketql.train import train as run_training
 
-    given = {name: value for name, value in options.items() if value is not None}
+    given = config_values(TrainConfig, options)
     if resume:
         try:
             stored = stored_config(out)
@@ -378,60 +380,228 @@ def train(out: Path, resume: bool, eval_games: int, as_json: bool, **options) ->
         )
 
 
-def _train_signature() -> inspect.Signature:
-    """train's parameters: its own four, then one option per TrainConfig field (default None: not
-    given), each with the field's type, docstring and default, written once in TrainConfig."""
-    keyword = inspect.Parameter.KEYWORD_ONLY
-    own = [
-        inspect.Parameter(
-            "out",
-            keyword,
-            annotation=Path,
-            default=typer.Option(
-                Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."
-            ),
-        ),
-        inspect.Parameter(
-            "resume",
-            keyword,
-            annotation=bool,
-            default=typer.Option(
-                False, help="Continue the run in --out from its last checkpoint, with its stored options."
-            ),
-        ),
-        inspect.Parameter(
-            "eval_games",
-            keyword,
-            annotation=int,
-            default=typer.Option(10, min=0, help="Games against the opponent after training (0: none)."),
-        ),
-        inspect.Parameter(
-            "as_json",
-            keyword,
-            annotation=bool,
-            default=typer.Option(False, "--json", help="Print the final summary as one JSON object."),
-        ),
-    ]
-    types = typing.get_type_hints(TrainConfig)
+def shown(value) -> str:
+    """An option's value as it is typed: a tuple comma-separated."""
+    return ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
+
+
+def parameter(name: str, annotation, option) -> inspect.Parameter:
+    """One keyword parameter of a command, declared as typer declares options."""
+    return inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, annotation=annotation, default=option)
+
+
+def config_signature(cls, own: list[inspect.Parameter]) -> inspect.Signature:
+    """A command's parameters: its ``own``, then one option per field of the config class ``cls``
+    (default None: not given), each with the field's type, doc and default, written once in the
+    class. A tuple field (a list of names) is one comma-separated option (``config_values``)."""
+    types = typing.get_type_hints(cls)
     generated = [
-        inspect.Parameter(
+        parameter(
             f.name,
-            keyword,
-            annotation=types[f.name] | None,
-            default=typer.Option(
+            (str if typing.get_origin(types[f.name]) is tuple or types[f.name] is tuple else types[f.name])
+            | None,
+            typer.Option(
                 None,
                 option_name(f.name),
                 show_default=False,
-                help=escape(f"{doc_of(f)} [default: {f.default}]"),
+                help=escape(
+                    f"{doc_of(f)}{' Comma-separated.' if isinstance(f.default, tuple) else ''} "
+                    f"[default: {shown(f.default)}]"
+                ),
             ),
         )
-        for f in dataclasses.fields(TrainConfig)
+        for f in dataclasses.fields(cls)
     ]
     return inspect.Signature(own + generated)
 
 
+def config_values(cls, options: dict) -> dict:
+    """The options given on the command line (those not None) as ``cls``'s field values: a tuple
+    field's comma-separated names split."""
+    tuples = {f.name for f in dataclasses.fields(cls) if isinstance(f.default, tuple)}
+    given = {name: value for name, value in options.items() if value is not None}
+    for name in tuples & set(given):
+        given[name] = tuple(part.strip() for part in given[name].split(",") if part.strip())
+    return given
+
+
+def _train_signature() -> inspect.Signature:
+    """train's parameters: its own four, then one option per TrainConfig field."""
+    own = [
+        parameter(
+            "out",
+            Path,
+            typer.Option(Path("runs/marketql"), help="Run folder: config, metrics, checkpoints, plot."),
+        ),
+        parameter(
+            "resume",
+            bool,
+            typer.Option(
+                False, help="Continue the run in --out from its last checkpoint, with its stored options."
+            ),
+        ),
+        parameter(
+            "eval_games",
+            int,
+            typer.Option(10, min=0, help="Games against the opponent after training (0: none)."),
+        ),
+        parameter(
+            "as_json", bool, typer.Option(False, "--json", help="Print the final summary as one JSON object.")
+        ),
+    ]
+    return config_signature(TrainConfig, own)
+
+
 train.__signature__ = _train_signature()
 app.command()(train)
+
+
+# ---------------------------------------------------------------------- tune: options from TuneConfig
+def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **options) -> None:
+    """Tune a team's gains with a genetic algorithm (DEAP): every individual plays the opponents
+    from both ends, its fitness the mean goal difference; the best is played again, with the
+    hand-set gains, on held-out seeds. Writes everything to the --out folder (docs/tuning.md). The
+    options are TuneConfig's fields; with --resume the run's stored ones are used (but --workers),
+    and an option that contradicts them is refused."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
+
+    from experiments import tune as tuning
+
+    given = config_values(TuneConfig, options)
+    if resume:
+        try:
+            stored = tuning.stored_config(out)
+            config = dataclasses.replace(stored, **given)
+        except (FileNotFoundError, ValueError) as err:
+            fail(str(err))
+        differ = tuning.contradictions(stored, config)
+        if differ:
+            fail(
+                f"{out} was tuned with other options ("
+                + "; ".join(
+                    f"{option_name(name)} {shown(was)} (not {shown(now)})" for name, was, now in differ
+                )
+                + "): resume without those options, or tune into another --out"
+            )
+    else:
+        try:
+            config = TuneConfig(**given)
+        except ValueError as err:
+            fail(str(err))
+        if (out / "config.json").exists():
+            fail(f"{out} already holds a tuning run: use --resume, or another --out")
+    check_output(out, "--out", folder=True)
+    with progress_bar(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("best so far {task.fields[best]}"),
+        TimeRemainingColumn(),
+    ) as progress:
+        task = progress.add_task("tuning", total=None, best="-")
+        stage = {"name": None}
+
+        def on_game(name: str, done: int, total: int) -> None:
+            if name != stage["name"]:
+                stage["name"] = name
+                progress.reset(task, total=total, description=name)
+            progress.update(task, completed=done, total=total)
+
+        def on_generation(record: dict) -> None:
+            progress.update(task, best=f"{record['hall_of_fame']:+.3f}")
+
+        try:
+            summary = tuning.tune(
+                config,
+                out,
+                resume=resume,
+                ray_address=ray_address,
+                on_game=on_game,
+                on_generation=on_generation,
+                on_warning=warn,
+            )
+        except (OSError, ValueError, RuntimeError) as err:
+            fail(str(err))
+    if as_json:
+        print(json.dumps(summary))
+        return
+    genes = Table(
+        "gain",
+        "hand-set",
+        "best",
+        "bounds",
+        title=f"{config.team} tuned: {summary['generations']} generations",
+    )
+    for gene in config.genome:
+        scale = ", log" if gene.log else ""
+        genes.add_row(
+            gene.name,
+            f"{summary['hand_set_gains'][gene.name]:.4g}",
+            f"{summary['best_gains'][gene.name]:.4g}",
+            f"[{gene.low:g}, {gene.high:g}{scale}]",
+        )
+    console.print(genes)
+    held = summary["held_out"]
+    table = Table(
+        "gains",
+        "fitness in tuning",
+        "W-T-L",
+        "goals",
+        *config.opponents,
+        "mean goal diff [95% CI]",
+        title=f"held out: {held['games_per_opponent']} games per opponent, seeds {held['seeds'][0]}-{held['seeds'][1]}, both ends",
+    )
+    for key, label, fit in (
+        ("best", "best", summary["best_fitness"]),
+        ("hand_set", "hand-set", summary["hand_set_fitness"]),
+    ):
+        s = held[key]
+        lo, hi = s["ci95"]
+        table.add_row(
+            label,
+            f"{fit:+.3f}",
+            f"{s['wins']}-{s['ties']}-{s['losses']}",
+            f"{s['goals_for']}:{s['goals_against']}",
+            *(f"{s['by_opponent'][o]['mean_goal_difference']:+.2f}" for o in config.opponents),
+            f"{s['mean_goal_difference']:+.3f} [{lo:+.2f}, {hi:+.2f}]",
+        )
+    console.print(table)
+    lo, hi = held["difference"]["ci95"]
+    console.print(
+        f"best - hand-set on the held-out games (paired): {held['difference']['mean']:+.3f} [{lo:+.2f}, {hi:+.2f}]"
+    )
+    console.print(f"best gains: {out / 'best.json'}; fitness curve: {out / 'fitness_curve.png'}")
+
+
+def _tune_signature() -> inspect.Signature:
+    """tune's parameters: its own four, then one option per TuneConfig field."""
+    own = [
+        parameter(
+            "out",
+            Path,
+            typer.Option(Path("runs/tune"), help="Run folder: config, games, checkpoints, best gains, plot."),
+        ),
+        parameter(
+            "resume",
+            bool,
+            typer.Option(
+                False, help="Continue the tuning in --out from its last checkpoint, with its stored options."
+            ),
+        ),
+        parameter(
+            "ray_address",
+            str | None,
+            typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
+        ),
+        parameter(
+            "as_json", bool, typer.Option(False, "--json", help="Print the result as one JSON object.")
+        ),
+    ]
+    return config_signature(TuneConfig, own)
+
+
+tune.__signature__ = _tune_signature()
+app.command()(tune)
 
 
 @app.command()
