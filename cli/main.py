@@ -570,7 +570,9 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
     console.print(
         f"best - hand-set on the held-out games (paired): {held['difference']['mean']:+.3f} [{lo:+.2f}, {hi:+.2f}]"
     )
-    console.print(f"best gains: {out / 'best.json'}; fitness curve: {out / 'fitness_curve.png'}")
+    console.print(
+        f"best gains: {out / 'best.json'}; fitness curve: {out / 'fitness_curve.png'}", soft_wrap=True
+    )
 
 
 def _tune_signature() -> inspect.Signature:

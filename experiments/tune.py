@@ -78,15 +78,15 @@ class TuneConfig:
         middle of the original TeamBots league.""",
         TEAM_NAMES,
     )
-    population: int = setting(16, "Individuals in a generation.", whole(ge=2, le=10_000))
+    population: int = setting(12, "Individuals in a generation.", whole(ge=2, le=10_000))
     generations: int = setting(
-        12,
+        8,
         """Generations bred after the first, random one (eaSimple's ngen): generations + 1
         populations are played.""",
         whole(ge=0, le=MAX_GENERATIONS - 1),
     )
     games: int = setting(
-        8,
+        4,
         "Games per opponent per individual, each seed from both ends (so even).",
         EVEN,
     )
@@ -123,7 +123,7 @@ class TuneConfig:
         whole(ge=0, le=10_000),
     )
     held_out_games: int = setting(
-        30,
+        20,
         """Games per opponent (both ends) played at the end by the best individual and by the
         hand-set gains, on seeds no generation used.""",
         EVEN,
