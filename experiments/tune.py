@@ -238,11 +238,20 @@ def genome(cls) -> list[Gene]:
 def gains_of(team: str) -> tuple[str, type]:
     """The team's gains: (its constructor's keyword argument, the config class it takes). A
     ValueError for an unknown team, or a team with none."""
-    from soccer_env.teams.registry import list_teams, team_spec
+    from importlib.metadata import entry_points
+
+    from soccer_env.teams.registry import ENTRY_POINT_GROUP, TEAMS, team_spec
 
     gains = getattr(team_spec(team).factory, "gains", None)
     if gains is None:
-        tunable_teams = [n for n in list_teams() if getattr(team_spec(n).factory, "gains", None)]
+        names = sorted({*TEAMS, *(ep.name for ep in entry_points(group=ENTRY_POINT_GROUP))})
+        tunable_teams = []
+        for name in names:
+            try:
+                if getattr(team_spec(name).factory, "gains", None):
+                    tunable_teams.append(name)
+            except (ImportError, AttributeError, ValueError):  # a plugin that does not load is not listed
+                continue
         raise ValueError(
             f"team {team!r} has no gains to tune (Team.gains is None): expected one of "
             + ", ".join(tunable_teams)
@@ -675,17 +684,17 @@ def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_addr
 
 def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_out: dict) -> None:
     """Best and mean fitness per generation, the hand-set gains on the same seeds, the hall of
-    fame's best so far, and the held-out re-evaluation at the right."""
+    fame's best so far, and the held-out re-evaluation of the best and the hand-set at the right."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     gens = [r["generation"] for r in rows]
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
     mean, std = np.array([r["mean"] for r in rows]), np.array([r["std"] for r in rows])
-    ax.fill_between(gens, mean - std, mean + std, color="#c6d8ea", label="mean +- std")
-    ax.plot(gens, mean, color="#4a7fb0", lw=1.5, label="mean fitness")
+    ax.fill_between(gens, mean - std, mean + std, color="#c6d8ea", label="population mean +- std")
+    ax.plot(gens, mean, color="#4a7fb0", lw=1.5, label="population mean")
     ax.plot(
         gens, [r["max"] for r in rows], color="#1f4e79", lw=2, marker="o", ms=3, label="best of generation"
     )
@@ -693,28 +702,27 @@ def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_ou
     ax.plot(
         gens, [r["hand_set"] for r in rows], color="#c0392b", lw=1.5, ls="--", label="hand-set, same seeds"
     )
-    x = gens[-1] + 0.6
-    for key, color, dx in (("best", "#1f4e79", 0.0), ("hand_set", "#c0392b", 0.25)):
+    x = gens[-1] + 1
+    for key, color, dx, label in (
+        ("best", "#1f4e79", -0.15, "best, held out (95% CI)"),
+        ("hand_set", "#c0392b", 0.15, "hand-set, held out"),
+    ):
         s = held_out[key]
-        lo, hi = s["ci95"]
-        ax.errorbar(
-            [x + dx],
-            [s["mean_goal_difference"]],
-            yerr=[[s["mean_goal_difference"] - lo], [hi - s["mean_goal_difference"]]],
-            fmt="s",
-            color=color,
-            capsize=3,
-        )
-    ax.annotate("held out", (x + 0.12, ax.get_ylim()[0]), ha="center", va="bottom", fontsize=8)
+        m, (lo, hi) = s["mean_goal_difference"], s["ci95"]
+        ax.errorbar([x + dx], [m], yerr=[[m - lo], [hi - m]], fmt="s", color=color, capsize=3, label=label)
     ax.axhline(0, color="grey", lw=0.8)
+    ax.axvline(gens[-1] + 0.5, color="grey", lw=0.5, ls=":")
+    ticks = gens[:: max(1, len(gens) // 15)]
+    ax.set_xticks([*ticks, x], [*map(str, ticks), "held\nout"])
+    ax.set_xlim(-0.5, x + 0.6)
     ax.set_xlabel("generation")
     ax.set_ylabel("mean goal difference a game")
     ax.set_title(
-        f"tuning {config.team} against {', '.join(config.opponents)}: "
-        f"{config.population} x {config.games * len(config.opponents)} games of {config.minutes:g} min",
+        f"tuning {config.team} against {', '.join(config.opponents)}: a generation is "
+        f"{config.population} individuals x {config.games * len(config.opponents)} games of {config.minutes:g} min",
         fontsize=9,
     )
-    ax.legend(loc="lower right", fontsize=7)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, fontsize=7, frameon=False)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
