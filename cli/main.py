@@ -544,11 +544,11 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
     held = summary["held_out"]
     table = Table(
         "gains",
-        "fitness in tuning",
+        "tuning",
         "W-T-L",
         "goals",
         *config.opponents,
-        "mean goal diff [95% CI]",
+        "mean GD [95% CI]",
         title=f"held out: {held['games_per_opponent']} games per opponent, seeds {held['seeds'][0]}-{held['seeds'][1]}, both ends",
     )
     for key, label, fit in (

@@ -691,7 +691,7 @@ def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_ou
     import matplotlib.pyplot as plt
 
     gens = [r["generation"] for r in rows]
-    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
     mean, std = np.array([r["mean"] for r in rows]), np.array([r["std"] for r in rows])
     ax.fill_between(gens, mean - std, mean + std, color="#c6d8ea", label="population mean +- std")
     ax.plot(gens, mean, color="#4a7fb0", lw=1.5, label="population mean")
@@ -722,7 +722,7 @@ def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_ou
         f"{config.population} individuals x {config.games * len(config.opponents)} games of {config.minutes:g} min",
         fontsize=9,
     )
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, fontsize=7, frameon=False)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=7, frameon=False)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

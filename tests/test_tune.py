@@ -141,7 +141,7 @@ def test_the_hand_set_team_is_in_the_first_population_and_the_run_folder_is_whol
     assert [r["generation"] for r in rows] == [0, 1, 2]
     assert rows[0]["hand_set"] == population[0].fitness.values[0]  # the same games, played once
     assert summary["best_fitness"] >= rows[0]["hand_set"]  # the hall of fame keeps the hand-set one
-    assert summary["best_fitness"] == max(r["max"] for r in rows)
+    assert summary["best_fitness"] == rows[-1]["hall_of_fame"] == max(r["hall_of_fame"] for r in rows)
     best = json.loads((run / "best.json").read_text())
     assert best == {"weights": summary["best_gains"]}
     RIYWeights(**best["weights"])  # the team's constructor takes it
