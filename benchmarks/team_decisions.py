@@ -11,29 +11,17 @@ or more. The last line is one JSON object.
 from __future__ import annotations
 
 import argparse
-import inspect
 import json
 import time
 
 from soccer_env.config import FieldConfig
 from soccer_env.match import play_match
-from soccer_env.teams import Team, list_teams, make_team, team_spec
+from soccer_env.teams import Team, list_teams, make_team, needs_arguments
 
 BAR = 3000.0
 HEAVIEST = ("aikhomog", "kechze")
-
-
-def plays_without_arguments(name: str) -> bool:
-    """Whether the team can be made with no arguments (MarketQL needs a checkpoint)."""
-    try:
-        inspect.signature(team_spec(name).factory).bind()
-    except TypeError:
-        return False
-    return True
-
-
 #: Every registered team that needs no arguments.
-TEAMS = [name for name in list_teams() if plays_without_arguments(name)]
+TEAMS = [name for name in list_teams() if not needs_arguments(name)]
 
 
 class Timed(Team):

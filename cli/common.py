@@ -1,21 +1,32 @@
-"""What the commands share: one-line errors, teams from the command line, output checks, the field,
-and series of games with a progress bar. cli/main.py and marketql/reproduce.py both build on it."""
+"""What the commands share: one error style, checked options, teams from the command line, output
+checks, the field, workers, progress bars and interruptions. Every other cli module builds on it.
+
+Every refusal is one ``error:`` line on stderr and exit code 2, whoever finds it: our own checks
+(``fail``), the options' rules (``option``) and click's own parsing (``Commands``, which would
+otherwise draw a box); a Ctrl-C says what was kept and how to go on (``interruptible``), exit 130.
+"""
 
 from __future__ import annotations
 
-import math
+import sys
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 import typer
 from rich.console import Console
 from rich.markup import escape
+from typer.core import TyperGroup
 
+from configs import Rule, real, whole
 from soccer_env.config import PHYSICS
 
+from experiments.pool import worker_cap
 from experiments.runner import MAX_MINUTES
 
-CHECKPOINT_HINT = "RUN/checkpoints/games_NNNNN.npz, written by `marketsoccer train`"
+CHECKPOINT_HINT = "RUN/seed_K/checkpoints/games_NNNNN.npz, written by `marketsoccer train`"
+MINUTES = real(ge=0.05, le=MAX_MINUTES)
+"""A game's length in simulated minutes: at least a step's worth of play, at most a day."""
 
 
 def fail(message: str) -> None:
@@ -29,26 +40,63 @@ def warn(message: str) -> None:
     Console(stderr=True).print(f"[yellow]warning:[/] {escape(message)}", soft_wrap=True)
 
 
-def check_minutes(minutes: float) -> float:
-    """Typer callback: a game length in (0, MAX_MINUTES] simulated minutes, finite."""
-    if not (math.isfinite(minutes) and 0.05 <= minutes <= MAX_MINUTES):
-        raise typer.BadParameter(f"expected simulated minutes in [0.05, {MAX_MINUTES:g}], got {minutes}")
-    return minutes
+def note(message: str) -> None:
+    Console(stderr=True).print(escape(message), soft_wrap=True)
+
+
+UsageError = typer.BadParameter.__mro__[1]
+"""click's UsageError, whichever click typer runs on (its own, in newer typers)."""
+
+
+class Commands(TyperGroup):
+    """The command group, with click's own refusals (a bad number, an unknown option) in the one
+    ``error:`` line every other refusal uses, instead of a box."""
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        try:
+            code = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except UsageError as err:
+            where = f" (marketsoccer {err.ctx.info_name} --help)" if err.ctx is not None else ""
+            Console(stderr=True).print(
+                f"[bold red]error:[/] {escape(err.format_message())}{where}", soft_wrap=True
+            )
+            sys.exit(2)
+        except typer.Abort:
+            sys.exit(1)
+        sys.exit(code if isinstance(code, int) else 0)
+
+
+def option(default, help: str, rule: Rule, *names: str):
+    """A typer option checked by a configs rule: a bad value is one ``error:`` line naming it."""
+
+    def checked(param: typer.CallbackParam, value):
+        if value is not None and not rule.ok(value):
+            fail(f"--{param.name.replace('_', '-')}: expected {rule.expected}, got {value!r}")
+        return value
+
+    return typer.Option(default, *names, callback=checked, help=help)
 
 
 def minutes_option(default: float, help: str):
-    return typer.Option(default, callback=check_minutes, help=help)
+    return option(default, help, MINUTES)
+
+
+def count_option(default: int, help: str, low: int = 1, high: int = 10**12):
+    return option(default, help, whole(ge=low, le=high))
 
 
 def seed_option(help: str):
-    return typer.Option(0, min=0, help=help)
+    return option(0, help, whole(ge=0, le=2**31))
+
+
+def workers_option(help: str = "Games in parallel processes (the same results as serial)."):
+    return option(1, help, whole(ge=1, le=4096))
 
 
 def physics_option():
     return typer.Option(
         "soccerbots",
-        help=f"The field's physics: {' or '.join(PHYSICS)} "
-        "(SoccerBots' rules, or rigid bodies with momentum).",
+        help=f"The field's physics: {' or '.join(PHYSICS)} (SoccerBots' rules, or rigid bodies with momentum).",
     )
 
 
@@ -60,6 +108,14 @@ def field_config(physics: str):
         return FieldConfig(physics=physics)
     except ValueError as err:
         fail(f"--physics: {err}")
+
+
+def processes(workers: int) -> int:
+    """The worker processes a command starts for ``--workers``, saying so when it is fewer."""
+    capped, why = worker_cap(workers)
+    if why:
+        note(f"--workers {workers}: {why}")
+    return capped
 
 
 def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
@@ -74,8 +130,7 @@ def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
         kwargs = {"checkpoint": str(checkpoint)}
     if name == "marketql" and not kwargs:
         fail(
-            f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, "
-            f"or name the team marketql:PATH"
+            f"team marketql needs a trained checkpoint: pass --checkpoint {CHECKPOINT_HINT}, or name the team marketql:PATH"
         )
     if name not in list_teams():
         fail(f"unknown team {name!r}: expected one of {', '.join(list_teams())} (marketql as marketql:PATH)")
@@ -88,14 +143,24 @@ def team_entry(spec: str, checkpoint: Path | None = None) -> tuple[str, dict]:
     return name, kwargs
 
 
-def check_output(path: Path, option: str, folder: bool = False) -> None:
+def check_output(path: Path, option_name: str, folder: bool = False) -> None:
     """Fail before any game, in one line, if ``path`` cannot be written (see runner.check_writable)."""
     from experiments.runner import check_writable
 
     try:
-        check_writable(path, option, folder=folder)
+        check_writable(path, option_name, folder=folder)
     except ValueError as err:
         fail(str(err))
+
+
+@contextmanager
+def interruptible(kept: str, again: str) -> Iterator[None]:
+    """A Ctrl-C in the block says what was kept (``kept``) and how to go on (``again``), exit 130."""
+    try:
+        yield
+    except KeyboardInterrupt:
+        Console(stderr=True).print(f"[yellow]interrupted:[/] {escape(kept)}; {escape(again)}", soft_wrap=True)
+        raise typer.Exit(130) from None
 
 
 @contextmanager
@@ -125,36 +190,22 @@ def stage(label: str, total: int, done: int):
         yield lambda completed: progress.update(task, completed=completed)
 
 
-def play_series(specs, workers: int, results: Path | None, ray_address: str | None, label: str):
-    """Run games with a progress bar showing the running W-T-L; one clear line per failed game and
-    per line of the results file that could not be read."""
+def record_bar():
+    """A progress bar with the running W-T-L of a series (its task's ``record`` field)."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    from experiments.runner import run_games
-
-    tally = {"W": 0, "T": 0, "L": 0}
-    with progress_bar(
+    return progress_bar(
         TextColumn("[bold]{task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
         TextColumn("W-T-L {task.fields[record]}"),
         TimeRemainingColumn(),
-    ) as progress:
-        task = progress.add_task(label, total=len(specs), record="0-0-0")
+    )
 
-        def on_result(spec, result):
-            tally[result.outcome] += 1
-            progress.update(task, advance=1, record=f"{tally['W']}-{tally['T']}-{tally['L']}")
 
-        try:
-            report = run_games(
-                specs, workers=workers, results_path=results, ray_address=ray_address, on_result=on_result
-            )
-        except (ValueError, RuntimeError, OSError) as err:  # OSError: a result could not be saved
-            fail(str(err))
-        progress.update(task, completed=len(specs))
+def report_faults(report) -> None:
+    """One line per results line passed over and per game that failed every attempt."""
     for line in report.skipped:
         warn(line)
     for key, error in report.failed.items():
-        Console(stderr=True).print(f"[yellow]game {escape(key)} failed after retries:[/] {escape(error)}")
-    return report
+        warn(f"game {key} failed after retries: {error}")

@@ -73,32 +73,29 @@ def kwargs_of(mapping: dict | None) -> tuple:
     return tuple(sorted((mapping or {}).items()))
 
 
-def series_specs(
+def series(
     team: str,
     opponent: str,
     games: int,
     seed: int,
     minutes: float,
     team_kwargs: dict | None = None,
-    field_config=None,
+    field_config: FieldConfig | None = None,
     opponent_kwargs: dict | None = None,
-):
-    """The paper's protocol: ``games`` games from both ends, each seed played once from each end."""
+) -> Iterator[GameSpec]:
+    """The paper's protocol, one game at a time: ``games`` games from both ends, game i on seed
+    ``seed + i // 2``, so each seed is played once from each end."""
     field_config = field_config or FieldConfig()
     steps = field_config.cycles(minutes)
-    return [
-        GameSpec(
-            team,
-            opponent,
-            seed=seed + i // 2,
-            home_side=("west", "east")[i % 2],
-            max_cycles=steps,
-            home_kwargs=kwargs_of(team_kwargs),
-            away_kwargs=kwargs_of(opponent_kwargs),
-            field_config=field_config,
-        )
-        for i in range(games)
-    ]
+    home, away = kwargs_of(team_kwargs), kwargs_of(opponent_kwargs)
+    for i in range(games):
+        side = ("west", "east")[i % 2]
+        yield GameSpec(team, opponent, seed + i // 2, side, steps, home, away, field_config)
+
+
+def series_specs(*args, **kwargs) -> list[GameSpec]:
+    """``series`` as a list."""
+    return list(series(*args, **kwargs))
 
 
 def steps_of(spec: GameSpec) -> int:

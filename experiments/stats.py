@@ -1,8 +1,9 @@
-"""The paper's table for a series of games, with honest uncertainty.
+"""The paper's table for a series of games, with honest uncertainty (scipy's statistics).
 
 ``summarise`` gives W, T, L, goals for and against and the mean goal difference with a 95%
-Student-t confidence interval; ``permutation_test`` compares two series of goal differences
-(is team A's margin wider than team B's?) without assuming normality.
+Student-t confidence interval; ``Tally`` adds games one at a time, for series streamed game by
+game; ``permutation_test`` compares two series of goal differences (is team A's margin wider than
+team B's?) without assuming normality; ``difference_ci`` is Welch's interval on the difference.
 """
 
 from __future__ import annotations
@@ -11,44 +12,9 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
+from scipy import stats
 
 from soccer_env.match import MatchResult
-
-
-def _t_central(t: float, df: int) -> float:
-    """P(|T| < t) for Student's t with integer ``df``: the finite series of Abramowitz and Stegun
-    26.7.3 and 26.7.4, exact up to rounding."""
-    theta = math.atan(t / math.sqrt(df))
-    c2 = math.cos(theta) ** 2
-    if df % 2:  # odd
-        term, total = 1.0, 0.0
-        if df > 1:
-            term = math.cos(theta)
-            total = term
-            for k in range(3, df - 1, 2):
-                term *= c2 * (k - 1) / k
-                total += term
-        return 2 / math.pi * (theta + math.sin(theta) * total) if df > 1 else 2 * theta / math.pi
-    term = total = 1.0
-    for k in range(2, df - 1, 2):
-        term *= c2 * (k - 1) / k
-        total += term
-    return math.sin(theta) * total
-
-
-def t_quantile(p: float, df: int) -> float:
-    """Student-t quantile for integer ``df``, by bisection on the exact CDF (spares a SciPy
-    dependency for one number)."""
-    if df < 1 or not 0.5 < p < 1:
-        raise ValueError(f"t_quantile needs df >= 1 and 0.5 < p < 1, got df={df}, p={p}")
-    target = 2 * p - 1
-    lo, hi = 0.0, 1.0
-    while _t_central(hi, df) < target:
-        hi *= 2
-    for _ in range(100):
-        mid = (lo + hi) / 2
-        lo, hi = (mid, hi) if _t_central(mid, df) < target else (lo, mid)
-    return (lo + hi) / 2
 
 
 @dataclass(frozen=True)
@@ -74,41 +40,84 @@ class Summary:
 
 
 def mean_ci(values, level: float = 0.95) -> tuple[float, tuple[float, float]]:
-    """Mean and its Student-t confidence interval."""
+    """Mean and its Student-t confidence interval (infinite for a single value)."""
     x = np.asarray(values, dtype=float)
     if x.size == 0:
         raise ValueError("no values to summarise")
-    mean = float(x.mean())
-    if x.size == 1:
+    return _ci(float(x.mean()), float(x.var(ddof=1)) if x.size > 1 else 0.0, x.size, level)
+
+
+def _ci(mean: float, variance: float, n: int, level: float) -> tuple[float, tuple[float, float]]:
+    if n < 2:
         return mean, (-math.inf, math.inf)
-    half = t_quantile(0.5 + level / 2, x.size - 1) * float(x.std(ddof=1)) / math.sqrt(x.size)
+    half = float(stats.t.ppf(0.5 + level / 2, n - 1)) * math.sqrt(variance / n)
     return mean, (mean - half, mean + half)
+
+
+class Tally:
+    """A series' summary kept game by game (Welford's running mean and variance), so a series of
+    any length holds a few numbers, not its games."""
+
+    def __init__(self) -> None:
+        self.games = self.wins = self.ties = self.losses = self.goals_for = self.goals_against = 0
+        self._mean = self._m2 = 0.0
+
+    def add(self, result: MatchResult) -> None:
+        d = result.goal_difference
+        self.games += 1
+        self.wins += d > 0
+        self.ties += d == 0
+        self.losses += d < 0
+        self.goals_for += result.score[0]
+        self.goals_against += result.score[1]
+        delta = d - self._mean
+        self._mean += delta / self.games
+        self._m2 += delta * (d - self._mean)
+
+    def summary(self) -> Summary:
+        if not self.games:
+            raise ValueError("no game to summarise")
+        variance = self._m2 / (self.games - 1) if self.games > 1 else 0.0
+        mean, ci = _ci(self._mean, variance, self.games, 0.95)
+        return Summary(
+            self.games, self.wins, self.ties, self.losses, self.goals_for, self.goals_against, mean, ci
+        )
 
 
 def summarise(results: list[MatchResult]) -> Summary:
     """The paper's Table 1 row for the home team of ``results``."""
-    diffs = [r.goal_difference for r in results]
-    mean, ci = mean_ci(diffs)
-    return Summary(
-        games=len(results),
-        wins=sum(d > 0 for d in diffs),
-        ties=sum(d == 0 for d in diffs),
-        losses=sum(d < 0 for d in diffs),
-        goals_for=sum(r.score[0] for r in results),
-        goals_against=sum(r.score[1] for r in results),
-        mean_goal_difference=mean,
-        ci95=ci,
-    )
+    tally = Tally()
+    for result in results:
+        tally.add(result)
+    return tally.summary()
 
 
 def permutation_test(a, b, resamples: int = 20_000, seed: int = 0) -> float:
-    """One-sided p-value that the mean of ``a`` exceeds the mean of ``b`` by chance alone:
-    the share of random relabellings of the pooled values whose difference of means is at least
-    the observed one."""
+    """One-sided p-value that the mean of ``a`` exceeds the mean of ``b`` by chance alone
+    (scipy.stats.permutation_test over relabellings of the pooled values)."""
+    result = stats.permutation_test(
+        (np.asarray(a, dtype=float), np.asarray(b, dtype=float)),
+        lambda x, y: np.mean(x) - np.mean(y),
+        permutation_type="independent",
+        alternative="greater",
+        n_resamples=resamples,
+        random_state=seed,
+    )
+    return float(result.pvalue)
+
+
+def difference_ci(a, b, level: float = 0.95) -> tuple[float, tuple[float, float]]:
+    """mean(a) - mean(b) with Welch's confidence interval."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    pooled = np.concatenate([a, b])
-    observed = a.mean() - b.mean()
-    rng = np.random.default_rng(seed)
-    perms = rng.permuted(np.tile(pooled, (resamples, 1)), axis=1)
-    diffs = perms[:, : a.size].mean(axis=1) - perms[:, a.size :].mean(axis=1)
-    return float((np.sum(diffs >= observed - 1e-12) + 1) / (resamples + 1))
+    diff = float(a.mean() - b.mean())
+    if min(a.size, b.size) < 2:
+        return diff, (-math.inf, math.inf)
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    if va + vb == 0:
+        return diff, (diff, diff)
+    df = (va + vb) ** 2 / (va**2 / (a.size - 1) + vb**2 / (b.size - 1))
+    half = float(stats.t.ppf(0.5 + level / 2, df)) * math.sqrt(va + vb)
+    return diff, (diff - half, diff + half)
+
+
+__all__ = ["Summary", "Tally", "difference_ci", "mean_ci", "permutation_test", "summarise"]

@@ -83,7 +83,7 @@ class TrainConfig:
     seeds: int = setting(
         3, "Learners trained, each on its own seed: the curves' spread.", whole(ge=1, le=100)
     )
-    minutes: float = setting(10.0, "Length of a training game.", real(gt=0.05, le=MAX_MINUTES))
+    minutes: float = setting(10.0, "Length of a training game.", real(ge=0.05, le=MAX_MINUTES))
     seed: int = setting(0, "The first learner's seed; the others follow it.", whole(ge=0, le=10**6))
     algorithm: str = setting(
         "peng",

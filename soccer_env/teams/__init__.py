@@ -2,7 +2,15 @@
 built-in team), the skills they share (``skills``), and one module a team."""
 
 from soccer_env.teams.base import N_MOTOR, Team, motor
-from soccer_env.teams.registry import TEAMS, TeamSpec, list_teams, make_team, register_team, team_spec
+from soccer_env.teams.registry import (
+    TEAMS,
+    TeamSpec,
+    list_teams,
+    make_team,
+    needs_arguments,
+    register_team,
+    team_spec,
+)
 
 __all__ = [
     "N_MOTOR",
@@ -12,6 +20,7 @@ __all__ = [
     "list_teams",
     "make_team",
     "motor",
+    "needs_arguments",
     "register_team",
     "team_spec",
 ]

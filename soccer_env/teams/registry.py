@@ -92,6 +92,15 @@ def team_spec(name: str) -> TeamSpec:
     return _REGISTERED[name]
 
 
+def needs_arguments(name: str) -> bool:
+    """Whether the team cannot be made with no arguments (MarketQL needs its checkpoint)."""
+    try:
+        inspect.signature(team_spec(name).factory).bind()
+    except TypeError:
+        return True
+    return False
+
+
 def list_teams(tag: str | None = None) -> dict[str, str]:
     """Registered team names with a line on each, sorted; with ``tag``, only the teams tagged so."""
     specs = [team_spec(name) for name in sorted({*_sources(), *_REGISTERED})]
@@ -105,4 +114,13 @@ def make_team(team: str | Team, **kwargs) -> Team:
     return team_spec(team).factory(**kwargs)
 
 
-__all__ = ["TEAMS", "TeamSpec", "describe", "list_teams", "make_team", "register_team", "team_spec"]
+__all__ = [
+    "TEAMS",
+    "TeamSpec",
+    "describe",
+    "list_teams",
+    "make_team",
+    "needs_arguments",
+    "register_team",
+    "team_spec",
+]
