@@ -132,11 +132,11 @@ def evaluate(
         with record_bar() as bar:
             task = bar.add_task(f"{team} v {opponent}", total=games, record="0-0-0")
             try:
-                for _, result in play_games(
+                for finished in play_games(
                     specs, processes(workers), results, ray_address=ray_address, report=report
                 ):
-                    if result is not None:
-                        tally.add(result)
+                    if finished.result is not None:
+                        tally.add(finished.result)
                     bar.update(task, advance=1, record=f"{tally.wins}-{tally.ties}-{tally.losses}")
             except (ValueError, RuntimeError, OSError) as err:  # OSError: a result could not be saved
                 fail(str(err))

@@ -1,7 +1,7 @@
 """Running tasks in parallel: in this process, in worker processes, or on a Ray cluster.
 
 A ``Task`` is a key, a picklable function and its arguments. ``run_tasks`` runs them all and
-yields each one's outcome as it finishes, taking tasks from its iterable only as workers free up
+yields each one's outcome as it finishes (``Workers`` keeps the processes for many such runs), taking tasks from its iterable only as workers free up
 (so a billion tasks cost no memory up front). What is promised, whichever way they run:
 
 - a task that raises, or whose worker process dies, is tried again on a fresh worker, up to
@@ -29,6 +29,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from multiprocessing import get_context
+from typing import NamedTuple
 
 WORKER_MEMORY = 250 * 2**20
 """What one worker process holds, with numba's kernels and a game in it (measured: about 170 MB)."""
@@ -49,6 +50,14 @@ class Failure:
 
     error: str
     attempts: int
+
+
+class Done(NamedTuple):
+    """A finished task: its result (or a ``Failure``) and how many times it was tried again."""
+
+    task: Task
+    value: object
+    retried: int = 0
 
 
 def worker_cap(requested: int) -> tuple[int, str | None]:
@@ -73,19 +82,86 @@ def worker_cap(requested: int) -> tuple[int, str | None]:
 
 def run_tasks(
     tasks: Iterable[Task], workers: int = 1, retries: int = 1, ray_address: str | None = None
-) -> Iterator[tuple[Task, object]]:
-    """Run every task; yield (task, its result or a ``Failure``) in the order they finish. At most
+) -> Iterator[Done]:
+    """Run every task; yield each one ``Done`` in the order they finish. At most
     ``worker_cap(workers)`` processes run (a command says so when that is fewer)."""
-    workers = worker_cap(workers)[0]
-    if ray_address is not None:
-        yield from _on_ray(tasks, ray_address, retries, max(workers, 2))
-    elif workers == 1:
-        yield from _here(tasks, retries)
-    else:
-        yield from _in_processes(iter(tasks), workers, retries)
+    with Workers(workers, retries, ray_address) as pool:
+        yield from pool.run(tasks)
 
 
-def _here(tasks: Iterable[Task], retries: int) -> Iterator[tuple[Task, object]]:
+class Workers:
+    """Worker processes kept from one ``run`` to the next (a training's rounds start none anew),
+    replaced when one dies; closed with the ``with`` block. One worker runs tasks in this process;
+    a Ray address runs them on that cluster."""
+
+    def __init__(self, workers: int = 1, retries: int = 1, ray_address: str | None = None):
+        self.workers, self.retries, self.ray_address = worker_cap(workers)[0], retries, ray_address
+        self._pool: ProcessPoolExecutor | None = None
+
+    def __enter__(self) -> Workers:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+    def run(self, tasks: Iterable[Task]) -> Iterator[Done]:
+        """Each task ``Done``, in the order they finish; tasks are read only as workers free up."""
+        if self.ray_address is not None:
+            yield from _on_ray(tasks, self.ray_address, self.retries, max(self.workers, 2))
+        elif self.workers == 1:
+            yield from _here(tasks, self.retries)
+        else:
+            yield from self._in_processes(_Refill(iter(tasks)))
+
+    def _in_processes(self, pending: _Refill) -> Iterator[Done]:
+        attempts: dict[str, int] = {}
+        while True:
+            if self._pool is None:
+                self._pool = worker_pool(self.workers)
+            running: dict = {}
+            lost: list[Task] = []
+            try:
+                while True:
+                    while not lost and len(running) < 2 * self.workers and pending:
+                        task = pending.take()
+                        running[self._pool.submit(task.fn, *task.args)] = task
+                    if not running:
+                        break
+                    finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                    for future in finished:
+                        task = running.pop(future)
+                        try:
+                            result = future.result()
+                        except BrokenProcessPool:
+                            lost.append(task)
+                            continue
+                        except Exception as err:  # noqa: BLE001  (retried, then reported)
+                            attempts[task.key] = attempts.get(task.key, 0) + 1
+                            if attempts[task.key] <= self.retries:
+                                pending.again(task)
+                                continue
+                            error = f"{type(err).__name__}: {err}"
+                            yield Done(task, Failure(error, attempts[task.key]), self.retries)
+                            continue
+                        yield Done(task, result, attempts.get(task.key, 0))
+                    if lost:  # the pool is gone: everything still running is lost with it
+                        lost.extend(running.values())
+                        running.clear()
+            finally:
+                for future in running:  # abandoned by the caller: nothing left queued
+                    future.cancel()
+            if lost:
+                self._pool.shutdown(wait=False)
+                self._pool = None
+            for task in lost:  # one at a time, so a crash is charged to the task that causes it
+                yield from _alone(task, attempts, self.retries)
+            if not pending:
+                return
+
+
+def _here(tasks: Iterable[Task], retries: int) -> Iterator[Done]:
     for task in tasks:
         for attempt in itertools.count(1):
             try:
@@ -95,50 +171,11 @@ def _here(tasks: Iterable[Task], retries: int) -> Iterator[tuple[Task, object]]:
                 if attempt > retries:
                     result = Failure(f"{type(err).__name__}: {err}", attempt)
                     break
-        yield task, result
+        yield Done(task, result, attempt - 1)
 
 
-def _in_processes(tasks: Iterator[Task], workers: int, retries: int) -> Iterator[tuple[Task, object]]:
-    attempts: dict[str, int] = {}
-    lost: list[Task] = []
-    pending = _Refill(tasks)
-    while True:
-        with worker_pool(workers) as pool:
-            running = {}
-            broken = False
-            while True:
-                while not broken and len(running) < 2 * workers and pending:
-                    task = pending.take()
-                    running[pool.submit(task.fn, *task.args)] = task
-                if not running:
-                    break
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    task = running.pop(future)
-                    try:
-                        result = future.result()
-                    except BrokenProcessPool:
-                        broken = True
-                        lost.append(task)
-                        continue
-                    except Exception as err:  # noqa: BLE001  (retried, then reported)
-                        attempts[task.key] = attempts.get(task.key, 0) + 1
-                        if attempts[task.key] <= retries:
-                            pending.again(task)
-                            continue
-                        result = Failure(f"{type(err).__name__}: {err}", attempts[task.key])
-                    yield task, result
-                if broken:  # the pool is gone: everything still running is lost with it
-                    lost.extend(running.values())
-                    running.clear()
-        for task in lost:  # one at a time, so a crash is charged to the task that causes it
-            yield from _alone(task, attempts, retries)
-        lost.clear()
-        if not pending:
-            return
-
-
-def _alone(task: Task, attempts: dict[str, int], retries: int) -> Iterator[tuple[Task, object]]:
+def _alone(task: Task, attempts: dict[str, int], retries: int) -> Iterator[Done]:
+    attempts[task.key] = attempts.get(task.key, 0) + 1  # it was in flight when its pool broke
     while True:
         with worker_pool(1) as pool:
             try:
@@ -148,12 +185,12 @@ def _alone(task: Task, attempts: dict[str, int], retries: int) -> Iterator[tuple
             except Exception as err:  # noqa: BLE001
                 error = f"{type(err).__name__}: {err}"
             else:
-                yield task, result
+                yield Done(task, result, attempts[task.key])
                 return
-        attempts[task.key] = attempts.get(task.key, 0) + 1
         if attempts[task.key] > retries:
-            yield task, Failure(error, attempts[task.key])
+            yield Done(task, Failure(error, attempts[task.key]), attempts[task.key] - 1)
             return
+        attempts[task.key] += 1
 
 
 class _Refill:
@@ -178,9 +215,7 @@ class _Refill:
         self.retry.append(task)
 
 
-def _on_ray(
-    tasks: Iterable[Task], address: str, retries: int, in_flight: int
-) -> Iterator[tuple[Task, object]]:
+def _on_ray(tasks: Iterable[Task], address: str, retries: int, in_flight: int) -> Iterator[Done]:
     ray = connect_ray(address)
     remote = ray.remote(max_retries=retries, retry_exceptions=True)(_call)
     tasks = iter(tasks)
@@ -196,7 +231,7 @@ def _on_ray(
             result = ray.get(ready[0])
         except Exception as err:  # noqa: BLE001  (Ray already retried it)
             result = Failure(f"{type(err).__name__}: {err}", retries + 1)
-        yield task, result
+        yield Done(task, result)  # Ray does not say how often it retried
 
 
 def _call(fn, args):
@@ -276,4 +311,14 @@ def worker_pool(workers: int) -> ProcessPoolExecutor:
     )
 
 
-__all__ = ["Failure", "Task", "connect_ray", "die_with_parent", "run_tasks", "worker_cap", "worker_pool"]
+__all__ = [
+    "Done",
+    "Failure",
+    "Task",
+    "Workers",
+    "connect_ray",
+    "die_with_parent",
+    "run_tasks",
+    "worker_cap",
+    "worker_pool",
+]

@@ -25,6 +25,7 @@ import tempfile
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 from soccer_env.config import FieldConfig
 from soccer_env.match import MatchResult, play_match
@@ -133,6 +134,15 @@ class RunReport:
     played again."""
 
 
+class Finished(NamedTuple):
+    """One game of a stream: its spec, its result (None if it failed every attempt) and whether
+    it was read back from the results file rather than played."""
+
+    spec: GameSpec
+    result: MatchResult | None
+    resumed: bool = False
+
+
 def _result_of(line: bytes) -> tuple[str, MatchResult]:
     """One line of a results file as (game key, result); ValueError saying what is wrong."""
     try:
@@ -225,17 +235,18 @@ def run_games(
 
     ``workers`` > 1 uses that many processes (at most what the machine holds: pool.worker_cap);
     ``ray_address`` ("auto" or "host:port") runs the games as Ray tasks instead. ``on_result`` is
-    called in this process after each game, in the order they finish (for progress bars).
+    called in this process after each game played (not those resumed from ``results_path``), in
+    the order they finish and after it is saved (for progress bars).
     ``game`` is the function that plays a spec.
     """
     report = RunReport(results=[None] * len(specs))
     where: dict[str, list[int]] = {}
     for i, spec in enumerate(specs):
         where.setdefault(spec.key, []).append(i)
-    for spec, result in play_games(specs, workers, results_path, retries, ray_address, game, report):
+    for spec, result, resumed in play_games(specs, workers, results_path, retries, ray_address, game, report):
         for i in where[spec.key]:
             report.results[i] = result
-        if on_result is not None and result is not None:
+        if on_result is not None and result is not None and not resumed:
             on_result(spec, result)
     return report
 
@@ -248,10 +259,10 @@ def play_games(
     ray_address: str | None = None,
     game: Callable[[GameSpec], MatchResult] = play_game,
     report: RunReport | None = None,
-) -> Iterator[tuple[GameSpec, MatchResult | None]]:
+) -> Iterator[Finished]:
     """Each game of ``specs`` with its result (None if it failed every attempt), the resumed ones
-    first, the others as they finish; a game that comes twice is played once. ``report`` (if
-    given) gathers what was resumed, retried, skipped and failed."""
+    as they are met, the others as they finish; a game that comes twice is played once. ``report``
+    (if given) gathers what was resumed, retried, skipped and failed."""
     if not (isinstance(workers, int) and workers >= 1):
         raise ValueError(f"workers: expected a whole number >= 1, got {workers!r}")
     report = report if report is not None else RunReport(results=[])
@@ -278,20 +289,22 @@ def play_games(
                 found = None
             if found is not None:
                 report.resumed += 1
-                resumed.append((spec, found))
+                resumed.append(Finished(spec, found, resumed=True))
                 continue
             yield Task(spec.key, game, (spec,))
 
-    resumed: list[tuple[GameSpec, MatchResult]] = []
-    for task, outcome in run_tasks(todo(), workers, retries, ray_address):
+    resumed: list[Finished] = []
+    for task, outcome, retried in run_tasks(todo(), workers, retries, ray_address):
         yield from resumed
         resumed.clear()
         spec = task.args[0]
+        if retried:
+            report.retried[spec.key] = retried
         if isinstance(outcome, Failure):
             report.failed[spec.key] = outcome.error
-            yield spec, None
+            yield Finished(spec, None)
             continue
         if path is not None:
             _append(path, spec, outcome)  # before it is counted: a crash after this loses nothing
-        yield spec, outcome
+        yield Finished(spec, outcome)
     yield from resumed

@@ -45,7 +45,7 @@ from configs import Rule, check, one_of, problem, real, setting, whole
 from soccer_env.config import PHYSICS, FieldConfig
 from soccer_env.teams import team_spec
 
-from experiments.pool import Failure, Task, run_tasks
+from experiments.pool import Failure, Task, Workers
 from experiments.runner import MAX_MINUTES, GameSpec, kwargs_of, run_games
 from experiments.stats import mean_ci
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, checkpoint, paper_tiling
@@ -497,34 +497,38 @@ def train(
     warn = on_warning or (lambda message: None)
     config, learners = start_run(config, run, resume, warn)
     run = Path(run)
-    while any(learner.done < config.games for learner in learners):
-        tasks = [
-            Task(
-                f"{learner.index}/{game}",
-                play_training_game,
-                (config, learner.index, learner.weights, game, learner.decisions),
-            )
-            for learner in learners
-            for game in range(learner.done, min(learner.done + config.workers, config.games))
-        ]
-        outcomes = {}
-        for task, outcome in run_tasks(tasks, processes or len(tasks), retries=1, ray_address=ray_address):
-            if isinstance(outcome, Failure):
-                raise RuntimeError(
-                    f"training game {task.key} (seed/game) failed after a retry: {outcome.error}"
-                )
-            outcomes[task.key] = outcome
-        for learner in learners:
-            mine = [
-                outcomes[key]
-                for key in sorted(outcomes, key=lambda key: int(key.split("/")[1]))
-                if key.startswith(f"{learner.index}/")
-            ]
-            if mine:
-                finish_round(run, config, learner, mine, on_game)
+    with Workers(processes or config.seeds * config.workers, 1, ray_address) as workers:
+        while any(learner.done < config.games for learner in learners):
+            play_round(workers, run, config, learners, on_game)
     for learner in learners:
         prune(run, config, learner.index)
     return [learner.records for learner in learners]
+
+
+def play_round(workers: Workers, run: Path, config: TrainConfig, learners: list, on_game) -> None:
+    """One round: ``config.workers`` games of every seed, all at once. A seed whose games all
+    finished keeps its round even when another seed's game failed (then a RuntimeError)."""
+    tasks = [
+        Task(
+            f"{learner.index}/{game}",
+            play_training_game,
+            (config, learner.index, learner.weights, game, learner.decisions),
+        )
+        for learner in learners
+        for game in range(learner.done, min(learner.done + config.workers, config.games))
+    ]
+    outcomes = {task.key: outcome for task, outcome, _ in workers.run(tasks)}
+    failures = [
+        f"training game {key} (seed/game) failed after a retry: {outcome.error}"
+        for key, outcome in outcomes.items()
+        if isinstance(outcome, Failure)
+    ]
+    for learner in learners:
+        mine = [outcomes[task.key] for task in tasks if task.key.startswith(f"{learner.index}/")]
+        if mine and not any(isinstance(outcome, Failure) for outcome in mine):
+            finish_round(run, config, learner, mine, on_game)
+    if failures:
+        raise RuntimeError("; ".join(failures))
 
 
 def finish_round(run: Path, config: TrainConfig, learner: Learner, outcomes: list[dict], on_game) -> None:

@@ -1,5 +1,5 @@
-"""Run the marketsoccer command and SIGKILL it at a chosen point, through the hooks the runner and
-the training already call (``on_result`` after a game is saved, ``on_game`` after a checkpoint):
+"""Run the marketsoccer command and SIGKILL it at a chosen point, through the points the runner and
+the training already pass (each game ``play_games`` yields, ``on_game`` after a checkpoint):
 
     python tests/kill_hook.py games=N|training=N PIDS_FILE marketsoccer-args...
 
@@ -44,22 +44,21 @@ def main() -> None:
     import marketql.train
 
     if where == "games":
-        run_games = experiments.runner.run_games
+        play_games = experiments.runner.play_games
 
-        def hooked(*a, on_result=None, **k):
-            def both(spec, result):
-                on_result(spec, result)
-                count_one()
+        def hooked(*a, **k):
+            for finished in play_games(*a, **k):
+                yield finished
+                if not finished.resumed:
+                    count_one()
 
-            return run_games(*a, on_result=both, **k)
-
-        experiments.runner.run_games = hooked
+        experiments.runner.play_games = hooked
     else:
         train = marketql.train.train
 
         def hooked(*a, on_game=None, **k):
-            def both(record):
-                on_game(record)
+            def both(*args):
+                on_game(*args)
                 count_one()
 
             return train(*a, on_game=both, **k)

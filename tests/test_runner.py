@@ -268,3 +268,22 @@ def test_a_worker_whose_parent_is_gone_exits(tmp_path):
         [sys.executable, "-c", parent], capture_output=True, text=True, env=python_env(), check=True
     )
     assert wait_dead([int(out.stdout)]) == []
+
+
+def worker_pid(_):
+    return os.getpid()
+
+
+def test_workers_are_kept_from_one_run_to_the_next():
+    """A training's rounds reuse the processes (no spawn and kernel load a round); a death in one
+    run costs the next nothing."""
+    from experiments.pool import Task, Workers
+
+    with Workers(2) as workers:
+        first = {done.value for done in workers.run(Task(str(i), worker_pid, (i,)) for i in range(6))}
+        second = {done.value for done in workers.run(Task(str(i), worker_pid, (i,)) for i in range(6))}
+        assert first & second and os.getpid() not in first
+        dead = list(workers.run([Task("dies", os._exit, (1,))]))
+        assert [type(done.value).__name__ for done in dead] == ["Failure"]
+        after = list(workers.run(Task(str(i), worker_pid, (i,)) for i in range(2)))
+        assert all(isinstance(done.value, int) for done in after)

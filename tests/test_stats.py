@@ -6,13 +6,7 @@ from scipy import stats as scipy_stats
 
 from soccer_env.match import MatchResult
 
-from experiments.stats import mean_ci, permutation_test, summarise, t_quantile
-
-
-@pytest.mark.parametrize("df", [1, 2, 3, 5, 9, 29, 59, 200])
-def test_t_quantile_matches_scipy(df):
-    for p in (0.9, 0.975, 0.995):
-        assert t_quantile(p, df) == pytest.approx(scipy_stats.t.ppf(p, df), abs=1e-9)
+from experiments.stats import Tally, difference_ci, mean_ci, permutation_test, summarise
 
 
 def result(home, away):
@@ -44,3 +38,29 @@ def test_permutation_test_sees_a_real_difference_and_not_a_fake_one():
     ]
     assert 0.35 <= np.mean(p_values) <= 0.65  # under no difference, p-values spread evenly
     assert permutation_test(narrow, wide) > 0.9
+
+
+def test_tally_streamed_matches_the_whole_series():
+    rng = np.random.default_rng(3)
+    scores = rng.integers(0, 9, size=(200, 2))
+    tally = Tally()
+    for home, away in scores:
+        tally.add(result(int(home), int(away)))
+    d = scores[:, 0] - scores[:, 1]
+    mean, ci = mean_ci(d)
+    s = tally.summary()
+    assert s.games == 200 and s.goals_for == scores[:, 0].sum()
+    assert s.mean_goal_difference == pytest.approx(mean) and s.ci95 == pytest.approx(ci)
+    with pytest.raises(ValueError):
+        Tally().summary()
+
+
+def test_difference_ci_is_welchs_interval():
+    rng = np.random.default_rng(4)
+    a, b = rng.normal(3.0, 2.0, 25), rng.normal(1.0, 0.5, 40)
+    diff, (lo, hi) = difference_ci(a, b)
+    test = scipy_stats.ttest_ind(a, b, equal_var=False)
+    want = test.confidence_interval(0.95)
+    assert diff == pytest.approx(a.mean() - b.mean())
+    assert (lo, hi) == pytest.approx((want.low, want.high), abs=1e-9)
+    assert difference_ci([1.0], [2.0, 3.0])[1] == (-math.inf, math.inf)
