@@ -90,7 +90,7 @@ def seed_option(help: str):
 
 
 def workers_option(help: str = "Games in parallel processes (the same results as serial)."):
-    return option(1, help, whole(ge=1, le=4096))
+    return option(2, help, whole(ge=1, le=4096))
 
 
 def physics_option():

@@ -20,6 +20,7 @@ from cli.common import (
     processes,
     stage,
     warn,
+    workers_option,
 )
 from cli.options import config_signature, config_values, parameter, resolved
 from marketql.train import TrainConfig
@@ -27,7 +28,7 @@ from marketql.train import TrainConfig
 console = Console()
 
 
-def train(out: Path, resume: bool, ray_address: str | None, as_json: bool, **options) -> None:
+def train(out: Path, resume: bool, workers: int, ray_address: str | None, as_json: bool, **options) -> None:
     """Train MarketQL: the market team with its passive players' roles chosen by CMAC Q(lambda),
     several learners on their own seeds; then the learning curves: each seed's greedy policy at
     fixed points of training against the evaluation opponents on held-out seeds. Writes everything
@@ -66,7 +67,7 @@ def train(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opt
                     on_game=on_game,
                     on_warning=warn,
                     ray_address=ray_address,
-                    processes=processes(config.workers * config.seeds),
+                    processes=processes(workers),
                 )
             except (OSError, ValueError, RuntimeError) as err:
                 fail(str(err))
@@ -79,7 +80,7 @@ def train(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opt
                 step(count[0])
 
             try:
-                curve = training.evaluate(config, out, processes(config.workers), ray_address, advance, warn)
+                curve = training.evaluate(config, out, processes(workers), ray_address, advance, warn)
             except (OSError, ValueError, RuntimeError) as err:
                 fail(str(err))
     summary = summarise_training(out, config, records, curve)
@@ -139,6 +140,11 @@ def _own_options() -> list:
             ),
         ),
         parameter(
+            "workers",
+            int,
+            workers_option("Processes that play the games (not stored: a resumed run may change it)."),
+        ),
+        parameter(
             "ray_address",
             str | None,
             typer.Option(None, help="Run the games on a Ray cluster: auto, host:port or ray://host:port."),
@@ -158,7 +164,8 @@ def reproduce(
         0, "Training games of each seed (0: TrainConfig's default).", low=0, high=10**6
     ),
     minutes: float = minutes_option(10.0, "Length of every game in simulated minutes."),
-    workers: int = count_option(2, "Games in parallel; each seed's games per training round too.", high=64),
+    train_seeds: int = count_option(0, "Learners trained (0: TrainConfig's default).", low=0, high=100),
+    workers: int = workers_option(),
     out: Path = typer.Option(
         Path("runs/reproduce"), help="Run folder: every game and the training run; rerun to resume."
     ),
@@ -173,12 +180,18 @@ def reproduce(
     from marketql.reproduce import ReproduceConfig, run
 
     command = (
-        f"marketsoccer reproduce --games {games} --train-games {train_games} --minutes {minutes:g} "
+        f"marketsoccer reproduce --games {games} --train-games {train_games} --train-seeds {train_seeds} --minutes {minutes:g} "
         f"--workers {workers} --out {out} --seed {seed} --docs {docs} --physics {physics}"
     )
     try:
         config = ReproduceConfig(
-            games=games, train_games=train_games, minutes=minutes, seed=seed, workers=workers, physics=physics
+            games=games,
+            train_games=train_games,
+            train_seeds=train_seeds,
+            minutes=minutes,
+            seed=seed,
+            workers=workers,
+            physics=physics,
         )
     except ValueError as err:
         fail(str(err))

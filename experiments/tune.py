@@ -97,7 +97,7 @@ class TuneConfig:
         whole(ge=0, le=10**6),
     )
     workers: int = setting(
-        1,
+        2,
         "Games played in parallel processes; changes no result (a resumed run may change it).",
         whole(ge=1, le=1024),
     )

@@ -71,12 +71,11 @@ class ReproduceConfig:
     physics: str = setting(
         "soccerbots", "The field's physics for every game, training included.", one_of(*PHYSICS)
     )
-    workers: int = setting(
-        2, "Games in parallel, and each seed's games per training round.", whole(ge=1, le=64)
-    )
+    workers: int = setting(2, "Games played in parallel processes (changes no result).", whole(ge=1, le=4096))
     train_games: int = setting(
         0, "Training games of each seed (0: TrainConfig's default).", whole(ge=0, le=10**6)
     )
+    train_seeds: int = setting(0, "Learners trained (0: TrainConfig's default).", whole(ge=0, le=100))
     variants: str = setting("market-restart", "MarketTeam's named variants that Table 1 also plays.", NAMES)
     strongest: str = setting(
         "matti,dooghomo,sib", "The strongest league teams both market teams also play (docs/teams.md).", NAMES
@@ -87,7 +86,8 @@ class ReproduceConfig:
 
     def train_config(self) -> TrainConfig:
         extra = {"games": self.train_games} if self.train_games else {}
-        return TrainConfig(minutes=self.minutes, physics=self.physics, workers=self.workers, **extra)
+        extra |= {"seeds": self.train_seeds} if self.train_seeds else {}
+        return TrainConfig(minutes=self.minutes, physics=self.physics, **extra)
 
     def names(self, field: str) -> list[str]:
         return [n.strip() for n in getattr(self, field).split(",") if n.strip()]
@@ -100,7 +100,7 @@ def claim_folder(out: Path, config: ReproduceConfig) -> None:
     if stored_path.exists():
         stored = json.loads(stored_path.read_text())
         for name, value in mine.items():
-            if stored.get(name) != value:
+            if stored.get(name) != value and name != "workers":  # workers change no game
                 option = "--" + name.replace("_", "-")
                 was = stored[name] if name in stored else "unset (written before the option existed)"
                 raise ValueError(
@@ -158,7 +158,14 @@ class Experiment:
                 done[seed_index] = record["game"] + 1
                 step(sum(done))
 
-            train(config if not resume else None, run, resume=resume, on_game=on_game, on_warning=self.warn)
+            train(
+                config if not resume else None,
+                run,
+                resume=resume,
+                on_game=on_game,
+                on_warning=self.warn,
+                processes=self.config.workers,
+            )
         points = len(config.points()) * config.seeds * len(config.eval_list) * config.eval_games
         with self.stage("learning curves", points, 0) as step:
             count = [0]

@@ -13,9 +13,9 @@ Phi = ``shaping`` * ball x / half length, which leaves the best policies what th
 and Russell 1999).
 
 A run trains ``seeds`` learners, each its own, so its curves can be trusted across seeds. Each
-round, every seed plays ``workers`` games that start from its current weights, in parallel worker
-processes or on a Ray cluster, and adds their weight changes in game order: the same seed and
-``workers`` train the same weights however the games are spread. At every ``eval_every`` games
+round, every seed plays ``round_games`` games that start from its current weights, in parallel
+worker processes or on a Ray cluster, and adds their weight changes in game order: the same seed
+and ``round_games`` train the same weights however many processes play them. At every ``eval_every`` games
 (and before the first) the greedy policy of each seed is played against ``eval_opponents`` on
 held-out seeds; ``learning_curve.png`` shows their mean and 95% band across seeds.
 
@@ -126,10 +126,11 @@ class TrainConfig:
     physics: str = setting(
         "soccerbots", "The field's physics: SoccerBots' rules or rigid bodies.", one_of(*PHYSICS)
     )
-    workers: int = setting(
+    round_games: int = setting(
         2,
-        """Games of each seed per round, each from the round's starting weights, in parallel. Part of
-        the experiment: the same seed and workers train the same weights however they run.""",
+        """Games of each seed per round, each from the round's starting weights (they can be played
+        at once). Part of the experiment: the same seed and round_games train the same weights
+        however many processes play them.""",
         whole(ge=1, le=64),
     )
     eval_every: int = setting(50, "Games between two points of the learning curve.", whole(ge=1, le=10**6))
@@ -149,7 +150,7 @@ class TrainConfig:
             and self.epsilon_final > self.epsilon
         ):
             more.append(problem(self, "epsilon_final", f"<= epsilon ({self.epsilon})"))
-        if self.eval_games % 2:
+        if type(self.eval_games) is int and self.eval_games % 2:
             more.append(problem(self, "eval_games", "an even number: each seed from both ends"))
         check(self, more)
 
@@ -497,7 +498,7 @@ def train(
     warn = on_warning or (lambda message: None)
     config, learners = start_run(config, run, resume, warn)
     run = Path(run)
-    with Workers(processes or config.seeds * config.workers, 1, ray_address) as workers:
+    with Workers(processes or config.seeds * config.round_games, 1, ray_address) as workers:
         while any(learner.done < config.games for learner in learners):
             play_round(workers, run, config, learners, on_game)
     for learner in learners:
@@ -506,7 +507,7 @@ def train(
 
 
 def play_round(workers: Workers, run: Path, config: TrainConfig, learners: list, on_game) -> None:
-    """One round: ``config.workers`` games of every seed, all at once. A seed whose games all
+    """One round: ``config.round_games`` games of every seed, all at once. A seed whose games all
     finished keeps its round even when another seed's game failed (then a RuntimeError)."""
     tasks = [
         Task(
@@ -515,7 +516,7 @@ def play_round(workers: Workers, run: Path, config: TrainConfig, learners: list,
             (config, learner.index, learner.weights, game, learner.decisions),
         )
         for learner in learners
-        for game in range(learner.done, min(learner.done + config.workers, config.games))
+        for game in range(learner.done, min(learner.done + config.round_games, config.games))
     ]
     outcomes = {task.key: outcome for task, outcome, _ in workers.run(tasks)}
     failures = [

@@ -10,8 +10,8 @@ def stop_after(n):
     """on_game hook: the run stops (as if killed) once its ``n``-th game is checkpointed."""
     seen = []
 
-    def on_game(record):
-        seen.append(record)
+    def on_game(*heard):
+        seen.append(heard)
         if len(seen) == n:
             raise Interrupted
 

@@ -13,15 +13,20 @@ from stops import Interrupted, stop_after
 from typer.testing import CliRunner
 
 from cli.main import app
-from marketql.train import TrainConfig, train
+from marketql.train import TrainConfig, checkpoint_path, seed_dir, train
 
 runner = CliRunner()
 TINY = 0.05  # minutes: 60 field steps, the command is under test here
 EVAL = ["eval", "--team", "chaser", "--opponent", "idle", "--minutes", "0.25", "--games", "2"]
 
 
+def one_seed(**options) -> TrainConfig:
+    """A run of one seed, a game a round, no learning curve: the command is under test."""
+    return TrainConfig(**{"seeds": 1, "round_games": 1, "minutes": TINY, "eval_games": 0, **options})
+
+
 def interrupted_run(out: Path, games: int = 3, after: int = 2, **options) -> TrainConfig:
-    config = TrainConfig(games=games, minutes=TINY, workers=1, **options)
+    config = one_seed(games=games, **options)
     with pytest.raises(Interrupted):
         train(config, out, on_game=stop_after(after))
     return config
@@ -34,15 +39,19 @@ def command(*args):
 
 
 def final_weights(run: Path, games: int) -> np.ndarray:
-    with np.load(run / "checkpoints" / f"games_{games:05d}.npz") as data:
+    with np.load(checkpoint_path(run, 0, games)) as data:
         return data["weights"]
 
 
 @pytest.fixture(scope="module")
 def checkpoint(tmp_path_factory):
     run = tmp_path_factory.mktemp("marketql")
-    train(TrainConfig(games=1, minutes=TINY, workers=1), run)
-    return run / "checkpoints" / "games_00001.npz"
+    train(one_seed(games=1), run)
+    return checkpoint_path(run, 0, 1)
+
+
+def metrics(run: Path) -> Path:
+    return seed_dir(run, 0) / "metrics.jsonl"
 
 
 # ---------------------------------------------------------------------- training runs
@@ -51,8 +60,8 @@ def test_resume_trains_with_the_stored_options(tmp_path):
     config = interrupted_run(out, games=3, alpha=0.2)
     resumed = command("train", "--resume", "--out", out, "--eval-games", 0, "--json")
     assert resumed.exit_code == 0, resumed.output
-    assert json.loads(resumed.stdout)["games"] == 3  # not the default's 40
-    assert len((out / "metrics.jsonl").read_text().splitlines()) == 3
+    assert json.loads(resumed.stdout)["games"] == 3  # not the default's 200
+    assert len(metrics(out).read_text().splitlines()) == 3
     train(config, tmp_path / "fresh")
     np.testing.assert_array_equal(final_weights(out, 3), final_weights(tmp_path / "fresh", 3))
 
@@ -62,17 +71,17 @@ def test_resume_trains_with_the_stored_options(tmp_path):
     [
         ("--games", 5, "--games 3 (not 5)"),
         ("--alpha", 0.3, "--alpha 0.2 (not 0.3)"),
-        ("--workers", 2, "--workers 1 (not 2)"),
+        ("--round-games", 2, "--round-games 1 (not 2)"),
         ("--lambda", 0.5, "--lambda 0.9 (not 0.5)"),
     ],
 )
 def test_resume_refuses_options_that_contradict_the_run(tmp_path, option, value, shown):
     out = tmp_path / "run"
     interrupted_run(out, games=3, alpha=0.2)
-    before = (out / "metrics.jsonl").read_text()
+    before = metrics(out).read_text()
     refused = command("train", "--resume", "--out", out, option, value, "--eval-games", 0)
     assert refused.exit_code == 2 and shown in refused.output
-    assert (out / "metrics.jsonl").read_text() == before
+    assert metrics(out).read_text() == before
     same = command("train", "--resume", "--out", out, "--games", 3, "--alpha", 0.2, "--eval-games", 0)
     assert same.exit_code == 0, same.output  # repeating the stored values is no contradiction
 
@@ -82,7 +91,8 @@ def test_a_new_run_writes_the_dataclass_defaults(tmp_path):
     done = command("train", "--out", out, "--games", 1, "--minutes", TINY, "--eval-games", 0)
     assert done.exit_code == 0, done.output
     stored = json.loads((out / "config.json").read_text())
-    assert stored == dataclasses.asdict(TrainConfig(games=1, minutes=TINY))
+    assert stored == dataclasses.asdict(TrainConfig(games=1, minutes=TINY, eval_games=0))
+    assert sorted(p.name for p in out.glob("seed_*")) == ["seed_0", "seed_1", "seed_2"]
 
 
 def test_every_trainconfig_field_is_an_option_with_its_default():
@@ -91,16 +101,23 @@ def test_every_trainconfig_field_is_an_option_with_its_default():
     for field in dataclasses.fields(TrainConfig):
         assert field.name in options, field.name
         assert f"[default: {field.default}]" in options[field.name].help
-    defaults = {name: typer.main.get_command(app).commands[name].params for name in ("eval", "tournament")}
-    for name, params in defaults.items():  # train, eval and tournament agree on the worker count
-        assert next(p.default for p in params if p.name == "workers") == TrainConfig.workers, name
+    from experiments.tune import TuneConfig
+
+    defaults = {
+        name: next(
+            p.default for p in typer.main.get_command(app).commands[name].params if p.name == "workers"
+        )
+        for name in ("eval", "tournament", "reproduce")
+    }
+    defaults["tune"] = TuneConfig.workers  # its options are its config's, like train's
+    assert len(set(defaults.values())) == 1, defaults  # the commands that play many games agree
 
 
 @pytest.mark.parametrize("damage", ["empty", "cut", "nan"])
 def test_a_damaged_last_checkpoint_falls_back_to_the_one_before(tmp_path, damage):
     out = tmp_path / "run"
     config = interrupted_run(out, games=3, after=2)
-    last = out / "checkpoints" / "games_00002.npz"
+    last = checkpoint_path(out, 0, 2)
     data = last.read_bytes()
     if damage == "nan":
         from learners import checkpoint as ckpt
@@ -109,14 +126,14 @@ def test_a_damaged_last_checkpoint_falls_back_to_the_one_before(tmp_path, damage
         ckpt.write(last, {"weights": np.full_like(arrays["weights"], np.nan)}, meta)
     else:
         last.write_bytes(b"" if damage == "empty" else data[: len(data) // 3])
-    leftover = out / "checkpoints" / ".games_00003.npz.x1y2z3.tmp"
+    leftover = last.parent / ".games_00003.npz.x1y2z3.tmp"
     leftover.write_bytes(b"half written")
     resumed = command("train", "--resume", "--out", out, "--eval-games", 0, "--json")
     assert resumed.exit_code == 0, resumed.output
     assert f"checkpoint {last}" in resumed.output
     assert "passed over for the checkpoint before it" in resumed.output
     assert f"removed {leftover}" in resumed.output and not leftover.exists()
-    lines = (out / "metrics.jsonl").read_text().splitlines()
+    lines = metrics(out).read_text().splitlines()
     assert [json.loads(line)["game"] for line in lines] == [0, 1, 2]  # game 1 replayed from checkpoint 1
     train(config, tmp_path / "fresh")
     np.testing.assert_array_equal(final_weights(out, 3), final_weights(tmp_path / "fresh", 3))
@@ -304,12 +321,12 @@ def test_the_physics_option_reaches_every_game(tmp_path):
         assert json.loads(table.stdout)["resumed"] == resumed, table.output
     rr = command("tournament", "--teams", "chaser,basic", "--minutes", 0.1, "--physics", "rigid", "--json")
     assert rr.exit_code == 0, rr.output
-    config = TrainConfig(games=1, minutes=TINY, physics="rigid")
+    config = one_seed(games=1, physics="rigid")
     assert (
         _env(config, 0).field_config.physics == "rigid"
         and _env(config, 0).env.field_config.physics == "rigid"
     )
-    assert play_training_game(config, np.zeros_like(train_weights(config)), 0, 0)["record"]["game"] == 0
+    assert play_training_game(config, 0, np.zeros_like(train_weights(config)), 0, 0)["record"]["game"] == 0
     out = tmp_path / "run"
     trained = command(
         "train",
@@ -321,20 +338,22 @@ def test_the_physics_option_reaches_every_game(tmp_path):
         TINY,
         "--physics",
         "rigid",
-        "--eval-games",
+        "--seeds",
         1,
+        "--eval-games",
+        2,
         "--json",
     )
     assert trained.exit_code == 0, trained.output
     assert json.loads((out / "config.json").read_text())["physics"] == "rigid"
-    evaluated = [json.loads(line) for line in (out / "eval_riy.jsonl").read_text().splitlines()]
-    assert evaluated[0]["spec"]["field_config"]["physics"] == "rigid"
+    evaluated = [json.loads(line) for line in (out / "evals.jsonl").read_text().splitlines()]
+    assert evaluated and all(e["spec"]["field_config"]["physics"] == "rigid" for e in evaluated)
 
 
 def train_weights(config):
     from marketql.train import agents_for
 
-    return agents_for(config, None, 0, 0)[0].weights
+    return agents_for(config, None, 0, 0, 0)[0].weights
 
 
 def test_a_training_game_leaves_its_inputs_alone(tmp_path):
@@ -345,9 +364,9 @@ def test_a_training_game_leaves_its_inputs_alone(tmp_path):
     config = TrainConfig(games=3, minutes=TINY)
     weights = np.random.default_rng(0).normal(0, 0.01, train_weights(config).shape)
     before = weights.copy()
-    first = play_training_game(config, weights, 2, 500)
-    play_training_game(TrainConfig(games=3, minutes=TINY, alpha=0.5, epsilon=1.0), weights, 1, 0)
-    again = play_training_game(config, weights, 2, 500)
+    first = play_training_game(config, 0, weights, 2, 500)
+    play_training_game(TrainConfig(games=3, minutes=TINY, alpha=0.5, epsilon=1.0), 1, weights, 1, 0)
+    again = play_training_game(config, 0, weights, 2, 500)
     np.testing.assert_array_equal(weights, before)
     assert first["delta"].any()
     np.testing.assert_array_equal(first["delta"], again["delta"])

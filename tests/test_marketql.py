@@ -21,10 +21,17 @@ from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
 from market.roles import as_action
 from marketql.team import MarketQLTeam, load_policy, role_summary
-from marketql.train import TrainConfig, agents_for, train
+from marketql.train import TrainConfig, agents_for, checkpoint_path, seed_dir, train
 
 runner = CliRunner()
 SHORT = 0.25  # minutes: 300 field steps
+
+
+def one_game(**changes) -> TrainConfig:
+    """One seed's one short game: a training run in a second."""
+    return TrainConfig(
+        **{"games": 1, "seeds": 1, "round_games": 1, "minutes": SHORT, "eval_games": 0, **changes}
+    )
 
 
 @pytest.fixture(scope="module")
@@ -33,13 +40,13 @@ def runs(tmp_path_factory) -> dict[int, Path]:
     out = {}
     for interval in (1, 3):
         run = tmp_path_factory.mktemp(f"interval{interval}")
-        train(TrainConfig(games=1, minutes=SHORT, decision_interval=interval), run)
-        out[interval] = run / "checkpoints" / "games_00001.npz"
+        train(one_game(decision_interval=interval), run)
+        out[interval] = checkpoint_path(run, 0, 1)
     return out
 
 
 def test_the_nearest_player_4_has_a_tile_of_its_own():
-    features = agents_for(TrainConfig(), None, game=0, decisions=0)[0].features
+    features = agents_for(TrainConfig(), None, 0, game=0, decisions=0)[0].features
     state = np.zeros(33)
     nearest = {}
     for player in (1, 2, 3, 4):
@@ -100,12 +107,16 @@ def test_role_summary_pools_games_into_rates():
             "attack": {"ATTACKER": 0, "SECOND": 5, "THIRD": 1, "DEFENDER": 3},
             "defence": {"ATTACKER": 0, "SECOND": 1, "THIRD": 1, "DEFENDER": 1},
         },
+        "market_role": {"attack": 9, "defence": 0},
+        "q_spread": {"attack": 4.5, "defence": 3.0},
     }
     pooled = role_summary([game, game])
     assert pooled["attack"]["decisions"] == 6 and pooled["attack"]["shared_role"] == 1.0
     assert pooled["attack"]["doubled"]["SECOND"] == pytest.approx(2 / 3)
     assert pooled["defence"]["shared_role"] == 0.0
     assert pooled["all"]["shared_role"] == pytest.approx(6 / 8)
+    assert pooled["attack"]["market_role"] == 1.0 and pooled["defence"]["market_role"] == 0.0
+    assert pooled["all"]["q_spread"] == pytest.approx((9 + 6) / 24)  # per passive choice
     assert pooled["all"]["role_share"] == pytest.approx(
         {"ATTACKER": 0, "SECOND": 0.5, "THIRD": 1 / 6, "DEFENDER": 1 / 3}
     )
@@ -119,7 +130,7 @@ def test_missing_and_mismatched_checkpoints_are_clear_errors(runs, tmp_path):
     with pytest.raises(ValueError, match="junk.npz.*not a learners checkpoint"):
         MarketQLTeam(str(junk))
     config = TrainConfig(games=1)
-    stale = QLambdaAgent(TileCoder(paper_tiling("fine", StateLayout())), 4, config.qlambda(), rng=0)
+    stale = QLambdaAgent(TileCoder(paper_tiling(config.tiling, StateLayout())), 4, config.qlambda(), rng=0)
     cases = {
         "bare.npz": ({}, r"extra\.train_config is missing"),
         "old_layout.npz": ({"train_config": asdict(config)}, r"tile_coder\.groups\[20\]\.high"),
@@ -211,8 +222,8 @@ def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
     checkpoints = {}
     for weight in (1e6, 0.0):
         run = tmp_path / str(weight)
-        train(TrainConfig(games=1, minutes=SHORT, decision_interval=1, heuristic_weight=weight), run)
-        checkpoints[weight] = str(run / "checkpoints" / "games_00001.npz")
+        train(one_game(decision_interval=1, heuristic_weight=weight), run)
+        checkpoints[weight] = str(checkpoint_path(run, 0, 1))
     assert np.abs(load_policy(checkpoints[1e6])[0].weights).max() > 0  # learnt something to outweigh
     steps = 2400
     games = {
@@ -232,27 +243,32 @@ def test_a_heavy_market_heuristic_plays_market_teams_game(tmp_path):
 def test_train_command_then_resume_continues_without_replaying(tmp_path):
     out = tmp_path / "run"
     common = ["train", "--minutes", str(SHORT), "--workers", "1", "--out", str(out), "--json"]
-    with pytest.raises(Interrupted):  # a three-game run stopped after its second game
-        train(TrainConfig(games=3, minutes=SHORT, workers=1), out, on_game=stop_after(2))
-    played = (out / "metrics.jsonl").read_text().splitlines()
-    assert len(played) == 2
-    again = runner.invoke(app, [*common, "--games", "3", "--eval-games", "0"])
+    config = TrainConfig(games=3, seeds=2, minutes=SHORT, round_games=1, eval_games=2, eval_every=2)
+    with pytest.raises(Interrupted):  # a three-game run of two seeds stopped after three games
+        train(config, out, on_game=stop_after(3))
+    played = [(seed_dir(out, k) / "metrics.jsonl").read_text().splitlines() for k in range(2)]
+    assert sorted(map(len, played)) == [1, 2]
+    again = runner.invoke(app, [*common, "--games", "3", "--seeds", "2"])
     assert again.exit_code == 2 and "--resume" in again.output
-    resumed = runner.invoke(app, [*common, "--games", "3", "--resume", "--eval-games", "2"])
+    resumed = runner.invoke(app, [*common, "--resume"])
     assert resumed.exit_code == 0, resumed.output
-    summary, table = (json.loads(line) for line in resumed.stdout.splitlines())
-    lines = (out / "metrics.jsonl").read_text().splitlines()
-    # a replayed game would have been timed again
-    assert len(lines) == 3 and lines[:2] == played and summary["games"] == 3
-    assert table["team"] == "marketql" and table["games"] == 2
+    summary = json.loads(resumed.stdout)
+    for k in range(2):
+        lines = (seed_dir(out, k) / "metrics.jsonl").read_text().splitlines()
+        assert len(lines) == 3 and lines[: len(played[k])] == played[k]  # a replayed game is timed anew
+    assert summary["games"] == 3 and summary["seeds"] == 2
+    assert set(summary["curve"]) == {"riy", "aikhomog"}
+    curve = json.loads((out / "curve.json").read_text())
+    assert sorted(curve["riy"], key=int) == ["0", "2", "3"]  # the points: start, every 2, the end
+    assert (out / "learning_curve.png").stat().st_size > 0
     fresh = tmp_path / "fresh"
-    train(TrainConfig(games=3, minutes=SHORT, workers=1), fresh)
-    with (
-        np.load(out / "checkpoints" / "games_00003.npz") as a,
-        np.load(fresh / "checkpoints" / "games_00003.npz") as b,
-    ):
-        assert a["weights"].any()  # it learnt something, so equality means something
-        np.testing.assert_array_equal(a["weights"], b["weights"])
+    train(config, fresh)
+    for k in range(2):
+        with np.load(checkpoint_path(out, k, 3)) as a, np.load(checkpoint_path(fresh, k, 3)) as b:
+            assert a["weights"].any()  # it learnt something, so equality means something
+            np.testing.assert_array_equal(a["weights"], b["weights"])
+    with np.load(checkpoint_path(out, 0, 3)) as a, np.load(checkpoint_path(out, 1, 3)) as b:
+        assert not np.array_equal(a["weights"], b["weights"])  # two seeds, two learners
 
 
 def test_eval_command_plays_a_marketql_checkpoint(runs):

@@ -12,13 +12,22 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
-from marketql.reproduce import difference_ci
-from marketql.train import TrainConfig
+from marketql.reproduce import ReproduceConfig
+from marketql.train import TrainConfig, checkpoint_path
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parent.parent
-TINY = ["--games", "2", "--minutes", "0.25", "--workers", "1", "--json"]
-COMPARED = ("tables", "significance", "roles", "training", "train_config")
+TINY = ["--games", "2", "--minutes", "0.25", "--train-seeds", "1", "--workers", "1", "--json"]
+COMPARED = (
+    "table1",
+    "table2",
+    "significance",
+    "head_to_head",
+    "strongest",
+    "roles",
+    "training",
+    "train_config",
+)
 
 
 def reproduce(out: Path, *args: str) -> dict:
@@ -39,16 +48,15 @@ def test_reproduce_writes_both_tables_beside_the_papers_numbers(tmp_path):
     assert "## Table 1" in page and "## Table 2" in page and "marketsoccer reproduce --games 2" in page
     assert (tmp_path / "docs" / "img" / "marketql_learning_curve.png").stat().st_size > 0
     assert "![MarketQL learning curve](img/marketql_learning_curve.png)" in page
-    for table in ("table1", "table2"):
-        assert {opp: row["games"] for opp, row in report["tables"][table].items()} == {
-            "aikhomog": 2,
-            "riy": 2,
-        }
-    assert report["training"]["games"] == 1 and report["resumed"] == {"games": 0, "training_games": 0}
+    for rows in (*report["table1"].values(), report["table2"]):
+        assert {opp: row["games"] for opp, row in rows.items()} == {"aikhomog": 2, "riy": 2}
+    assert set(report["table1"]) == {"market", "market-restart"}
+    assert report["training"]["0"]["games"] == 1 and report["resumed_games"] == 0
     assert report["roles"]["both"]["all"]["decisions"] == 4 * 300 // TrainConfig().decision_interval
     assert all(0 < sig["p"] <= 1 for sig in report["significance"].values())
+    assert set(report["strongest"]["marketql"]) == set(ReproduceConfig().names("strongest"))
     # Table 1 is exactly what `eval` measures for the same games
-    row = report["tables"]["table1"]["riy"]
+    row = report["table1"]["market"]["riy"]
     alone = runner.invoke(
         app, ["eval", "--team", "market", "--opponent", "riy", "--games", "2", "--minutes", "0.25", "--json"]
     )
@@ -81,14 +89,6 @@ def test_a_run_folder_refuses_other_options(tmp_path):
     assert not (tmp_path / "results.md").exists()
 
 
-def test_difference_ci_is_welchs_interval():
-    diff, (lo, hi) = difference_ci([3, 1, 2, 4], [0, 1, 0, 1, 0, 2])
-    assert diff == pytest.approx(2.5 - 2 / 3)
-    # variances of the means 5/12 and 1/9; Welch's 4.6 degrees of freedom round down to 4
-    assert hi - lo == pytest.approx(2 * 2.776445 * (5 / 12 + 1 / 9) ** 0.5, rel=1e-5)
-    assert difference_ci([1], [0, 2])[1] == (float("-inf"), float("inf"))
-
-
 @pytest.mark.slow
 def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     args = ["--train-games", "5"]
@@ -117,11 +117,11 @@ def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
         env=env,
     )
     assert killed.returncode == -signal.SIGKILL, killed.stderr
-    checkpoints = tmp_path / "cut" / "run" / "train" / "checkpoints"
-    assert [p.name for p in sorted(checkpoints.glob("games_*.npz"))] == ["games_00001.npz", "games_00002.npz"]
+    checkpoints = checkpoint_path(tmp_path / "cut" / "run" / "train", 0, 0).parent
+    assert [p.name for p in sorted(checkpoints.glob("games_*.npz"))] == ["games_00000.npz", "games_00002.npz"]
     again = subprocess.run([exe, *cli_args], capture_output=True, text=True, check=True)
     resumed = json.loads(again.stdout)
-    assert resumed["resumed"] == {"games": 4, "training_games": 2}
+    assert resumed["resumed_games"] == 8  # Table 1, both teams; training went on from its checkpoint
     fresh = reproduce(tmp_path / "fresh", *args)
     assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
     assert (
