@@ -43,6 +43,7 @@ TEAMS = {
     "cdteam": "soccer_env.teams.cdteam:CDTeam",
     "femmebots": "soccer_env.teams.femmebots:FemmeBots",
     "loneforward": "soccer_env.teams.loneforward:LoneForward",
+    "sib": "soccer_env.teams.sib:SibHeteroG",
 }
 """The built-in teams: one line a team."""
 
