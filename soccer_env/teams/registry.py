@@ -43,6 +43,8 @@ TEAMS = {
     "cdteam": "soccer_env.teams.cdteam:CDTeam",
     "femmebots": "soccer_env.teams.femmebots:FemmeBots",
     "loneforward": "soccer_env.teams.loneforward:LoneForward",
+    "dooghetero": "soccer_env.teams.doog:DoogHeteroG",
+    "dooghomo": "soccer_env.teams.doog:DoogHomoG",
     "sib": "soccer_env.teams.sib:SibHeteroG",
 }
 """The built-in teams: one line a team."""
