@@ -43,6 +43,7 @@ TEAMS = {
     "cdteam": "soccer_env.teams.cdteam:CDTeam",
     "femmebots": "soccer_env.teams.femmebots:FemmeBots",
     "loneforward": "soccer_env.teams.loneforward:LoneForward",
+    "dave": "soccer_env.teams.dave:DaveHeteroG",
     "dooghetero": "soccer_env.teams.doog:DoogHeteroG",
     "dooghomo": "soccer_env.teams.doog:DoogHomoG",
     "sib": "soccer_env.teams.sib:SibHeteroG",
