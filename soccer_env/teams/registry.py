@@ -46,6 +46,7 @@ TEAMS = {
     "dave": "soccer_env.teams.dave:DaveHeteroG",
     "dooghetero": "soccer_env.teams.doog:DoogHeteroG",
     "dooghomo": "soccer_env.teams.doog:DoogHomoG",
+    "perm": "soccer_env.teams.perm:PermHomoG",
     "sib": "soccer_env.teams.sib:SibHeteroG",
 }
 """The built-in teams: one line a team."""
