@@ -66,15 +66,27 @@ STANDS_AGAINST_IDLE = {
     "matti": JAMMED,
     "loneforward": JAMMED,
     "femmebots": JAMMED + "; and its centre pinned against an idle robot",
+    "sib": PINNED,
+    # PermHomoG, seed 0: after its goal at 4.8 s the ball waits at the centre; the players on the
+    # defending and back spots stop there by rule, the goalie presses on its unreachable goal line
+    # spot, and the two sent for the kick and block spots are pinned behind idle's robots (its
+    # 22.5 degree swerve does not clear them)
+    "perm": "players on their spots stop by rule; the rest pinned against idle robots (robots do not slide)",
+    # DaveHeteroG, seed 0: within its first 10 s the offender, going round behind the ball at the
+    # centre, and its marker on player 2 block each other's moves, and player 4 is pinned against
+    # the idle robot it marks
+    "dave": "its offender and a marker block each other by the centre spot (robots do not slide)",
 }
 #: BasicTeam against idle, seed 0: 1-3, with two players pinned and the rest kicking both ways.
 #: CommTeam plays BasicTeam's games; GoToBall, seed 0: 1-5, conceding every 12 s (each time the
 #: ball, come to rest short of idle's goal, is put back behind them) until they jam round the centre
-#: spot at 65 s.
+#: spot at 65 s. DaveHeteroG 0-0, blocked by the centre spot within its first 10 s
+#: (STANDS_AGAINST_IDLE).
 LOSES_TO_IDLE = {
     "basic": "pinned players, and it kicks whenever it can, own goal included",
     "comm": "BasicTeam's rule: pinned players, and it kicks whenever it can, own goal included",
     "gotoball": AT_THE_BALL,
+    "dave": "its offender and a marker block each other by the centre spot from its first seconds on",
 }
 
 
