@@ -35,7 +35,7 @@ from soccer_env.config import FieldConfig
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import TAU, angle, motor_row, to_points
+from soccer_env.teams.skills import TAU, angle, motor_row, set_length, to_points
 
 CAGE = 4
 """DoogHeteroG's cage crasher."""
@@ -122,8 +122,7 @@ def decide(
             # spot takes the heading their rounding leaves, as the original does
             b, g = ball - me, goal - me
             g += complex(0.0, c.aim_off if me.imag > 0 else -c.aim_off if me.imag < 0 else 0.0)
-            t = angle(b - g)
-            heading = math.atan2(c.kick_spot * math.sin(t) + b.imag, c.kick_spot * math.cos(t) + b.real)
+            heading = angle(set_length(b - g, c.kick_spot) + b)
             kick_it[i] = abs(goal - me) < c.kick_range
         elif closest_to(me, mates, count, (own_goal - me) + me):  # keep goal
             if abs(me.real) < abs(((own_goal - me) + me).real * c.keeper_line):
