@@ -32,6 +32,7 @@ from pathlib import Path
 
 from configs import Rule, check, one_of, real, setting, whole
 from soccer_env.config import PHYSICS, FieldConfig
+from soccer_env.teams import team_spec
 
 from experiments.runner import MAX_MINUTES, run_games, series_specs
 from experiments.stats import difference_ci, permutation_test, summarise
@@ -83,6 +84,12 @@ class ReproduceConfig:
 
     def __post_init__(self) -> None:
         check(self)
+
+    def check_teams(self) -> None:
+        """Every team named is registered (a ValueError naming the unknown one), before any game."""
+        for name in (*self.names("variants"), *self.names("strongest")):
+            team_spec(name)
+        self.train_config().check_teams()
 
     def train_config(self) -> TrainConfig:
         extra = {"games": self.train_games} if self.train_games else {}
@@ -190,6 +197,7 @@ def run(
     everything on it as one JSON-able dict."""
     start = time.perf_counter()
     out = Path(out)
+    config.check_teams()
     claim_folder(out, config)
     x = Experiment(config, out, stage, warn)
     teams = ["market", *config.names("variants")]
