@@ -33,5 +33,7 @@ lint: $(STAMP)
 bench: $(STAMP)
 	for b in benchmarks/*.py; do SDL_VIDEODRIVER=dummy $(PY) $$b || exit 1; done
 
+# the compiled kernels' cache too (soccer_env/jit.py: ~/.cache/marketsoccer unless set elsewhere)
 clean:
+	if [ -x $(PY) ]; then $(PY) -m soccer_env.jit --clear; fi
 	rm -rf $(VENV) .pytest_cache build *.egg-info

@@ -71,7 +71,7 @@ def train(out: Path, resume: bool, workers: int, ray_address: str | None, as_jso
                 )
             except (OSError, ValueError, RuntimeError) as err:
                 fail(str(err))
-        points = len(config.points()) * config.seeds * len(config.eval_list) * config.eval_games
+        points = config.curve_games()
         with stage("learning curves", points, 0) as step:
             count = [0]
 
@@ -91,7 +91,7 @@ def train(out: Path, resume: bool, workers: int, ray_address: str | None, as_jso
 
 
 def summarise_training(out: Path, config: TrainConfig, records: list[list[dict]], curve: dict) -> dict:
-    last = config.games
+    last = str(config.games)
     return {
         "run": str(out),
         "seeds": config.seeds,
@@ -100,12 +100,15 @@ def summarise_training(out: Path, config: TrainConfig, records: list[list[dict]]
         "goals_against": sum(r["goals_against"] for rows in records for r in rows),
         "curve": {
             opponent: {
-                "first": cells[str(0)]["mean"],
-                "last": cells[str(last)]["mean"],
-                "last_ci95": cells[str(last)]["ci95"],
+                "first": cells["0"]["mean"],
+                "last": cells[last]["mean"],
+                "last_ci95": cells[last]["ci95"],
+                "market": curve["market"][opponent]["mean"],
             }
-            for opponent, cells in curve.items()
+            for opponent, cells in curve["points"].items()
         },
+        "market_role": curve["roles"].get("all", {}).get("market_role"),
+        "shared_role": curve["roles"].get("all", {}).get("shared_role"),
     }
 
 
@@ -114,12 +117,20 @@ def print_training(summary: dict, out: Path) -> None:
         "opponent",
         "greedy GD, untrained",
         "greedy GD, trained [95% CI over seeds]",
+        "MarketTeam, same games",
         title="MarketQL's learning curve",
     )
     for opponent, c in summary["curve"].items():
         lo, hi = c["last_ci95"]
-        table.add_row(opponent, f"{c['first']:+.2f}", f"{c['last']:+.2f} [{lo:+.2f}, {hi:+.2f}]")
+        table.add_row(
+            opponent, f"{c['first']:+.2f}", f"{c['last']:+.2f} [{lo:+.2f}, {hi:+.2f}]", f"{c['market']:+.2f}"
+        )
     console.print(table)
+    if summary["market_role"] is not None:
+        console.print(
+            f"trained policies: {summary['market_role']:.0%} of passive choices were the market's own role, "
+            f"{summary['shared_role']:.0%} of decisions gave two passive players one role"
+        )
     console.print(
         f"learning curve: {out / 'learning_curve.png'}; curve data: {out / 'curve.json'}", soft_wrap=True
     )

@@ -235,18 +235,18 @@ def run_games(
 
     ``workers`` > 1 uses that many processes (at most what the machine holds: pool.worker_cap);
     ``ray_address`` ("auto" or "host:port") runs the games as Ray tasks instead. ``on_result`` is
-    called in this process after each game played (not those resumed from ``results_path``), in
-    the order they finish and after it is saved (for progress bars).
+    called in this process after each game, in the order they finish (a played one after it is
+    saved; those resumed from ``results_path`` first), so a progress bar reaches its total.
     ``game`` is the function that plays a spec.
     """
     report = RunReport(results=[None] * len(specs))
     where: dict[str, list[int]] = {}
     for i, spec in enumerate(specs):
         where.setdefault(spec.key, []).append(i)
-    for spec, result, resumed in play_games(specs, workers, results_path, retries, ray_address, game, report):
+    for spec, result, _ in play_games(specs, workers, results_path, retries, ray_address, game, report):
         for i in where[spec.key]:
             report.results[i] = result
-        if on_result is not None and result is not None and not resumed:
+        if on_result is not None and result is not None:
             on_result(spec, result)
     return report
 

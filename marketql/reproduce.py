@@ -173,7 +173,7 @@ class Experiment:
                 on_warning=self.warn,
                 processes=self.config.workers,
             )
-        points = len(config.points()) * config.seeds * len(config.eval_list) * config.eval_games
+        points = config.curve_games()
         with self.stage("learning curves", points, 0) as step:
             count = [0]
 
@@ -236,10 +236,7 @@ def run(
             for team, by in strongest.items()
         },
         "roles": {opp: role_summary([r.home_stats for r in rows]) for opp, rows in table2.items()},
-        "curve": {
-            opp: {p: {k: v for k, v in cell.items() if k != "roles"} for p, cell in cells.items()}
-            for opp, cells in curve.items()
-        },
+        "curve": curve,
         "training": training_summary(out / "train", train_config),
     }
     report["roles"]["both"] = role_summary([r.home_stats for rows in table2.values() for r in rows])

@@ -206,6 +206,11 @@ class TrainConfig:
     def game_seed(self, seed_index: int, game: int) -> int:
         return TRAINING_SEEDS + (self.seed + seed_index) * 100_000 + game
 
+    def curve_games(self) -> int:
+        """The learning curve's games: every seed at every point, and MarketTeam once, against
+        every evaluation opponent."""
+        return (len(self.points()) * self.seeds + 1) * len(self.eval_list) * self.eval_games
+
     def points(self) -> list[int]:
         """The curve's points: games done at each evaluation (0, every eval_every, the last)."""
         return sorted({*range(0, self.games, self.eval_every), self.games})
@@ -554,25 +559,34 @@ def finish_round(run: Path, config: TrainConfig, learner: Learner, outcomes: lis
 
 
 # ---------------------------------------------------------------------- the learning curves
-def curve_specs(config: TrainConfig, run: Path) -> list[tuple[int, int, GameSpec]]:
+def eval_spec(config: TrainConfig, team: str, kwargs: dict, opponent: str, i: int) -> GameSpec:
+    """Evaluation game ``i`` against ``opponent``: held-out seeds, alternate ends."""
+    return GameSpec(
+        team,
+        opponent,
+        seed=EVAL_SEEDS + i // 2,
+        home_side=("west", "east")[i % 2],
+        max_cycles=config.steps,
+        home_kwargs=kwargs_of(kwargs),
+        field_config=config.field_config,
+    )
+
+
+def curve_specs(config: TrainConfig, run: Path) -> list[tuple[int | None, int, GameSpec]]:
     """(seed index, games done, spec) of every greedy game of the learning curve: each seed's
-    checkpoint at each point, against each evaluation opponent, on the same held-out seeds."""
+    checkpoint at each point, against each evaluation opponent, on the same held-out seeds; and
+    MarketTeam's games on those seeds (seed index None), the line the learner has to beat."""
     out = []
     for k in range(config.seeds):
         for point in config.points():
-            kwargs = kwargs_of({"checkpoint": str(checkpoint_path(run, k, point))})
+            kwargs = {"checkpoint": str(checkpoint_path(run, k, point))}
             for opponent in config.eval_list:
-                for i in range(config.eval_games):
-                    spec = GameSpec(
-                        "marketql",
-                        opponent,
-                        seed=EVAL_SEEDS + i // 2,
-                        home_side=("west", "east")[i % 2],
-                        max_cycles=config.steps,
-                        home_kwargs=kwargs,
-                        field_config=config.field_config,
-                    )
-                    out.append((k, point, spec))
+                out += [
+                    (k, point, eval_spec(config, "marketql", kwargs, opponent, i))
+                    for i in range(config.eval_games)
+                ]
+    for opponent in config.eval_list:
+        out += [(None, 0, eval_spec(config, "market", {}, opponent, i)) for i in range(config.eval_games)]
     return out
 
 
@@ -585,7 +599,11 @@ def evaluate(
     warn=None,
 ) -> dict:
     """Play the learning curve's games (resuming ``evals.jsonl``); write and return ``curve.json``:
-    per opponent and point, each seed's mean goal difference, and their mean with its 95% CI."""
+    ``points``, per opponent and point, each seed's mean goal difference and their mean with its
+    95% CI across seeds; ``market``, MarketTeam's mean on the same games with its CI over them;
+    ``roles``, how the last checkpoints used their roles in those games (marketql.team.role_summary)."""
+    from marketql.team import role_summary
+
     run = Path(run)
     plan = curve_specs(config, run)
     report = run_games(
@@ -597,19 +615,31 @@ def evaluate(
     )
     for line in report.skipped:
         (warn or print)(line)
-    curve: dict = {}
+    points: dict = {}
+    market: dict = {}
+    last: list[dict] = []
     for (k, point, spec), result in zip(plan, report.results):
-        if result is not None:
-            cell = curve.setdefault(spec.away, {}).setdefault(str(point), {"by_seed": {}, "roles": []})
-            cell["by_seed"].setdefault(str(k), []).append(result.goal_difference)
-            if point == config.games:
-                cell["roles"].append(result.home_stats)
-    for opponent in curve.values():
-        for cell in opponent.values():
-            means = [float(np.mean(v)) for v in cell["by_seed"].values()]
+        if result is None:
+            continue
+        if k is None:
+            market.setdefault(spec.away, []).append(result.goal_difference)
+            continue
+        cell = points.setdefault(spec.away, {}).setdefault(str(point), {"by_seed": {}})
+        cell["by_seed"].setdefault(str(k), []).append(result.goal_difference)
+        if point == config.games:
+            last.append(result.home_stats)
+    for cells in points.values():
+        for cell in cells.values():
             cell["by_seed"] = {k: float(np.mean(v)) for k, v in cell["by_seed"].items()}
-            mean, (lo, hi) = mean_ci(means)
+            mean, (lo, hi) = mean_ci(list(cell["by_seed"].values()))
             cell.update(mean=mean, ci95=[lo, hi])
+    curve = {
+        "points": points,
+        "market": {
+            opp: dict(zip(("mean", "ci95"), mean_ci(gds)), games=len(gds)) for opp, gds in market.items()
+        },
+        "roles": role_summary(last) if last else {},
+    }
     write_atomically(run / "curve.json", json.dumps(curve, indent=1) + "\n")
     plot_learning_curve(run, config, curve)
     return curve
@@ -617,7 +647,7 @@ def evaluate(
 
 def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
     """learning_curve.png: the greedy policy's goal difference against each evaluation opponent at
-    each point, mean and 95% band across seeds; below, the training games' running goal
+    each point, mean and 95% band across seeds, and MarketTeam's on the same games (dashed); below, the training games' running goal
     difference and how often two passive players shared a role."""
     import matplotlib
 
@@ -625,7 +655,7 @@ def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
     import matplotlib.pyplot as plt
 
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
-    for opponent, cells in curve.items():
+    for opponent, cells in curve["points"].items():
         points = sorted(int(p) for p in cells)
         mean = np.array([cells[str(p)]["mean"] for p in points])
         lo = np.array([cells[str(p)]["ci95"][0] for p in points])
@@ -634,6 +664,14 @@ def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
         top.fill_between(
             points, np.maximum(lo, mean - 20), np.minimum(hi, mean + 20), alpha=0.2, color=line.get_color()
         )
+        if opponent in curve["market"]:
+            top.axhline(
+                curve["market"][opponent]["mean"],
+                ls="--",
+                lw=1,
+                color=line.get_color(),
+                label=f"MarketTeam v {opponent}",
+            )
     top.axhline(0, color="grey", lw=0.8)
     top.set_ylabel("mean goal difference, 95% band over seeds")
     top.set_title(f"MarketQL: {config.seeds} seeds, {config.algorithm}, trained against {config.opponents}")

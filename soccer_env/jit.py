@@ -10,7 +10,8 @@ of the packages and sees a market kernel that calls it change.
 
 The cache's root is ``MARKETSOCCER_CACHE_DIR``, else ``NUMBA_CACHE_DIR``/marketsoccer, else
 ``$XDG_CACHE_HOME/marketsoccer`` (``~/.cache/marketsoccer``); ``python -m soccer_env.jit --clear``
-(``make clean``) removes it. Directories of older sources are pruned, the newest few kept.
+(``make clean``) removes it. Directories of older sources are pruned, the newest few kept. The
+first process to find no cache for the current sources says once, on stderr, that it compiles.
 With ``NUMBA_DISABLE_JIT=1`` every kernel runs as the plain Python it is written in.
 """
 
@@ -60,7 +61,18 @@ def cache_dir(package: str) -> str:
     path.mkdir(parents=True, exist_ok=True)
     if fresh:
         prune(root, package)
+        first_compile_note(root)
     return str(path)
+
+
+@functools.cache
+def first_compile_note(root: Path) -> None:
+    """Once a process, when these sources have no cache yet: the wait that follows is numba's."""
+    print(
+        f"marketsoccer: compiling kernels for these sources on first use (seconds each, once; cached "
+        f"in {root}; `marketsoccer compile` does them all ahead)",
+        file=sys.stderr,
+    )
 
 
 def prune(root: Path, package: str) -> None:

@@ -25,7 +25,14 @@ def run(name: str) -> dict:
 
 
 def test_the_section_has_a_block_per_library():
-    assert set(BLOCKS) == {"RLlib", "Tianshou", "Stable-Baselines3", "SuperSuit", "A CleanRL-style loop"}
+    assert set(BLOCKS) == {
+        "RLlib",
+        "Tianshou",
+        "Stable-Baselines3",
+        "Stable-Baselines3 in worker processes",
+        "SuperSuit",
+        "A CleanRL-style loop",
+    }
 
 
 def test_rllib_ppo_trains_one_iteration():
@@ -51,6 +58,12 @@ def test_sb3_ppo_through_the_single_agent_face():
     action, _ = ns["model"].predict(env.reset(seed=0)[0], deterministic=True)
     obs, reward, terminated, truncated, info = env.step(action)
     assert env.observation_space.contains(obs) and not terminated and isinstance(info["goal"], str)
+
+
+def test_sb3_subproc_workers_find_the_id_through_its_module():
+    """Each SubprocVecEnv worker is a fresh process: the colon id imports marketsoccer there."""
+    ns = run("Stable-Baselines3 in worker processes")
+    assert ns["model"].num_timesteps == 128
 
 
 def test_sb3_ppo_through_supersuit():

@@ -32,6 +32,9 @@ for team in (make_team("chaser"), MarketTeam()):
 """
 
 
+NOTE = "marketsoccer: compiling kernels for these sources on first use"
+
+
 def run_probe(packages: Path, cache: Path) -> tuple[list[str], str]:
     env = {**os.environ, "PYTHONPATH": str(packages), "MARKETSOCCER_CACHE_DIR": str(cache)}
     env["NUMBA_DEBUG_CACHE"] = "1"  # numba says which kernels it loaded from the cache
@@ -40,7 +43,7 @@ def run_probe(packages: Path, cache: Path) -> tuple[list[str], str]:
     )
     lines = [line for line in out.stdout.splitlines() if line.startswith("[")]
     results = [line for line in lines if not line.startswith("[cache]")]
-    return results, out.stdout
+    return results, out.stdout + out.stderr
 
 
 @pytest.mark.slow
@@ -50,18 +53,19 @@ def test_an_edited_callee_reaches_its_cached_callers_in_other_files_and_packages
         shutil.copytree(ROOT / package, packages / package, ignore=shutil.ignore_patterns("__pycache__"))
     cache = tmp_path / "cache"
 
-    first, _ = run_probe(packages, cache)
+    first, cold = run_probe(packages, cache)
     again, log = run_probe(packages, cache)
     assert again == first
     assert "data loaded" in log  # the second run took its kernels from the cache
+    assert cold.count(NOTE) == 1 and NOTE not in log  # the wait is announced once, when it comes
 
     geometry = packages / "soccer_env" / "geometry.py"
     source = geometry.read_text()
     edited = source.replace("return (heading + math.pi) % TAU / math.pi - 1.0", "return 0.25")
     assert edited != source
     geometry.write_text(edited)
-    after, _ = run_probe(packages, cache)
-    assert after != first
+    after, edited_log = run_probe(packages, cache)
+    assert after != first and NOTE in edited_log
     assert all(value == 0.25 for line in after for value in ast.literal_eval(line))
 
 

@@ -259,7 +259,8 @@ def test_train_command_then_resume_continues_without_replaying(tmp_path):
     assert summary["games"] == 3 and summary["seeds"] == 2
     assert set(summary["curve"]) == {"riy", "aikhomog"}
     curve = json.loads((out / "curve.json").read_text())
-    assert sorted(curve["riy"], key=int) == ["0", "2", "3"]  # the points: start, every 2, the end
+    assert sorted(curve["points"]["riy"], key=int) == ["0", "2", "3"]  # start, every 2, the end
+    assert curve["market"]["riy"]["games"] == 2 and curve["roles"]["all"]["decisions"] > 0
     assert (out / "learning_curve.png").stat().st_size > 0
     fresh = tmp_path / "fresh"
     train(config, fresh)

@@ -62,9 +62,16 @@ def test_interrupted_run_resumes_without_replaying(tmp_path):
     assert len(path.read_text().splitlines()) == 3
     with path.open("a") as f:
         f.write('{"key": "cut short by a cra')  # a crash in the middle of writing a line
-    played = []
-    again = run_games(specs(), results_path=path, on_result=lambda spec, r: played.append(spec.seed))
-    assert again.resumed == 3 and sorted(played) == [3, 4, 5]
+    played, heard = [], []
+
+    def counted(spec):
+        played.append(spec.seed)
+        return play_game(spec)
+
+    again = run_games(
+        specs(), results_path=path, game=counted, on_result=lambda spec, r: heard.append(spec.seed)
+    )
+    assert again.resumed == 3 and sorted(played) == [3, 4, 5] and sorted(heard) == list(range(6))
     assert [r.to_dict() for r in again.results[:3]] == [r.to_dict() for r in first.results]
     assert [r.to_dict() for r in again.results] == [r.to_dict() for r in run_games(specs()).results]
     keys = [json.loads(line)["key"] for line in path.read_text().splitlines() if line.endswith("}")]
@@ -138,7 +145,12 @@ def test_a_damaged_results_line_is_skipped_and_its_game_replayed(tmp_path, kind)
     lines, bad = damaged(path.read_bytes().splitlines(), kind)
     path.write_bytes(b"".join(line + b"\n" for line in lines))
     played = []
-    again = run_games(specs(4), results_path=path, on_result=lambda spec, r: played.append(spec.seed))
+
+    def counted(spec):
+        played.append(spec.seed)
+        return play_game(spec)
+
+    again = run_games(specs(4), results_path=path, game=counted)
     lost = [] if kind in ("garbage", "blank", "binary") else [1]
     assert sorted(played) == sorted(lost + [3]) and again.resumed == 4 - len(played)
     assert len(again.skipped) == 1 and f"{path} line {bad}: " in again.skipped[0]
