@@ -145,18 +145,14 @@ def evaluate(
         fail("no game finished")
     summary = tally.summary()
     if as_json:
-        print(
-            json.dumps(
-                {
-                    "team": team_name,
-                    "opponent": opponent_name,
-                    **summary.to_dict(),
-                    "failed": len(report.failed),
-                    "resumed": report.resumed,
-                }
-            )
-        )
+        row = {"team": team_name, "opponent": opponent_name, **summary.to_dict()}
+        print(json.dumps({**row, "failed": len(report.failed), "resumed": report.resumed}))
         return
+    print_series(summary, team, opponent, minutes)
+
+
+def print_series(summary, team: str, opponent: str, minutes: float) -> None:
+    """The paper's table row for a series."""
     table = Table(title=f"{team} against {opponent}: {summary.games} games of {minutes:g} min, both ends")
     for col in ("Opponent", "W", "T", "L", "Own scores", "Opponent scores", "mean goal diff [95% CI]"):
         table.add_column(col, justify="left" if col == "Opponent" else "right")

@@ -7,7 +7,6 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import typing
-from collections.abc import Callable
 from pathlib import Path
 
 import typer
@@ -16,6 +15,7 @@ from rich.markup import escape
 from configs import doc_of
 
 from cli.common import fail
+from experiments import runfolder
 
 OPTION_NAMES = {"lambda_": "--lambda"}
 """Options whose name is not the field's (``lambda`` is a Python keyword)."""
@@ -73,11 +73,10 @@ def config_values(cls, options: dict) -> dict:
     return given
 
 
-def resolved(
-    cls, given: dict, out: Path, resume: bool, stored: Callable, contradictions: Callable, noun: str
-):
+def resolved(cls, given: dict, out: Path, resume: bool, noun: str, free: tuple = ()):
     """The run's config: with ``resume`` the one stored in ``out`` (an option that contradicts it
-    is refused, one line naming each), else a new ``cls(**given)`` for an ``out`` that holds no run."""
+    is refused, one line naming each, but for the ``free`` fields, which change no result), else a
+    new ``cls(**given)`` for an ``out`` that holds no run."""
     if not resume:
         if (out / "config.json").exists():
             fail(f"{out} already holds a {noun} run: use --resume, or another --out")
@@ -86,11 +85,11 @@ def resolved(
         except ValueError as err:
             fail(str(err))
     try:
-        before = stored(out)
+        before = runfolder.stored_config(cls, out, noun)
         config = dataclasses.replace(before, **given)
     except (FileNotFoundError, ValueError) as err:
         fail(str(err))
-    differ = contradictions(before, config)
+    differ = runfolder.contradictions(before, config, free)
     if differ:
         listed = "; ".join(
             f"{option_name(name)} {shown(was)} (not {shown(now)})" for name, was, now in differ

@@ -41,8 +41,6 @@ def train(out: Path, resume: bool, workers: int, ray_address: str | None, as_jso
         config_values(TrainConfig, options),
         out,
         resume,
-        training.stored_config,
-        training.contradictions,
         "training",
     )
     try:

@@ -32,9 +32,8 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
         config_values(TuneConfig, options),
         out,
         resume,
-        tuning.stored_config,
-        tuning.contradictions,
         "tuning",
+        tuning.RESUMABLE_CHANGES,
     )
     check_output(out, "--out", folder=True)
     with progress_bar(
@@ -75,6 +74,11 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
     if as_json:
         print(json.dumps(summary))
         return
+    print_tuning(summary, config, out)
+
+
+def print_tuning(summary: dict, config: TuneConfig, out: Path) -> None:
+    """The gains, hand-set and best, then both played on the held-out seeds."""
     genes = Table(
         "gain",
         "hand-set",
@@ -123,33 +127,6 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
     console.print(
         f"best gains: {out / 'best.json'}; fitness curve: {out / 'fitness_curve.png'}", soft_wrap=True
     )
-
-
-def _tune_signature():
-    """tune's parameters: its own four, then one option per TuneConfig field."""
-    own = [
-        parameter(
-            "out",
-            Path,
-            typer.Option(Path("runs/tune"), help="Run folder: config, games, checkpoints, best gains, plot."),
-        ),
-        parameter(
-            "resume",
-            bool,
-            typer.Option(
-                False, help="Continue the tuning in --out from its last checkpoint, with its stored options."
-            ),
-        ),
-        parameter(
-            "ray_address",
-            str | None,
-            typer.Option(None, help="Run the games on a Ray cluster: auto or host:port."),
-        ),
-        parameter(
-            "as_json", bool, typer.Option(False, "--json", help="Print the result as one JSON object.")
-        ),
-    ]
-    return config_signature(TuneConfig, own)
 
 
 def _tune_signature():

@@ -55,30 +55,31 @@ def _ci(mean: float, variance: float, n: int, level: float) -> tuple[float, tupl
 
 
 class Tally:
-    """A series' summary kept game by game (Welford's running mean and variance), so a series of
-    any length holds a few numbers, not its games."""
+    """A series' summary kept game by game, so a series of any length holds a few numbers, not its
+    games. Goal differences are whole numbers: their sum and sum of squares are kept exactly, so
+    the summary is the same whatever order the games finish in."""
 
     def __init__(self) -> None:
         self.games = self.wins = self.ties = self.losses = self.goals_for = self.goals_against = 0
-        self._mean = self._m2 = 0.0
+        self._sum = self._squares = 0
 
     def add(self, result: MatchResult) -> None:
-        d = result.goal_difference
+        d = int(result.goal_difference)
         self.games += 1
         self.wins += d > 0
         self.ties += d == 0
         self.losses += d < 0
         self.goals_for += result.score[0]
         self.goals_against += result.score[1]
-        delta = d - self._mean
-        self._mean += delta / self.games
-        self._m2 += delta * (d - self._mean)
+        self._sum += d
+        self._squares += d * d
 
     def summary(self) -> Summary:
         if not self.games:
             raise ValueError("no game to summarise")
-        variance = self._m2 / (self.games - 1) if self.games > 1 else 0.0
-        mean, ci = _ci(self._mean, variance, self.games, 0.95)
+        n = self.games
+        variance = (n * self._squares - self._sum**2) / (n * (n - 1)) if n > 1 else 0.0
+        mean, ci = _ci(self._sum / n, variance, n, 0.95)
         return Summary(
             self.games, self.wins, self.ties, self.losses, self.goals_for, self.goals_against, mean, ci
         )

@@ -116,11 +116,16 @@ def round_robin(
     )
     if report.failed:
         raise RuntimeError(f"{len(report.failed)} games failed: {next(iter(report.failed.values()))}")
+    return standings_of(teams, games, report.results, mirror)
 
+
+def standings_of(teams: list[str], games: list[tuple], results: list[MatchResult], mirror: bool) -> Standings:
+    """The table, head to head and mirror records of ``games`` (home, away, seed, end) and their
+    ``results``: 3 points a win, 1 a tie; ties broken by goal difference, goals, then name."""
     records = {t: Record(t) for t in teams}
     head_to_head = {a: {b: Record(a) for b in teams if b != a} for a in teams}
     mirrors = {t: Record(t) for t in teams} if mirror else {}
-    for (home, away, _, _), r in zip(games, report.results):
+    for (home, away, _, _), r in zip(games, results):
         h, a = r.score
         if home == away:
             mirrors[home].add(h, a)
@@ -132,4 +137,4 @@ def round_robin(
     table = sorted(
         records.values(), key=lambda r: (-r.points, r.goals_against - r.goals_for, -r.goals_for, r.team)
     )
-    return Standings(table, head_to_head, report.results, mirrors)
+    return Standings(table, head_to_head, results, mirrors)

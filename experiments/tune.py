@@ -29,9 +29,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import os
 import random
-import tempfile
 import time
 import typing
 from collections.abc import Callable
@@ -45,6 +43,7 @@ from configs import Rule, check, instance, one_of, problem, real, setting, tunab
 from soccer_env.config import PHYSICS, FieldConfig
 
 from experiments import runner
+from experiments.runfolder import open_run, write_atomically
 from experiments.runner import MAX_MINUTES, series_specs
 
 PROBABILITY = real(ge=0, le=1)
@@ -400,25 +399,6 @@ def results_path(run: Path, generation: int) -> Path:
     return run / "games" / f"generation_{generation:03d}.jsonl"
 
 
-def stored_config(run: Path) -> TuneConfig:
-    """The configuration a run folder was started with; a ValueError naming the file if unreadable."""
-    path = run / "config.json"
-    try:
-        return TuneConfig(**json.loads(path.read_text()))
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no tuning run to resume in {run} ({path.name} is missing)") from None
-    except (OSError, ValueError, TypeError) as err:
-        raise ValueError(f"{path}: not a tuning configuration ({err})") from None
-
-
-def contradictions(stored: TuneConfig, config: TuneConfig) -> list[tuple[str, object, object]]:
-    """(field, stored value, given value) wherever ``config`` differs from the run's ``stored``
-    one, but for the options that change no game (RESUMABLE_CHANGES)."""
-    names = [f.name for f in dataclasses.fields(TuneConfig) if f.name not in RESUMABLE_CHANGES]
-    pairs = [(n, getattr(stored, n), getattr(config, n)) for n in names]
-    return [(n, was, now) for n, was, now in pairs if was != now]
-
-
 def save_checkpoint(run: Path, config: TuneConfig, generation: int, population, hof, logbook) -> Path:
     """Everything the loop needs to go on, atomically (learners' checkpoint format): the population
     and the hall of fame with their fitnesses, the logbook, DEAP's random state, the config and the
@@ -495,23 +475,9 @@ def last_good_checkpoint(run: Path, config: TuneConfig, warn: Callable[[str], No
     return None
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write to a temporary file beside ``path``, then rename it over ``path``."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def write_generations(run: Path, logbook) -> None:
     """generations.jsonl: the logbook, a line per generation (rewritten whole, from the checkpoint's)."""
-    write_atomic(run / "generations.jsonl", "".join(json.dumps(row) + "\n" for row in logbook))
+    write_atomically(run / "generations.jsonl", "".join(json.dumps(row) + "\n" for row in logbook))
 
 
 # ---------------------------------------------------------------------- the loop
@@ -536,46 +502,64 @@ def tune(
     run = Path(run)
     warn = on_warning or (lambda message: None)
     on_game = on_game or (lambda stage, done, total: None)
-    if resume:
-        stored = stored_config(run)
-        if config is not None and contradictions(stored, config):
-            raise ValueError(
-                f"{run} holds a tuning with another configuration ("
-                + "; ".join(f"{n} {was!r}, not {now!r}" for n, was, now in contradictions(stored, config))
-                + "): resume it with its own, or tune into another folder"
-            )
-        config = stored if config is None else dataclasses.replace(stored, workers=config.workers)
-    else:
-        if config is None:
-            raise ValueError("a new tuning run needs a TuneConfig")
-        if (run / "config.json").exists():
-            raise FileExistsError(f"{run} already holds a tuning run: use --resume, or another --out")
-        run.mkdir(parents=True, exist_ok=True)
-        (run / "config.json").write_text(json.dumps(asdict(config), indent=2) + "\n")
+    config = open_run(TuneConfig, config, run, resume, "tuning", free=RESUMABLE_CHANGES)
     (run / "games").mkdir(exist_ok=True)
     if (run / "checkpoints").is_dir():
         from learners import checkpoint
 
         for tmp in checkpoint.remove_temporary(run / "checkpoints"):
             warn(f"removed {tmp}, left by a save that was interrupted")
+    ga = Generations(config, run, ray_address, on_game, on_generation)
+    restored = last_good_checkpoint(run, config, warn) if resume else None
+    if restored is None:
+        random.seed(config.seed)
+        population = ga.toolbox.population(n=config.population - 1)
+        population.insert(0, individual(encode(ga.genes, gains_of(config.team)[1]())))  # the hand-set team
+        hof, logbook = tools.HallOfFame(config.hall_of_fame), tools.Logbook()
+        ga.record(0, population, hof, logbook, ga.evaluate(population, 0))
+        done = 0
+    else:
+        done, population, hof, logbook = restored
+        write_generations(run, logbook)
 
-    genes = config.genome
-    defaults = hand_set(config)
-    toolbox = toolbox_for(config)
-    stats = statistics()
+    # eaSimple's loop, with elitism through the hall of fame and every individual replayed on the
+    # generation's seeds (common random numbers: a survivor's old fitness came from other seeds)
+    for generation in range(done + 1, config.generations + 1):
+        offspring = ga.toolbox.select(population, len(population) - config.elites)
+        offspring = algorithms.varAnd(offspring, ga.toolbox, config.crossover, config.mutation)
+        offspring += [ga.toolbox.clone(ind) for ind in hof[: config.elites]]
+        for ind in offspring:
+            del ind.fitness.values
+        extra = ga.evaluate(offspring, generation)
+        population[:] = offspring
+        ga.record(generation, population, hof, logbook, extra)
 
-    def evaluate(population, generation: int) -> dict:
+    return finish(config, run, hof, logbook, ga.defaults, ray_address, on_game)
+
+
+class Generations:
+    """What every generation does: play its population beside the hand-set gains, and record it."""
+
+    def __init__(self, config: TuneConfig, run: Path, ray_address, on_game, on_generation):
+        self.config, self.run, self.ray_address = config, run, ray_address
+        self.on_game, self.on_generation = on_game, on_generation
+        self.genes, self.defaults = config.genome, hand_set(config)
+        self.toolbox, self.stats = toolbox_for(config), statistics()
+
+    def evaluate(self, population, generation: int) -> dict:
         """Play the population and the hand-set gains on the generation's seeds; set fitnesses."""
+        config = self.config
         start = time.perf_counter()
-        gains = [decode(genes, ind) for ind in population] + [defaults]
+        gains = [decode(self.genes, ind) for ind in population] + [self.defaults]
+        stage = f"generation {generation}/{config.generations}"
         results = play(
             config,
             gains,
             generation,
             config.games,
-            results_path(run, generation),
-            ray_address,
-            lambda done, total: on_game(f"generation {generation}/{config.generations}", done, total),
+            results_path(self.run, generation),
+            self.ray_address,
+            lambda done, total: self.on_game(stage, done, total),
         )
         scores = [fitness(config, r) for r in results]
         for ind, score in zip(population, scores):
@@ -590,44 +574,18 @@ def tune(
             "seconds": time.perf_counter() - start,
         }
 
-    def record(generation: int, population, hof, logbook, extra: dict) -> None:
+    def record(self, generation: int, population, hof, logbook, extra: dict) -> None:
         hof.update(population)
         logbook.record(
             generation=generation,
-            **stats.compile(population),
+            **self.stats.compile(population),
             hall_of_fame=hof[0].fitness.values[0],
             **extra,
         )
-        save_checkpoint(run, config, generation, population, hof, logbook)
-        write_generations(run, logbook)
-        if on_generation is not None:
-            on_generation(logbook[-1])
-
-    restored = last_good_checkpoint(run, config, warn) if resume else None
-    if restored is None:
-        random.seed(config.seed)
-        population = toolbox.population(n=config.population - 1)
-        population.insert(0, individual(encode(genes, gains_of(config.team)[1]())))  # the hand-set team
-        hof, logbook = tools.HallOfFame(config.hall_of_fame), tools.Logbook()
-        record(0, population, hof, logbook, evaluate(population, 0))
-        done = 0
-    else:
-        done, population, hof, logbook = restored
-        write_generations(run, logbook)
-
-    # eaSimple's loop, with elitism through the hall of fame and every individual replayed on the
-    # generation's seeds (common random numbers: a survivor's old fitness came from other seeds)
-    for generation in range(done + 1, config.generations + 1):
-        offspring = toolbox.select(population, len(population) - config.elites)
-        offspring = algorithms.varAnd(offspring, toolbox, config.crossover, config.mutation)
-        offspring += [toolbox.clone(ind) for ind in hof[: config.elites]]
-        for ind in offspring:
-            del ind.fitness.values
-        extra = evaluate(offspring, generation)
-        population[:] = offspring
-        record(generation, population, hof, logbook, extra)
-
-    return finish(config, run, hof, logbook, defaults, ray_address, on_game)
+        save_checkpoint(self.run, self.config, generation, population, hof, logbook)
+        write_generations(self.run, logbook)
+        if self.on_generation is not None:
+            self.on_generation(logbook[-1])
 
 
 def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_address, on_game) -> dict:
@@ -638,7 +596,7 @@ def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_addr
     genes = config.genome
     best = decode(genes, hof[0])
     arg = gains_of(config.team)[0]
-    write_atomic(run / "best.json", json.dumps({arg: best}, indent=2) + "\n")
+    write_atomically(run / "best.json", json.dumps({arg: best}, indent=2) + "\n")
     results = play(
         config,
         [best, defaults],
@@ -677,7 +635,7 @@ def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_addr
             "difference": {"mean": mean, "ci95": list(ci)},
         },
     }
-    write_atomic(run / "held_out.json", json.dumps(out, indent=2) + "\n")
+    write_atomically(run / "held_out.json", json.dumps(out, indent=2) + "\n")
     plot_fitness_curve(list(logbook), run / "fitness_curve.png", config, out["held_out"])
     return out
 

@@ -29,10 +29,8 @@ refused, and so is a checkpoint whose config or count is not the run's (a copy f
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import os
-import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -46,6 +44,7 @@ from soccer_env.config import PHYSICS, FieldConfig
 from soccer_env.teams import team_spec
 
 from experiments.pool import Failure, Task, Workers
+from experiments.runfolder import open_run, write_atomically
 from experiments.runner import MAX_MINUTES, GameSpec, kwargs_of, run_games
 from experiments.stats import mean_ci
 from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, checkpoint, paper_tiling
@@ -362,31 +361,6 @@ def prune(run: Path, config: TrainConfig, seed_index: int) -> None:
             path.unlink(missing_ok=True)
 
 
-def write_atomically(path: Path, text: str) -> None:
-    """A file replaced whole or not at all (a kill leaves the old one)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def stored_config(run: Path) -> TrainConfig:
-    """The configuration a run folder was started with; a ValueError naming the file if unreadable."""
-    path = Path(run) / "config.json"
-    try:
-        return TrainConfig(**json.loads(path.read_text()))
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no training run to resume in {run} ({path.name} is missing)") from None
-    except (OSError, ValueError, TypeError) as err:
-        raise ValueError(f"{path}: not a training configuration ({err})") from None
-
-
 def last_good_checkpoint(run: Path, config: TrainConfig, seed_index: int, warn: Callable[[str], None]):
     """Weights, games done and decisions of a seed's newest good checkpoint, passing over (with a
     warning each) those a crash or a disk left unreadable and those that are not this run's (another
@@ -410,14 +384,6 @@ def last_good_checkpoint(run: Path, config: TrainConfig, seed_index: int, warn: 
             continue
         return weights, done, decisions
     return None, 0, 0
-
-
-def contradictions(stored: TrainConfig, config: TrainConfig) -> list[tuple[str, object, object]]:
-    """(field, stored value, given value) wherever ``config`` differs from the run's ``stored`` one."""
-    pairs = [
-        (f.name, getattr(stored, f.name), getattr(config, f.name)) for f in dataclasses.fields(TrainConfig)
-    ]
-    return [(name, was, now) for name, was, now in pairs if was != now]
 
 
 def read_metrics(run: Path, seed_index: int, done: int) -> list[dict]:
@@ -457,23 +423,7 @@ def start_run(
     """The run's config and its learners: a new run (nothing written before the config and its teams
     are known good) or the stored one, each seed at its last good checkpoint."""
     run = Path(run)
-    if resume:
-        stored = stored_config(run)
-        if config is not None and contradictions(stored, config):
-            differ = "; ".join(f"{n} {was!r}, not {now!r}" for n, was, now in contradictions(stored, config))
-            raise ValueError(
-                f"{run} holds a run with another configuration ({differ}): resume it with its own, or train into another folder"
-            )
-        config = stored
-    else:
-        if config is None:
-            raise ValueError("a new training run needs a TrainConfig")
-        if (run / "config.json").exists():
-            raise FileExistsError(f"{run} already holds a training run: use --resume, or another --out")
-    config.check_teams()
-    if not resume:
-        run.mkdir(parents=True, exist_ok=True)
-        write_atomically(run / "config.json", json.dumps(asdict(config), indent=2) + "\n")
+    config = open_run(TrainConfig, config, run, resume, "training", check=TrainConfig.check_teams)
     learners = []
     for k in range(config.seeds):
         folder = seed_dir(run, k) / "checkpoints"

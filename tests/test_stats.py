@@ -64,3 +64,15 @@ def test_difference_ci_is_welchs_interval():
     assert diff == pytest.approx(a.mean() - b.mean())
     assert (lo, hi) == pytest.approx((want.low, want.high), abs=1e-9)
     assert difference_ci([1.0], [2.0, 3.0])[1] == (-math.inf, math.inf)
+
+
+def test_tally_is_the_same_whatever_order_the_games_finish_in():
+    rng = np.random.default_rng(5)
+    games = [result(int(h), int(a)) for h, a in rng.integers(0, 13, size=(97, 2))]
+    summaries = set()
+    for _ in range(5):
+        tally = Tally()
+        for k in rng.permutation(len(games)):
+            tally.add(games[k])
+        summaries.add(tally.summary())
+    assert len(summaries) == 1

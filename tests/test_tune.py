@@ -17,12 +17,13 @@ from configs import setting
 from soccer_env.teams.riy import RIYWeights
 
 from cli.main import app
+from experiments.runfolder import contradictions
 from experiments.tune import (
     HELD_OUT,
+    RESUMABLE_CHANGES,
     SEED_BASE,
     Gene,
     TuneConfig,
-    contradictions,
     decode,
     encode,
     genome,
@@ -231,7 +232,7 @@ def test_resume_refuses_options_that_contradict_the_run(tuned, tmp_path, option,
 def test_contradictions_name_every_option_but_workers():
     config = TuneConfig(**TINY)
     other = dataclasses.replace(config, workers=3, sigma=0.2, seed=4)
-    assert contradictions(config, other) == [("seed", 0, 4), ("sigma", 0.1, 0.2)]
+    assert contradictions(config, other, RESUMABLE_CHANGES) == [("seed", 0, 4), ("sigma", 0.1, 0.2)]
 
 
 # ---------------------------------------------------------------------- the command
