@@ -17,12 +17,15 @@ yields each one's outcome as it finishes (``Workers`` keeps the processes for ma
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import itertools
+import logging
 import os
 import signal
 import socket
 import sys
+import tempfile
 import threading
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -101,10 +104,14 @@ class Workers:
     def __enter__(self) -> Workers:
         return self
 
-    def __exit__(self, *exc) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(cancel_futures=True)
-            self._pool = None
+    def __exit__(self, kind, error, trace) -> None:
+        if self._pool is None:
+            return
+        if kind is not None:  # a Ctrl-C or an error: the games in flight are not waited for
+            for process in list((getattr(self._pool, "_processes", None) or {}).values()):
+                process.kill()
+        self._pool.shutdown(wait=kind is None, cancel_futures=True)
+        self._pool = None
 
     def run(self, tasks: Iterable[Task]) -> Iterator[Done]:
         """Each task ``Done``, in the order they finish; tasks are read only as workers free up."""
@@ -252,18 +259,34 @@ def connect_ray(address: str):
 
     def connect() -> None:
         try:
-            ray.init(address=address, log_to_driver=False)
+            ray.init(address=address, log_to_driver=False, logging_level=logging.ERROR)
         except BaseException as err:  # noqa: BLE001  (handed to the caller below)
             failure.append(err)
 
     thread = threading.Thread(target=connect, name="ray-connect", daemon=True)
-    thread.start()
-    thread.join(RAY_TIMEOUT)
+    with _stderr_aside():  # Ray's C++ client logs every retry there; the outcome is our one line
+        thread.start()
+        thread.join(RAY_TIMEOUT)
     if thread.is_alive():
         raise RuntimeError(f"no Ray cluster answers at {address} within {RAY_TIMEOUT:.0f} s")
     if failure:
         raise RuntimeError(f"no Ray cluster at {address}: {failure[0]}") from None
     return ray
+
+
+@contextlib.contextmanager
+def _stderr_aside():
+    """File descriptor 2 pointed at a scratch file for the block (what native code writes too)."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as scratch:
+        os.dup2(scratch.fileno(), 2)
+        try:
+            yield
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
 
 
 def check_ray_address(address: str, timeout: float = 5.0) -> None:
@@ -284,9 +307,11 @@ PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 def die_with_parent(parent: int) -> None:
-    """Make this (worker) process end when process ``parent`` does, even under ``kill -9``: on Linux
+    """Make this (worker) process end when process ``parent`` does, even under ``kill -9``, and leave
+    Ctrl-C to the parent: on Linux
     the kernel sends SIGKILL at the parent's death (prctl PR_SET_PDEATHSIG); everywhere a watcher
     thread exits as soon as the parent is gone (the process is re-parented)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a Ctrl-C is the parent's to handle, not a traceback each
     if sys.platform.startswith("linux"):
         ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
     if os.getppid() != parent:  # the parent died before the line above took effect
