@@ -18,7 +18,8 @@ one draw a step from the team's own generator (``reset``'s ``rng``), used only w
 opponent to mark, so a game replays from its seed. A kick sets no heading or speed in the
 original, which keeps the last ones; the port repeats its last command. The offender's turn is 45
 degrees anticlockwise in absolute terms at either end, and the random heading is absolute, so the
-rules run in the absolute frame (``TeamView.side``), in one numba kernel.
+rules run in the absolute frame (``TeamView.side``), in one numba kernel (``decide``) that calls a
+compiled function per rule.
 """
 
 from __future__ import annotations
@@ -56,6 +57,113 @@ class Constants(NamedTuple):
 
 
 @njit
+def sensed_rims(own, opp, i, count, m, R, mates, opps):
+    """Into ``mates`` and ``opps``: the rim points nearest player ``i`` of its teammates and of the
+    opponents (none when ``count``, ``m`` are 0), in the original's (description-file) order."""
+    n, me = own.shape[0], own[i]
+    k = 0
+    for jj in range(n if count else 0):
+        j = (jj + 1) % n
+        if j != i:
+            d = own[j] - me
+            mates[k] = me + d * (1 - R / abs(d))
+            k += 1
+    for jj in range(m):
+        d = opp[(jj + 1) % m] - me
+        opps[jj] = me + d * (1 - R / abs(d))
+
+
+@njit
+def offender(me, ball, goal, own_goal, sx, can_kick, heading, speed, R, c):
+    """Player 3's heading, speed and kick: at its spot behind the ball from their goal, slowing
+    only by its own goal line; there it kicks, keeping its last heading and speed, or else stops
+    turned 45 degrees anticlockwise of the ball-to-goal direction."""
+    to_goal = goal - ball
+    turn = angle(to_goal) + PI / 4
+    dest = ball - c.behind * to_goal / abs(to_goal) - me
+    if dest.real * sx < 0:  # its spot is behind me: aim R beside it, towards me in y
+        dest += complex(0.0, c.sidestep if dest.imag < 0 else -c.sidestep)
+    if abs(dest) < c.at_spot:
+        if can_kick:
+            return heading, speed, True
+        return turn, 0.0, False
+    slow = abs(dest) < R and (me.real - own_goal.real) * sx < c.slow_zone
+    return angle(dest), abs(dest) / R if slow else 1.0, False
+
+
+@njit
+def goalie_heading(me, ball, own_goal, sx, c):
+    """Player 0's heading: to R in front of its goal line at the ball's height, within the line's
+    ends."""
+    y = min(max(ball.imag, -c.goalie_y), c.goalie_y)
+    return angle(complex(own_goal.real + sx * c.goalie_x, y) - me)
+
+
+@njit
+def mate_nearer(me, x, mates, count):
+    """The teammate whose rim point is nearest ``x``, if nearer it than me (the first of equals);
+    -1 for none."""
+    who, best = -1, abs(x - me)
+    for q in range(count):
+        if abs(x - mates[q]) < best:
+            who, best = q, abs(x - mates[q])
+    return who
+
+
+@njit
+def man_to_mark(me, ball, own_goal, mates, count, opps, m, taken, handled):
+    """The opponent a marker marks, -1 for none: the opponents, nearest the ball first, each go to
+    whichever of me and my teammates not yet allocated is nearest it; the teammates nearest the
+    ball and nearest our goal are allocated already (counted twice when they are one and the
+    same). ``taken`` (count,) and ``handled`` (m,) are scratch."""
+    n_taken = 0
+    for q in range(count):
+        taken[q] = False
+    near_ball, near_goal = mate_nearer(me, ball, mates, count), mate_nearer(me, own_goal, mates, count)
+    if near_ball >= 0:
+        taken[near_ball] = True
+        n_taken += 1
+    if near_goal >= 0:
+        taken[near_goal] = True
+        n_taken += 1
+    for j in range(m):
+        handled[j] = False
+    n_handled = 0
+    while n_handled < m and n_taken < count + 1:
+        o, best = -1, 100000.0
+        for j in range(m):
+            if not handled[j] and abs(ball - opps[j]) < best:
+                o, best = j, abs(ball - opps[j])
+        handled[o] = True
+        n_handled += 1
+        who, best = -1, abs(opps[o] - me)
+        for q in range(count):
+            if not taken[q] and abs(opps[o] - mates[q]) < best:
+                who, best = q, abs(opps[o] - mates[q])
+        if who < 0:
+            return o
+        taken[who] = True
+        n_taken += 1
+    return -1
+
+
+@njit
+def mark_heading(me, ball, man, mates, count, opps, m, c):
+    """A marker's heading: to the point 1.9R from its man's rim towards the ball, pushed off its
+    teammates and the opponents."""
+    to_ball = ball - man
+    spot = man - me + c.mark * to_ball / abs(to_ball)
+    push = 0j
+    for q in range(count):
+        v = mates[q] - me
+        push -= c.mate_push / abs(v) * v / abs(v)
+    for j in range(m):
+        v = opps[j] - me
+        push -= c.opp_push / abs(v) * v / abs(v)
+    return angle(spot + c.push_scale * push)
+
+
+@njit
 def decide(own_pos, opp_pos, ball_xy, sx, alone, draws, last, can_kick, R, c, out):
     """Every player's motor command into out (n, 3) from the view's own-frame arrays, evaluated in
     the absolute frame (``sx`` -1 mirrors the east team's); ``alone``: the first step, when the
@@ -68,95 +176,23 @@ def decide(own_pos, opp_pos, ball_xy, sx, alone, draws, last, can_kick, R, c, ou
     n = own.shape[0]
     m = 0 if alone else opp.shape[0]
     count = 0 if alone else n - 1
-    # rim points nearest me of the teammates and opponents, in the original's (description-file)
-    # order, and the vectors to them
     mates = np.empty(n, dtype=np.complex128)
     opps = np.empty(opp.shape[0], dtype=np.complex128)
     taken = np.empty(n, dtype=np.bool_)
     handled = np.empty(opp.shape[0], dtype=np.bool_)
     for i in range(n):
         me = own[i]
-        k = 0
-        for jj in range(n if count else 0):
-            j = (jj + 1) % n
-            if j != i:
-                d = own[j] - me
-                mates[k] = me + d * (1 - R / abs(d))
-                k += 1
-        for jj in range(m):
-            d = opp[(jj + 1) % m] - me
-            opps[jj] = me + d * (1 - R / abs(d))
+        sensed_rims(own, opp, i, count, m, R, mates, opps)
         heading, speed, kick = last[i, 0], last[i, 1], False
-        # the teammate nearest the ball, if nearer than me
-        near_ball, best = -1, abs(ball - me)
-        for q in range(count):
-            if abs(ball - mates[q]) < best:
-                near_ball, best = q, abs(ball - mates[q])
         if i == OFFENDER:
-            to_goal = goal - ball
-            turn = angle(to_goal) + PI / 4
-            dest = ball - c.behind * to_goal / abs(to_goal) - me
-            if dest.real * sx < 0:  # its spot is behind me: aim R beside it, towards me in y
-                dest += complex(0.0, c.sidestep if dest.imag < 0 else -c.sidestep)
-            if abs(dest) < c.at_spot:
-                if can_kick[i]:
-                    kick = True  # and the last heading and speed stand
-                else:
-                    heading, speed = turn, 0.0
-            else:
-                heading = angle(dest)
-                slow = abs(dest) < R and (me.real - own_goal.real) * sx < c.slow_zone
-                speed = abs(dest) / R if slow else 1.0
+            heading, speed, kick = offender(me, ball, goal, own_goal, sx, can_kick[i], heading, speed, R, c)
         elif i == GOALIE:
-            y = min(max(ball.imag, -c.goalie_y), c.goalie_y)
-            heading, speed = angle(complex(own_goal.real + sx * c.goalie_x, y) - me), 1.0
+            heading, speed = goalie_heading(me, ball, own_goal, sx, c), 1.0
         else:
-            # allocated already: the teammates nearest the ball and nearest our goal (counted
-            # twice when they are one and the same)
-            n_taken = 0
-            for q in range(count):
-                taken[q] = False
-            if near_ball >= 0:
-                taken[near_ball] = True
-                n_taken += 1
-            near_goal, best = -1, abs(own_goal - me)
-            for q in range(count):
-                if abs(own_goal - mates[q]) < best:
-                    near_goal, best = q, abs(own_goal - mates[q])
-            if near_goal >= 0:
-                taken[near_goal] = True
-                n_taken += 1
-            for j in range(m):
-                handled[j] = False
-            n_handled, marking = 0, False
-            while n_handled < m and n_taken < count + 1:
-                # the opponent nearest the ball not yet handled goes to whoever is nearest it
-                o, best = -1, 100000.0
-                for j in range(m):
-                    if not handled[j] and abs(ball - opps[j]) < best:
-                        o, best = j, abs(ball - opps[j])
-                handled[o] = True
-                n_handled += 1
-                who, best = -1, abs(opps[o] - me)
-                for q in range(count):
-                    if not taken[q] and abs(opps[o] - mates[q]) < best:
-                        who, best = q, abs(opps[o] - mates[q])
-                if who >= 0:
-                    taken[who] = True
-                    n_taken += 1
-                    continue
-                to_ball = ball - opps[o]
-                spot = opps[o] - me + c.mark * to_ball / abs(to_ball)
-                push = 0j
-                for q in range(count):
-                    v = mates[q] - me
-                    push -= c.mate_push / abs(v) * v / abs(v)
-                for j in range(m):
-                    v = opps[j] - me
-                    push -= c.opp_push / abs(v) * v / abs(v)
-                heading, speed, marking = angle(spot + c.push_scale * push), 1.0, True
-                break
-            if not marking:  # unemployed: a random absolute heading
+            o = man_to_mark(me, ball, own_goal, mates, count, opps, m, taken, handled)
+            if o >= 0:
+                heading, speed = mark_heading(me, ball, opps[o], mates, count, opps, m, c), 1.0
+            else:  # unemployed: a random absolute heading
                 heading, speed = draws[i] * 2 * PI, 1.0
         last[i, 0], last[i, 1] = heading, speed
         motor_row(out, i, heading if sx > 0 else math.pi - heading, speed, kick)
