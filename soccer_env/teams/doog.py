@@ -21,7 +21,8 @@ own generator (``reset``'s ``rng``), used only when it is stuck, so a game repla
 The rules are mirror-symmetric but for the heading a goon or the cage crasher gets with no
 opponent to go for (the original's placeholder vector points absolute east), the random heading,
 and the rounding of a player standing on its attacking spot, so they run in the absolute frame
-(``TeamView.side``), in one numba kernel shared by both teams.
+(``TeamView.side``), in one numba kernel shared by both teams (``decide``), which calls a
+compiled function per mode.
 """
 
 from __future__ import annotations
@@ -66,6 +67,91 @@ def closest_to(me, mates, count, spot):
 
 
 @njit
+def rim_vectors(own, opp, i, count, m, R, mates, opps):
+    """Into ``mates`` and ``opps``: the vectors from player ``i`` to the rim points nearest it of its
+    teammates and of the opponents (none when ``count``, ``m`` are 0), in the original's
+    (description-file) order."""
+    n, me = own.shape[0], own[i]
+    k = 0
+    for jj in range(n if count else 0):
+        j = (jj + 1) % n
+        if j != i:
+            d = own[j] - me
+            mates[k] = d * (1 - R / abs(d))
+            k += 1
+    for jj in range(m):
+        d = opp[(jj + 1) % m] - me
+        opps[jj] = d * (1 - R / abs(d))
+
+
+@njit
+def crash_the_cage(me, goal, mates, count, opps, m):
+    """The cage crasher's heading: at their goalie, by the original's test, the last opponent o that
+    no o + teammate vector beats for nearness to their goal; the original's placeholder (99999, 0)
+    when none passes."""
+    heading = 0.0
+    for j in range(m):
+        if closest_to(opps[j], mates, count, (goal - me) + me):
+            heading = angle(opps[j])
+    return heading
+
+
+@njit
+def attack(me, ball, goal, c):
+    """The attacker's heading, R behind the ball from the aim point, and whether it is in kicking
+    range of their goal. In the original's Vec2 steps: a player on its spot takes the heading their
+    rounding leaves, as the original does."""
+    b, g = ball - me, goal - me
+    g += complex(0.0, c.aim_off if me.imag > 0 else -c.aim_off if me.imag < 0 else 0.0)
+    return angle(set_length(b - g, c.kick_spot) + b), abs(goal - me) < c.kick_range
+
+
+@njit
+def keep_goal(me, seen, own_goal, c):
+    """The goalie's heading: back to the goal centre until near its goal line, then up or down
+    the line after the ball (``seen``), inside the posts."""
+    if abs(me.real) < abs(((own_goal - me) + me).real * c.keeper_line):
+        return angle(own_goal - me)
+    up = me.imag < seen.imag and not me.imag > c.post
+    down = me.imag > seen.imag and not me.imag < -c.post
+    if down:
+        return -math.pi / 2
+    if up:
+        return math.pi / 2
+    if me.imag != 0.0:  # the original's zero vector keeps the angle of (0, -y)
+        return -math.pi / 2 if me.imag > 0 else math.pi / 2
+    return angle(own_goal - me)  # ... or, at y = 0, of the vector to the goal centre
+
+
+@njit
+def goon(mates, count, opps, m, c):
+    """A goon's heading: into the nearest opponent that no teammate covers; the original's
+    placeholder (99999, 0) when there is none."""
+    best, heading = 99999.0, 0.0
+    for j in range(m):
+        covered = False
+        for q in range(count):
+            covered = covered or abs(opps[j] - mates[q]) < c.defended
+        if not covered and abs(opps[j]) < best:
+            best, heading = abs(opps[j]), angle(opps[j])
+    return heading
+
+
+@njit
+def unstick(i, me, heading, draw, stuck_limit, last_pos, stuck):
+    """The stuck check: player ``i``'s heading, or a random one (from ``draw``) once it has stood
+    still more than ``stuck_limit`` steps, counted afresh after twice as many; updates
+    ``last_pos`` and ``stuck``."""
+    stuck[i] = stuck[i] + 1 if me == last_pos[i] else 0
+    if stuck[i] > stuck_limit:
+        heading = draw * TAU
+        if stuck[i] > 2 * stuck_limit:
+            stuck[i] = 0
+    last_pos[i] = me
+    return heading
+
+
+@njit
 def decide(
     own_pos,
     opp_pos,
@@ -99,59 +185,17 @@ def decide(
     for i in range(n):
         me = own[i]
         seen = (ball - me) + me  # the original rebuilds the ball from its sensed vector
-        # vectors to each robot's rim nearest me, in the original's (description-file) order
-        k = 0
-        for jj in range(n if count else 0):
-            j = (jj + 1) % n
-            if j != i:
-                d = own[j] - me
-                mates[k] = d * (1 - R / abs(d))
-                k += 1
-        for jj in range(m):
-            d = opp[(jj + 1) % m] - me
-            opps[jj] = d * (1 - R / abs(d))
+        rim_vectors(own, opp, i, count, m, R, mates, opps)
         if hetero and i == CAGE:
-            # their goalie, by the original's test: the last opponent o that no o + teammate
-            # vector beats for nearness to their goal
-            heading = 0.0  # the original's placeholder (99999, 0) when none passes
-            for j in range(m):
-                if closest_to(opps[j], mates, count, (goal - me) + me):
-                    heading = angle(opps[j])
-        elif closest_to(me, mates, count, seen):  # attack
-            # R behind the ball from the aim point, in the original's Vec2 steps: a player on its
-            # spot takes the heading their rounding leaves, as the original does
-            b, g = ball - me, goal - me
-            g += complex(0.0, c.aim_off if me.imag > 0 else -c.aim_off if me.imag < 0 else 0.0)
-            heading = angle(set_length(b - g, c.kick_spot) + b)
-            kick_it[i] = abs(goal - me) < c.kick_range
-        elif closest_to(me, mates, count, (own_goal - me) + me):  # keep goal
-            if abs(me.real) < abs(((own_goal - me) + me).real * c.keeper_line):
-                heading = angle(own_goal - me)
-            else:
-                up = me.imag < seen.imag and not me.imag > c.post
-                down = me.imag > seen.imag and not me.imag < -c.post
-                if down:
-                    heading = -math.pi / 2
-                elif up:
-                    heading = math.pi / 2
-                elif me.imag != 0.0:  # the original's zero vector keeps the angle of (0, -y)
-                    heading = -math.pi / 2 if me.imag > 0 else math.pi / 2
-                else:  # ... or, at y = 0, of the vector to the goal centre
-                    heading = angle(own_goal - me)
-        else:  # goon: into the nearest opponent that no teammate covers
-            best, heading = 99999.0, 0.0  # the original's placeholder (99999, 0)
-            for j in range(m):
-                covered = False
-                for q in range(count):
-                    covered = covered or abs(opps[j] - mates[q]) < c.defended
-                if not covered and abs(opps[j]) < best:
-                    best, heading = abs(opps[j]), angle(opps[j])
-        stuck[i] = stuck[i] + 1 if me == last_pos[i] else 0
-        if stuck[i] > stuck_limit:
-            heading = draws[i] * TAU
-            if stuck[i] > 2 * stuck_limit:
-                stuck[i] = 0
-        last_pos[i] = me
+            heading = crash_the_cage(me, goal, mates, count, opps, m)
+        elif closest_to(me, mates, count, seen):
+            heading, in_range = attack(me, ball, goal, c)
+            kick_it[i] = in_range
+        elif closest_to(me, mates, count, (own_goal - me) + me):
+            heading = keep_goal(me, seen, own_goal, c)
+        else:
+            heading = goon(mates, count, opps, m, c)
+        heading = unstick(i, me, heading, draws[i], stuck_limit, last_pos, stuck)
         motor_row(out, i, heading if sx > 0 else math.pi - heading, 1.0, can_kick[i] and kick_it[i])
 
 
