@@ -87,6 +87,78 @@ def back_away(heading, target_y, mate, opp, c):
 
 
 @njit
+def rim_vectors(own, opp, i, alone, m, order, R, mates, opps):
+    """Into ``mates`` and ``opps``: the vectors from player ``i`` to the rim points nearest it of
+    its teammates and of the ``m`` opponents (none when ``alone``), in the order the robots are
+    sensed; returns the teammates' count."""
+    me = own[i]
+    k = 0
+    if not alone:
+        for j in order:
+            if j != i:
+                d = own[j] - me
+                mates[k] = d * (1 - R / abs(d))
+                k += 1
+    for jj in range(m):
+        d = opp[order[jj]] - me
+        opps[jj] = d * (1 - R / abs(d))
+    return k
+
+
+@njit
+def wait_at(spot, heading, mate, opp, c):
+    """Heading and speed of a player waiting at ``spot`` (from me): there it stops, keeping its
+    last ``heading``; on the way it backs away from a robot too close."""
+    if abs(spot) < c.arrived:
+        return heading, 0.0
+    return back_away(angle(spot), spot.imag, mate, opp, c), 1.0
+
+
+@njit
+def goalie(b, h, mate, opp, c):
+    """Player 0's heading, speed and whether it charges: at a ball behind it (in x), kicking; back
+    to its goal centre when out of its box; else shuffling along its goal line, standing level with
+    the ball."""
+    if b.real * h.real > 0:
+        return angle(b), 1.0, True
+    if abs(h.real) > c.box_x or abs(h.imag) > c.box_y:
+        # its command vector has length 0 until it first shuffles: no y to keep
+        return back_away(angle(h), 0.0, mate, opp, c), 1.0, False
+    heading = math.atan2(SHUFFLE if b.imag > 0 else -SHUFFLE, 1.0 if h.real > 0 else -1.0)
+    return heading, 0.0 if abs(b.imag) < c.level else 1.0, False
+
+
+@njit
+def defender(b, g, h, heading, mate, opp, c):
+    """Player 1's heading and speed: waiting east and north of its goal centre while the ball is
+    less than twice as far from their goal as from ours, else halfway between its goal and the
+    ball, heading at their goal within R of the ball."""
+    if abs(g - b) < 2 * abs(h - b):
+        guard = complex(h.real + c.guard_x, h.imag + c.guard_y)  # east of the goal at both ends
+        return wait_at(guard, heading, mate, opp, c)
+    return angle(g) if abs(b) <= c.at_ball else angle(set_length(b + h, 0.5 * abs(b + h))), 1.0
+
+
+@njit
+def centre_player(b, to_mate, centre, heading, mate, opp, c):
+    """Player 3's heading and speed when not closest: at the ball when only an opponent is nearer
+    it, else waiting on the centre spot."""
+    if abs(to_mate) > abs(b):
+        return angle(b), 1.0
+    return wait_at(centre, heading, mate, opp, c)
+
+
+@njit
+def attacker(i, b, g, h, centre, to_spot, heading, mate, opp, c):
+    """Player 2's or 4's heading and speed when not closest: for the kick spot while the ball is
+    nearer their goal than ours, else waiting 3R east and 3R north (2) or south (4) of the centre
+    spot."""
+    if abs(g - b) <= abs(h - b):
+        return angle(to_spot), 1.0
+    return wait_at(centre + complex(c.wait_x, c.wait_y if i == NORTH else -c.wait_y), heading, mate, opp, c)
+
+
+@njit
 def decide(own_pos, opp_pos, ball_xy, sx, alone, can_kick, last, order, L, R, c, out):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays; ``sx`` -1
     mirrors them into the absolute frame of the east team. ``last`` (n,) holds each player's last
@@ -99,59 +171,25 @@ def decide(own_pos, opp_pos, ball_xy, sx, alone, can_kick, last, order, L, R, c,
     for i in range(n):
         me = own[i]
         b, g, h, centre = ball - me, goal - me, -goal - me, -me
-        # rim vectors, in the order the robots are sensed; none on the first step
-        k = 0
-        if not alone:
-            for j in order:
-                if j != i:
-                    d = own[j] - me
-                    mates[k] = d * (1 - R / abs(d))
-                    k += 1
-        for jj in range(m):
-            d = opp[order[jj]] - me
-            opps[jj] = d * (1 - R / abs(d))
+        k = rim_vectors(own, opp, i, alone, m, order, R, mates, opps)
         to_mate = nearest(b, mates, k) - b  # from the ball to the nearest rim point of each team
         to_opp = nearest(b, opps, m) - b
         closest = min(abs(to_mate), abs(to_opp)) >= abs(b)
         mate, opp_v = nearest(0j, mates, k), nearest(0j, opps, m)
         kick = b.real * g.real >= 0  # the ball is ahead of me, in x
-        heading, speed = last[i], 1.0  # a stopped player keeps its last heading
         to_spot = set_length(b - g, c.spot) + b  # on the line from their goal centre through the ball
         if i == GOALIE:
-            if b.real * h.real > 0:  # the ball is behind me: at it, kicking
-                heading, kick = angle(b), True
-            elif abs(h.real) > c.box_x or abs(h.imag) > c.box_y:
-                # its command vector has length 0 until it first shuffles: no y to keep
-                heading = back_away(angle(h), 0.0, mate, opp_v, c)
-            else:
-                heading = math.atan2(SHUFFLE if b.imag > 0 else -SHUFFLE, 1.0 if h.real > 0 else -1.0)
-                speed = 0.0 if abs(b.imag) < c.level else 1.0
+            heading, speed, charge = goalie(b, h, mate, opp_v, c)
+            kick = kick or charge
         elif i == DEFENDER:
-            if abs(g - b) < 2 * abs(h - b):
-                guard = complex(h.real + c.guard_x, h.imag + c.guard_y)  # east of the goal at both ends
-                if abs(guard) < c.arrived:
-                    speed = 0.0
-                else:
-                    heading = back_away(angle(guard), guard.imag, mate, opp_v, c)
-            else:
-                heading = angle(g) if abs(b) <= c.at_ball else angle(set_length(b + h, 0.5 * abs(b + h)))
+            heading, speed = defender(b, g, h, last[i], mate, opp_v, c)
         elif closest:
             heading = angle(g) if abs(h) < c.own_goal or abs(g) < c.near_goal else angle(to_spot)
+            speed = 1.0
         elif i == CENTRE:
-            if abs(to_mate) > abs(b):  # only an opponent is nearer the ball
-                heading = angle(b)
-            elif abs(centre) < c.arrived:
-                speed = 0.0
-            else:
-                heading = back_away(angle(centre), centre.imag, mate, opp_v, c)
-        elif abs(g - b) <= abs(h - b):
-            heading = angle(to_spot)
+            heading, speed = centre_player(b, to_mate, centre, last[i], mate, opp_v, c)
         else:
-            wait = centre + complex(c.wait_x, c.wait_y if i == NORTH else -c.wait_y)
-            if abs(wait) < c.arrived:
-                speed = 0.0
-            else:
-                heading = back_away(angle(wait), wait.imag, mate, opp_v, c)
+            heading, speed = attacker(i, b, g, h, centre, to_spot, last[i], mate, opp_v, c)
         if not kick and can_kick[i]:
             heading = angle(b) + math.pi  # it would kick the ball backwards: turn away from it
         last[i] = heading
