@@ -9,8 +9,8 @@ close robot. Player 0 keeps goal where it predicts the ball 200 ms ahead; player
 opposing goalie has been seen most of the recent time, shoves along the opponents' goal line.
 
 The rules are mirror-symmetric apart from one raw angle test, so they run in the own frame; that
-test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel
-(its helpers are skills.py's).
+test uses the absolute bearings (``TeamView.side``). The decision is one numba kernel, ``decide``,
+which calls a compiled function per rule and skills.py's.
 """
 
 from __future__ import annotations
@@ -187,6 +187,35 @@ def shove(me, c):
 
 
 @njit
+def with_the_ball(me, ball, east, mates, count, c):
+    """Heading and kick of a player that has the ball: a shot from near their goal, or a clearing
+    kick by the player closest to its own goal; else behind the ball."""
+    goal = complex(c.goal, 0.0)
+    if (clear_shot(me, ball, c) and abs(goal - me) < c.shot_range) or closest_to(
+        me, mates, count, -goal, 0.0
+    ):
+        return angle(ball - me), True
+    return go_behind_ball(me, ball, east, c), False
+
+
+@njit
+def swarm(me, seen, last_seen, now, last_time, mates, count, opps, m, c):
+    """The swarm's heading: away from an opponent's rim within 2R, else from a teammate's within
+    4R, else at the ball predicted 600 ms ahead."""
+    j = nearest(me, opps, m)
+    if j >= 0 and abs(opps[j] - me) < c.opp_gap:
+        heading = angle(me - opps[j])
+        # the original's flee rewrites the sensed opponent as a unit vector away from it, which
+        # the blocker's goalie test then reads
+        opps[j] = me + (me - opps[j]) / abs(me - opps[j])
+        return heading
+    j = nearest(me, mates, count)
+    if j >= 0 and abs(mates[j] - me) < c.mate_gap:
+        return angle(me - mates[j])
+    return angle(predict(seen, last_seen, now, last_time, c.ahead) - me)
+
+
+@njit
 def decide(
     own_pos,
     opp_pos,
@@ -209,7 +238,6 @@ def decide(
     own, opp = to_points(own_pos, 1.0), to_points(opp_pos, 1.0)
     ball = complex(ball_xy[0], ball_xy[1])
     n = own.shape[0]
-    goal = complex(c.goal, 0.0)
     mates = np.empty(n, dtype=np.complex128)
     opps = np.empty(opp.shape[0], dtype=np.complex128)
     for i in range(n):
@@ -217,32 +245,15 @@ def decide(
         seen = (ball - me) + me  # each robot rebuilds the ball from its own sensing
         count = 0 if alone else rim_points(me, own, i, R, mates)
         m = 0 if alone else rim_points(me, opp, -1, R, opps)
-        heading, speed, kick = angle(ball - me), 1.0, False
+        speed, kick = 1.0, False
         if has_ball(me, seen, c):
-            # a shot, or a clearing kick by the player closest to its own goal
-            if (clear_shot(me, ball, c) and abs(goal - me) < c.shot_range) or closest_to(
-                me, mates, count, -goal, 0.0
-            ):
-                kick = True
-            else:
-                heading = go_behind_ball(me, ball, east, c)
+            heading, kick = with_the_ball(me, ball, east, mates, count, c)
         elif closest_to(me, mates, count, seen, 0.0):
             heading = go_behind_ball(me, ball, east, c)
         elif closest_to(me, mates, count, 0j, 0.0) and abs(seen) > c.centre_radius:
             heading, speed = ease_to(complex(c.wait, 0.0) - me, 0.0, headings[i], c.at_spot)
         else:
-            j = nearest(me, opps, m)
-            if j >= 0 and abs(opps[j] - me) < c.opp_gap:
-                heading = angle(me - opps[j])
-                # the original's flee rewrites the sensed opponent as a unit vector away from it,
-                # which the goalie test below then reads
-                opps[j] = me + (me - opps[j]) / abs(me - opps[j])
-            else:
-                j = nearest(me, mates, count)
-                if j >= 0 and abs(mates[j] - me) < c.mate_gap:
-                    heading = angle(me - mates[j])
-                else:
-                    heading = angle(predict(seen, last_ball[i], now, last_time, c.ahead) - me)
+            heading = swarm(me, seen, last_ball[i], now, last_time, mates, count, opps, m, c)
         if i == GOALIE:
             heading, speed = goalie(me, seen, last_ball[i], now, last_time, headings[i], c)
         if i == BLOCKER:
