@@ -15,7 +15,7 @@ spots' owners running through the permutations in lexicographic order) and the f
 cost wins; the swerve turns clockwise (absolute) for an even-numbered assignment, anticlockwise
 for an odd one. Those absolute turns, and the raw (unwrapped) angle differences of the blocking
 test, play differently at each end, so the rules run in the absolute frame (``TeamView.side``),
-in one numba kernel. On the first step, seeing no teammates, the original returns before asking
+in one numba kernel (``decide``), which calls a compiled function per step of the rule. On the first step, seeing no teammates, the original returns before asking
 anything: its robots keep the heading 0 (absolute) and speed 0 they start with.
 """
 
@@ -64,6 +64,76 @@ class Constants(NamedTuple):
 
 
 @njit
+def rim_vectors(own, opp, i, R, team, opps):
+    """Into ``team``: the zero vector (player ``i`` itself), then the vectors from it to the rim
+    points nearest it of its teammates; into ``opps`` the same for the opponents; both in the
+    original's (description-file) order."""
+    n, m, me = own.shape[0], opp.shape[0], own[i]
+    team[0] = 0j
+    k = 1
+    for jj in range(n):
+        j = (jj + 1) % n
+        if j != i:
+            d = own[j] - me
+            team[k] = d * (1 - R / abs(d))
+            k += 1
+    for jj in range(m):
+        d = opp[(jj + 1) % m] - me
+        opps[jj] = d * (1 - R / abs(d))
+
+
+@njit
+def five_spots(me, b, goal, back, opps, c, spots):
+    """Into ``spots`` (from me): the kick spot, the midpoint of the ball and our goal, the midpoint
+    of the ball and the rim of the opponent nearest it, our goal line at the ball's height and the
+    back spot; ``back`` the unit vector from their goal through the ball."""
+    danger, best = 1.0 + 0j, 99999.0  # the opponent nearest the ball
+    for j in range(opps.shape[0]):
+        if abs(opps[j] - b) < best:
+            danger, best = opps[j], abs(opps[j] - b)
+    spots[KICK] = b + c.kick_spot * back
+    spots[DEFEND] = (b - goal - me) / 2  # halfway to our goal, at -goal
+    spots[BLOCK] = (b + danger) / 2
+    spots[GOALIE] = complex(-goal.real - me.real, b.imag)
+    spots[BACK] = b + c.back_spot * back
+
+
+@njit
+def cheapest(team, spots, table, cost):
+    """The row of ``table`` giving ``spots`` to ``team`` for the least total distance, the first of
+    equals; ``cost`` (n, N_SPOTS) is scratch."""
+    n = team.shape[0]
+    for p in range(n):
+        for s in range(N_SPOTS):
+            cost[p, s] = abs(team[p] - spots[s])
+    strategy, least = 0, 9999.0
+    for row in range(table.shape[0]):
+        total = 0.0
+        for p in range(n):
+            total += cost[p, table[row, p]]
+        if total < least:
+            strategy, least = row, total
+    return strategy
+
+
+@njit
+def swerve(result, strategy, b, team, opps, c):
+    """The heading to my spot ``result``, swerved 22.5 degrees when the ball or a robot within 2R
+    lies within as much of it: clockwise (absolute) for an even-numbered assignment, anticlockwise
+    for an odd one."""
+    # the raw difference of two angles in (-pi, pi]: no wrap across the west
+    blocked = abs(b) < c.near and abs(angle(b) - angle(result)) < c.swerve
+    for q in range(1, team.shape[0]):
+        v = team[q]
+        blocked = blocked or (abs(v) < c.near and abs(angle(v) - angle(result)) < c.swerve)
+    for j in range(opps.shape[0]):
+        v = opps[j]
+        blocked = blocked or (abs(v) < c.near and abs(angle(v) - angle(result)) < c.swerve)
+    turn = -c.swerve if blocked else 0.0
+    return angle(result) + (turn if strategy % 2 == 0 else -turn)
+
+
+@njit
 def decide(own_pos, opp_pos, ball_xy, sx, can_kick, table, R, c, out):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays, evaluated in
     the absolute frame (``sx`` -1 mirrors the east team's); ``table`` the assignments."""
@@ -79,52 +149,15 @@ def decide(own_pos, opp_pos, ball_xy, sx, can_kick, table, R, c, out):
     for i in range(n):
         me = own[i]
         b, to_goal = ball - me, goal - me
-        # vectors to each robot's rim nearest me, in the original's (description-file) order
-        team[0] = 0j
-        k = 1
-        for jj in range(n):
-            j = (jj + 1) % n
-            if j != i:
-                d = own[j] - me
-                team[k] = d * (1 - R / abs(d))
-                k += 1
-        for jj in range(m):
-            d = opp[(jj + 1) % m] - me
-            opps[jj] = d * (1 - R / abs(d))
-        danger, best = 1.0 + 0j, 99999.0  # the opponent nearest the ball
-        for j in range(m):
-            if abs(opps[j] - b) < best:
-                danger, best = opps[j], abs(opps[j] - b)
-        spots[KICK] = b + c.kick_spot * back
-        spots[DEFEND] = (b - goal - me) / 2  # halfway to our goal, at -goal
-        spots[BLOCK] = (b + danger) / 2
-        spots[GOALIE] = complex(-goal.real - me.real, b.imag)
-        spots[BACK] = b + c.back_spot * back
-        for p in range(n):
-            for s in range(N_SPOTS):
-                cost[p, s] = abs(team[p] - spots[s])
-        strategy, least = 0, 9999.0
-        for row in range(table.shape[0]):
-            total = 0.0
-            for p in range(n):
-                total += cost[p, table[row, p]]
-            if total < least:
-                strategy, least = row, total
+        rim_vectors(own, opp, i, R, team, opps)
+        five_spots(me, b, goal, back, opps, c, spots)
+        strategy = cheapest(team, spots, table, cost)
         result = spots[table[strategy, 0]]
         kick = can_kick[i] and b.real * to_goal.real > 0  # the ball ahead of me in x
         if abs(result) < c.arrived:
             heading, speed = angle(to_goal), 0.0
         else:
-            # the raw difference of two angles in (-pi, pi]: no wrap across the west
-            blocked = abs(b) < c.near and abs(angle(b) - angle(result)) < c.swerve
-            for q in range(1, n):
-                v = team[q]
-                blocked = blocked or (abs(v) < c.near and abs(angle(v) - angle(result)) < c.swerve)
-            for j in range(m):
-                v = opps[j]
-                blocked = blocked or (abs(v) < c.near and abs(angle(v) - angle(result)) < c.swerve)
-            turn = -c.swerve if blocked else 0.0
-            heading, speed = angle(result) + (turn if strategy % 2 == 0 else -turn), 1.0
+            heading, speed = swerve(result, strategy, b, team, opps, c), 1.0
         motor_row(out, i, heading if sx > 0 else math.pi - heading, speed, kick)
 
 
