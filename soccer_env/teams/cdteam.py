@@ -58,12 +58,80 @@ class Constants(NamedTuple):
 
 
 @njit
+def wait_at(target, c):
+    """A waiting player's target and speed: it stops within 0.5R of its spot."""
+    return target, 1.0 if abs(target) > c.arrived else 0.0
+
+
+@njit
 def on_the_chain(b, h, reach, c):
-    """Heading and speed to the point ``reach`` from the chain's anchor, 0.4 behind my goal centre,
+    """Target and speed: the point ``reach`` from the chain's anchor, 0.4 behind my goal centre,
     towards the ball (``b``, ``h``: from me to the ball and to my goal centre); there, stop."""
     anchor = h - c.chain
-    target = set_length(b - anchor, reach) + anchor
-    return target, 1.0 if abs(target) > c.arrived else 0.0
+    return wait_at(set_length(b - anchor, reach) + anchor, c)
+
+
+@njit
+def closest_mate(own, i, b, alone, order, R, c):
+    """The vector from player ``i`` to its closest teammate's rim and that rim's distance (NOBODY's
+    when it sees none), and whether the player is closest to the ball (``b``): no teammate's rim
+    point nearer it by more than R."""
+    me = own[i]
+    mate, mate_r, closest = complex(NOBODY, 0.0), NOBODY, True
+    if not alone:
+        for j in order:
+            if j != i:
+                d = own[j] - me
+                v = d * (1 - R / abs(d))
+                if abs(v) < mate_r:
+                    mate, mate_r = v, abs(v)
+                if abs(b - v) + c.closer < abs(b):
+                    closest = False
+    return mate, mate_r, closest
+
+
+@njit
+def closest_opponent(me, opp, mate_r, alone, order, R):
+    """The vector from me to "the closest opponent"'s rim and that rim's distance (NOBODY's for
+    none): the original's slip compares each opponent with the closest teammate (``mate_r``), so it
+    is the last one sensed nearer than that teammate."""
+    opp_v, opp_r = complex(NOBODY, 0.0), NOBODY
+    if not alone:
+        for j in order:
+            d = opp[j] - me
+            v = d * (1 - R / abs(d))
+            if abs(v) < mate_r:
+                opp_v, opp_r = v, abs(v)
+    return opp_v, opp_r
+
+
+@njit
+def chaser(me, b, h, spot, c):
+    """The closest player's target and speed: the kick spot at full speed; within 0.1 of the ball
+    at half speed, stepping 2R aside in y when the ball is between it and the kick spot."""
+    if abs(b) > c.near_ball:
+        return spot, 1.0
+    if abs(spot) > abs(b):
+        return complex(0.0, spot.imag + (-c.aside if me.imag > h.imag else c.aside)), 0.5
+    return spot, 0.5
+
+
+@njit
+def forward(in_our_half, centre, spot, c):
+    """Player 4's target and speed: waiting just short of the centre spot while the ball is in our
+    half, else 3R south of the kick spot."""
+    if in_our_half:
+        return wait_at(centre, c)
+    return spot - complex(0.0, c.below_spot), 1.0
+
+
+@njit
+def helper(in_our_half, b, g, centre, c):
+    """Player 3's target and speed: the back spot in their half, else waiting 6R south of the
+    centre spot's stand-in."""
+    if not in_our_half:
+        return set_length(b - g, c.back) + b, 1.0
+    return wait_at(centre - complex(0.0, c.below_centre), c)
 
 
 @njit
@@ -79,42 +147,15 @@ def decide(own_pos, opp_pos, ball_xy, alone, order, R, L, c, out):
         b, g, h = ball - me, goal - me, home - me
         centre = set_length(g - h, abs(g - h) / 2 - c.centre_in) + h
         in_our_half = (b + me).real < 0  # the ball, rebuilt from my sensing
-        mate, mate_r, opp_v, opp_r = complex(NOBODY, 0.0), NOBODY, complex(NOBODY, 0.0), NOBODY
-        closest = True
-        if not alone:
-            for j in order:
-                if j != i:
-                    d = own[j] - me
-                    v = d * (1 - R / abs(d))
-                    if abs(v) < mate_r:
-                        mate, mate_r = v, abs(v)
-                    if abs(b - v) + c.closer < abs(b):
-                        closest = False
-            for j in order:  # the original's slip: each opponent against the closest teammate
-                d = opp[j] - me
-                v = d * (1 - R / abs(d))
-                if abs(v) < mate_r:
-                    opp_v, opp_r = v, abs(v)
+        mate, mate_r, closest = closest_mate(own, i, b, alone, order, R, c)
+        opp_v, opp_r = closest_opponent(me, opp, mate_r, alone, order, R)
         spot = set_length(b - g, c.spot) + b  # on the line from their goal centre through the ball
-        speed = 1.0
         if closest:
-            target = spot
-            if abs(b) <= c.near_ball:
-                speed = 0.5
-                if abs(spot) > abs(b):  # the ball is between me and the spot: step aside in y
-                    target = complex(0.0, spot.imag + (-c.aside if me.imag > h.imag else c.aside))
+            target, speed = chaser(me, b, h, spot, c)
         elif i == FORWARD:
-            if in_our_half:
-                target = centre
-                speed = 1.0 if abs(target) > c.arrived else 0.0
-            else:
-                target = spot - complex(0.0, c.below_spot)
+            target, speed = forward(in_our_half, centre, spot, c)
         elif i == HELPER:
-            if not in_our_half:
-                target = set_length(b - g, c.back) + b
-            else:
-                target = centre - complex(0.0, c.below_centre)
-                speed = 1.0 if abs(target) > c.arrived else 0.0
+            target, speed = helper(in_our_half, b, g, centre, c)
         elif i == MIDDLE:
             target, speed = on_the_chain(b, h, c.reach_middle, c)
         elif i == BACK:
