@@ -23,6 +23,10 @@ After every step it checks (``Checker``):
 - ``robot_overlap``: SoccerBots' robots never overlap (centres >= 2r - 1e-9 apart); rigid ones by
   at most 5 mm; ``ball_in_robot`` (rigid only, where the ball is a disc): at most 5 mm, except in
   the step a restart puts the ball on the centre spot whoever stands there (SoccerBots' rule);
+- ``ball_in_corner`` (SoccerBots' rules): the ball's centre at most one robot step (max_speed *
+  dt, 15 mm) inside a corner circle: pushes ignore the corners, and a robot whose move was
+  cancelled pushes from its intended centre, up to one step nearer the corner than it stands;
+  ``worst`` reports the deepest;
 - ``score``: the score changes only in the step of a goal, by one, for the team that scored;
 - ``memory``: the resident set grows by at most ``RSS_GROWTH_MB`` from the end of the warm-up to
   the end of the run.
@@ -62,6 +66,7 @@ KINDS = (
     "ball_out",
     "robot_overlap",
     "ball_in_robot",
+    "ball_in_corner",
     "score",
     "memory",
 )
@@ -160,7 +165,7 @@ class Checker:
         c = self.field_config = env.field_config
         self.rigid = c.physics == "rigid"
         self.violations = dict.fromkeys(KINDS, 0)
-        kinds = ("robot_wall_mm", "ball_wall_mm", "robot_overlap_mm", "ball_in_robot_mm")
+        kinds = ("robot_wall_mm", "ball_wall_mm", "robot_overlap_mm", "ball_in_robot_mm", "ball_in_corner_mm")
         self.worst = dict.fromkeys(kinds, 0.0)
         self.first = {}
         agent = env.possible_agents[0]
@@ -244,6 +249,12 @@ class Checker:
         if overlap > eps:
             self.flag("robot_overlap", step, f"robots overlapping by {1000 * overlap:.3f} mm")
         x, y = f.ball_pos
+        # a push ignores the corners: a cancelled move's intended centre pushes the ball up to one
+        # robot step inside a corner circle, never deeper (docs/rules.md, What pushes can do)
+        depth = c.corner_radius - math.hypot(abs(x) - cx, abs(y) - cy)
+        self.worst["ball_in_corner_mm"] = max(self.worst["ball_in_corner_mm"], 1000 * depth)
+        if depth > c.max_speed * c.dt + eps:
+            self.flag("ball_in_corner", step, f"the ball's centre {1000 * depth:.3f} mm inside a corner circle")
         x_limit = L + (r if c.west_end_slip and x < 0 else 0.0)
         if abs(y) > W + eps or abs(x) > x_limit + eps:
             self.flag(

@@ -38,3 +38,23 @@ def test_the_checker_sees_a_ball_out_of_the_field_and_a_robot_overlap():
         checker.check(0, obs, rewards, infos)
         assert checker.violations["ball_out"] == 1 and checker.violations["robot_overlap"] == 1, physics
         assert np.isfinite(env.state()).all()
+
+
+def test_the_checker_bounds_the_ball_inside_a_corner_circle_by_one_robot_step():
+    """Pushes ignore the corners (SoccerBots' rule): up to max_speed * dt inside a corner circle is
+    the rule and reported as the worst depth; deeper is a violation."""
+    import numpy as np
+
+    import soccer_env
+
+    env = soccer_env.parallel_env(opponent=None)
+    env.reset(seed=0)
+    c = env.field_config
+    checker = soak.Checker(env)
+    obs, rewards, _, _, infos = env.step({})
+    towards = -np.array(c.corner_centre) / np.hypot(*c.corner_centre)  # from the NE corner centre inwards
+    for depth, flagged in ((0.010, 0), (0.020, 1)):
+        env.field.ball_pos[:] = np.array(c.corner_centre) + (c.corner_radius - depth) * towards
+        checker.check(1, obs, rewards, infos)
+        assert checker.violations["ball_in_corner"] == flagged, depth
+    assert checker.worst["ball_in_corner_mm"] == pytest.approx(20.0)
