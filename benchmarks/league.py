@@ -112,11 +112,11 @@ def measures(ours, theirs) -> dict:
     }
 
 
-def chance(ours, theirs, rng) -> dict:
+def chance(ours, theirs, rng, resamples: int = RESAMPLES) -> dict:
     """Each measure's median and 90% range between two samples of the compared sizes drawn from
     each pairing's pooled games."""
     draws = []
-    for _ in range(RESAMPLES):
+    for _ in range(resamples):
         x, y = {}, {}
         for p in set(ours) & set(theirs):
             pool = ours[p] + theirs[p]
@@ -181,6 +181,7 @@ def main() -> None:
     ap.add_argument("--minutes", type=float, default=10.0)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--markdown", default=None, help="write the tables as markdown here")
+    ap.add_argument("--resamples", type=int, default=RESAMPLES, help="draws of the chance reference")
     args = ap.parse_args()
     results = Path(args.results)
     if args.play:
@@ -196,7 +197,7 @@ def main() -> None:
         subprocess.run([*command, "--results", str(results), "--json"], check=True, stdout=subprocess.DEVNULL)
     ours, theirs = pairings(our_games(results)), pairings(original_games())
     found = measures(ours, theirs)
-    by_chance = chance(ours, theirs, np.random.default_rng(0))
+    by_chance = chance(ours, theirs, np.random.default_rng(0), args.resamples)
     text = markdown(ours, theirs, found, by_chance)
     if args.markdown:
         Path(args.markdown).write_text(text)

@@ -254,7 +254,9 @@ class Checker:
         depth = c.corner_radius - math.hypot(abs(x) - cx, abs(y) - cy)
         self.worst["ball_in_corner_mm"] = max(self.worst["ball_in_corner_mm"], 1000 * depth)
         if depth > c.max_speed * c.dt + eps:
-            self.flag("ball_in_corner", step, f"the ball's centre {1000 * depth:.3f} mm inside a corner circle")
+            self.flag(
+                "ball_in_corner", step, f"the ball's centre {1000 * depth:.3f} mm inside a corner circle"
+            )
         x_limit = L + (r if c.west_end_slip and x < 0 else 0.0)
         if abs(y) > W + eps or abs(x) > x_limit + eps:
             self.flag(

@@ -16,9 +16,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from typer.testing import CliRunner
-
 from stops import Interrupted, stop_after
+from typer.testing import CliRunner
 
 from cli.main import app
 from marketql.train import TrainConfig, checkpoint_path, checkpoints, train
