@@ -54,7 +54,7 @@ def test_the_message_names_the_class_the_field_the_rule_and_the_value():
     "changes",
     [
         dict(games=2.5),
-        dict(workers=math.nan),
+        dict(round_games=math.nan),
         dict(seed=1.5),
         dict(decision_interval=2.5),
         dict(alpha=math.inf),
