@@ -20,7 +20,7 @@ console = Console()
 def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **options) -> None:
     """Tune a team's gains with a genetic algorithm (DEAP): every individual plays the opponents
     from both ends, its fitness the mean goal difference; the best is played again, with the
-    hand-set gains, on held-out seeds. Writes everything to the --out folder (docs/tuning.md). The
+    team's default gains, on held-out seeds. Writes everything to the --out folder (docs/tuning.md). The
     options are TuneConfig's fields; with --resume the run's stored ones are used (but --workers),
     and an option that contradicts them is refused."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
@@ -78,10 +78,10 @@ def tune(out: Path, resume: bool, ray_address: str | None, as_json: bool, **opti
 
 
 def print_tuning(summary: dict, config: TuneConfig, out: Path) -> None:
-    """The gains, hand-set and best, then both played on the held-out seeds."""
+    """The gains, default and best, then both played on the held-out seeds."""
     genes = Table(
         "gain",
-        "hand-set",
+        "default",
         "best",
         "bounds",
         title=f"{config.team} tuned: {summary['generations']} generations",
@@ -90,7 +90,7 @@ def print_tuning(summary: dict, config: TuneConfig, out: Path) -> None:
         scale = ", log" if gene.log else ""
         genes.add_row(
             gene.name,
-            f"{summary['hand_set_gains'][gene.name]:.4g}",
+            f"{summary['default_gains'][gene.name]:.4g}",
             f"{summary['best_gains'][gene.name]:.4g}",
             f"[{gene.low:g}, {gene.high:g}{scale}]",
         )
@@ -107,7 +107,7 @@ def print_tuning(summary: dict, config: TuneConfig, out: Path) -> None:
     )
     for key, label, fit in (
         ("best", "best", summary["best_fitness"]),
-        ("hand_set", "hand-set", summary["hand_set_fitness"]),
+        ("defaults", "defaults", summary["defaults_fitness"]),
     ):
         s = held[key]
         lo, hi = s["ci95"]
@@ -122,7 +122,7 @@ def print_tuning(summary: dict, config: TuneConfig, out: Path) -> None:
     console.print(table)
     lo, hi = held["difference"]["ci95"]
     console.print(
-        f"best - hand-set on the held-out games (paired): {held['difference']['mean']:+.3f} [{lo:+.2f}, {hi:+.2f}]"
+        f"best - defaults on the held-out games (paired): {held['difference']['mean']:+.3f} [{lo:+.2f}, {hi:+.2f}]"
     )
     console.print(
         f"best gains: {out / 'best.json'}; fitness curve: {out / 'fitness_curve.png'}", soft_wrap=True

@@ -19,7 +19,7 @@ The run folder holds ``config.json``, ``games/`` (one results file per generatio
 generation resumes game by game, and ``held_out.jsonl``), ``checkpoints/`` (one per generation,
 written atomically, each carrying this config and the package version), ``generations.jsonl``,
 ``fitness_curve.png``, ``best.json`` (the best gains, as the team's keyword arguments) and
-``held_out.json`` (the best and the hand-set gains played again on seeds no generation used: the
+``held_out.json`` (the best and the team's default gains played again on seeds no generation used: the
 guard against the winner's curse). ``resume`` continues from the last checkpoint with the stored
 configuration; a different one is refused (but for ``workers``, which changes no game).
 """
@@ -124,7 +124,7 @@ class TuneConfig:
     held_out_games: int = setting(
         20,
         """Games per opponent (both ends) played at the end by the best individual and by the
-        hand-set gains, on seeds no generation used.""",
+        team's default gains, on seeds no generation used.""",
         EVEN,
     )
     physics: str = setting(
@@ -155,7 +155,7 @@ class TuneConfig:
         check(self, more)
         from soccer_env.teams.registry import team_spec
 
-        hand_set(self)  # a team with gains, whose defaults lie within their tuning bounds
+        default_gains(self)  # a team with gains, whose defaults lie within their tuning bounds
         for name in self.opponents:
             try:
                 team_spec(name)
@@ -268,7 +268,7 @@ def encode(genes: list[Gene], gains) -> list[float]:
     return [g.gene(getattr(gains, g.name)) for g in genes]
 
 
-def hand_set(config: TuneConfig) -> dict:
+def default_gains(config: TuneConfig) -> dict:
     """The team's defaults, as gains (the tunable fields of its gains class's defaults)."""
     cls = gains_of(config.team)[1]
     return decode(config.genome, encode(config.genome, cls()))
@@ -514,7 +514,7 @@ def tune(
     if restored is None:
         random.seed(config.seed)
         population = ga.toolbox.population(n=config.population - 1)
-        population.insert(0, individual(encode(ga.genes, gains_of(config.team)[1]())))  # the hand-set team
+        population.insert(0, individual(encode(ga.genes, gains_of(config.team)[1]())))  # the team's defaults
         hof, logbook = tools.HallOfFame(config.hall_of_fame), tools.Logbook()
         ga.record(0, population, hof, logbook, ga.evaluate(population, 0))
         done = 0
@@ -538,16 +538,16 @@ def tune(
 
 
 class Generations:
-    """What every generation does: play its population beside the hand-set gains, and record it."""
+    """What every generation does: play its population beside the team's default gains, and record it."""
 
     def __init__(self, config: TuneConfig, run: Path, ray_address, on_game, on_generation):
         self.config, self.run, self.ray_address = config, run, ray_address
         self.on_game, self.on_generation = on_game, on_generation
-        self.genes, self.defaults = config.genome, hand_set(config)
+        self.genes, self.defaults = config.genome, default_gains(config)
         self.toolbox, self.stats = toolbox_for(config), statistics()
 
     def evaluate(self, population, generation: int) -> dict:
-        """Play the population and the hand-set gains on the generation's seeds; set fitnesses."""
+        """Play the population and the team's default gains on the generation's seeds; set fitnesses."""
         config = self.config
         start = time.perf_counter()
         gains = [decode(self.genes, ind) for ind in population] + [self.defaults]
@@ -568,8 +568,8 @@ class Generations:
         return {
             "best_gains": gains[best],
             "best_by_opponent": scores[best]["by_opponent"],
-            "hand_set": scores[-1]["fitness"],
-            "hand_set_by_opponent": scores[-1]["by_opponent"],
+            "defaults": scores[-1]["fitness"],
+            "defaults_by_opponent": scores[-1]["by_opponent"],
             "games": len({s.key for g in gains for s in specs_of(config, g, generation, config.games)}),
             "seconds": time.perf_counter() - start,
         }
@@ -589,7 +589,7 @@ class Generations:
 
 
 def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_address, on_game) -> dict:
-    """The best gains and the hand-set ones played again on the held-out seeds; best.json,
+    """The best gains and the default ones played again on the held-out seeds; best.json,
     held_out.json and the fitness curve."""
     from experiments.stats import mean_ci, summarise
 
@@ -624,14 +624,14 @@ def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_addr
         "opponents": list(config.opponents),
         "generations": len(logbook) - 1,
         "best_gains": best,
-        "hand_set_gains": defaults,
+        "default_gains": defaults,
         "best_fitness": hof[0].fitness.values[0],
-        "hand_set_fitness": logbook[0]["hand_set"],
+        "defaults_fitness": logbook[0]["defaults"],
         "held_out": {
             "seeds": seeds,
             "games_per_opponent": per,
             "best": summary(results[0]),
-            "hand_set": summary(results[1]),
+            "defaults": summary(results[1]),
             "difference": {"mean": mean, "ci95": list(ci)},
         },
     }
@@ -641,8 +641,8 @@ def finish(config: TuneConfig, run: Path, hof, logbook, defaults: dict, ray_addr
 
 
 def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_out: dict) -> None:
-    """Best and mean fitness per generation, the hand-set gains on the same seeds, the hall of
-    fame's best so far, and the held-out re-evaluation of the best and the hand-set at the right."""
+    """Best and mean fitness per generation, the team's default gains on the same seeds, the hall of
+    fame's best so far, and the held-out re-evaluation of the best and the defaults at the right."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -658,12 +658,12 @@ def plot_fitness_curve(rows: list[dict], path: Path, config: TuneConfig, held_ou
     )
     ax.plot(gens, [r["hall_of_fame"] for r in rows], color="#555", lw=1, ls=":", label="hall of fame's best")
     ax.plot(
-        gens, [r["hand_set"] for r in rows], color="#c0392b", lw=1.5, ls="--", label="hand-set, same seeds"
+        gens, [r["defaults"] for r in rows], color="#c0392b", lw=1.5, ls="--", label="defaults, same seeds"
     )
     x = gens[-1] + 1
     for key, color, dx, label in (
         ("best", "#1f4e79", -0.15, "best, held out (95% CI)"),
-        ("hand_set", "#c0392b", 0.15, "hand-set, held out"),
+        ("defaults", "#c0392b", 0.15, "defaults, held out"),
     ):
         s = held_out[key]
         m, (lo, hi) = s["mean_goal_difference"], s["ci95"]

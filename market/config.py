@@ -13,7 +13,6 @@ import math
 from dataclasses import dataclass
 
 from configs import check, instance, one_of, real, setting, whole
-from soccer_env.teams.riy import RIYWeights
 
 
 @dataclass(frozen=True)
@@ -52,8 +51,10 @@ to the ball within ``help_reach``)."""
 @dataclass(frozen=True)
 class PlaysConfig:
     """The plays (plays.py): the roles' spots as we read the paper, and the potential field that
-    drives to them; ``tune`` marks what ``marketsoccer tune`` searches. The field's gains start
-    from RIYTeam's (``RIYWeights``), the attacker's cones from AIKHomoG's."""
+    drives to them; ``tune`` marks what ``marketsoccer tune`` searches. The defaults of the fields
+    marked ``tune`` are the GA's (the paper tunes its locomotion so: ``marketsoccer tune --team
+    market`` against kechze, schema and dteam, rounded to 4 digits; docs/market.md, "Tuning");
+    ``HAND_SET`` keeps the values set by hand before it."""
 
     second: str = setting(
         "mirror",
@@ -68,37 +69,37 @@ class PlaysConfig:
         one_of(*THIRD_PLAYS),
     )
     attract: float = setting(
-        1.0,
+        2.285,
         "Attraction to the role's spot, at full strength beyond ``arrive``.",
         real(ge=0, le=10),
         tune=(0.3, 3.0),
     )
     mates: float = setting(
-        RIYWeights.mates,
+        0.005948,
         "Repulsion gain / d^2 from each teammate (d to its rim).",
         GAIN,
         tune=(1e-4, 0.05, "log"),
     )
     opponents: float = setting(
-        RIYWeights.opponents, "Repulsion gain / d^2 from each opponent.", GAIN, tune=(1e-4, 0.05, "log")
+        0.004480, "Repulsion gain / d^2 from each opponent.", GAIN, tune=(1e-4, 0.05, "log")
     )
     walls: float = setting(
-        RIYWeights.walls, "Repulsion gain / r^2 from each wall.", GAIN, tune=(1e-5, 0.01, "log")
+        3.105e-05, "Repulsion gain / r^2 from each wall.", GAIN, tune=(1e-5, 0.01, "log")
     )
     arrive: float = setting(
-        RIYWeights.arrive,
+        0.2953,
         "Within this of its spot the attraction fades linearly, so a robot settles there, m.",
         DISTANCE,
         tune=(0.02, 0.4),
     )
     second_back: float = setting(
-        0.1,
+        0.4755,
         "SECOND ('mirror') stands this far behind the ball's x, m.",
         real(ge=-1.0, le=1.5),
         tune=(-0.3, 0.6),
     )
     second_wide: float = setting(
-        0.25,
+        0.5476,
         """... and at least this far off the long axis, so it never stands on the ball's line, m.""",
         DISTANCE,
         tune=(0.0, 0.6),
@@ -126,32 +127,32 @@ class PlaysConfig:
         0.5, "Within this of the ball THIRD ('midfield') plays it as the attacker does, m.", DISTANCE
     )
     near: float = setting(
-        0.3,
+        0.5051,
         "Robots within this count for the attacker's free direction and steering, m.",
         DISTANCE,
         tune=(0.1, 0.6),
     )
     free_cone: float = setting(
-        math.radians(30),
+        1.059,
         "A free direction further than this off the goal gives way to the goal centre, rad.",
         ANGLE,
         tune=(0.1, 1.2),
     )
     kick_cone: float = setting(
-        math.radians(15),
+        0.7935,
         "The attacker kicks when the ball's bearing is this close to its aim, rad.",
         ANGLE,
         tune=(0.05, 0.8),
     )
     goalie_depth: float = setting(
-        0.03,
+        0.09422,
         """The goalie's spot lies this far in front of its goal line, m: its back reaches past the
         line, so a ball pushed along the line meets it instead of slipping behind it.""",
         DISTANCE,
         tune=(0.0, 0.15),
     )
     goalie_reach: float = setting(
-        0.5,
+        0.5494,
         "Within this of its goal's centre the goalie plays the ball as the attacker does, m.",
         DISTANCE,
         tune=(0.2, 0.9),
@@ -161,12 +162,31 @@ class PlaysConfig:
         check(self)
 
 
+HAND_SET = PlaysConfig(
+    attract=1.0,
+    mates=0.0036,
+    opponents=0.0036,
+    walls=0.0005,
+    arrive=0.1,
+    second_back=0.1,
+    second_wide=0.25,
+    near=0.3,
+    free_cone=math.radians(30),
+    kick_cone=math.radians(15),
+    goalie_depth=0.03,
+    goalie_reach=0.5,
+)
+"""The paper's roles on the gains set by hand before the tuning (the field's from RIYTeam's
+hand-set weights, the cones from AIKHomoG's)."""
+
 VARIANTS = {
     "paper": PlaysConfig(),
     "restart": PlaysConfig(second="restart", third="midfield"),
+    "hand-set": HAND_SET,
 }
-"""The named plays: the paper's reading (the default), and the plays our market used on the old
-field (docs/market.md measures both)."""
+"""The named plays: the paper's reading on the tuned gains (the default), the plays our market
+used on the old field, and the paper's reading on the hand-set gains (docs/market.md measures
+them)."""
 
 
 WEIGHT = real(ge=0, le=1000)
@@ -239,4 +259,4 @@ class MarketConfig:
         return dataclasses.replace(self, **changes)
 
 
-__all__ = ["SECOND_PLAYS", "THIRD_PLAYS", "VARIANTS", "CommConfig", "MarketConfig", "PlaysConfig"]
+__all__ = ["HAND_SET", "SECOND_PLAYS", "THIRD_PLAYS", "VARIANTS", "CommConfig", "MarketConfig", "PlaysConfig"]

@@ -11,6 +11,7 @@ and say so in the commit.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 import sys
@@ -21,22 +22,22 @@ import numpy as np
 from soccer_env import play_match
 
 from market import CommConfig
-from market.config import VARIANTS
+from market.config import HAND_SET
 
 PATH = Path(__file__).parent / "data" / "market_games.json"
 STEPS = 1200
 """One minute of play."""
 MARKS = (1, 10, 50, 200)
 """Steps after which the positions are recorded: early, before a rounding difference could grow."""
-RESTART = {"plays": VARIANTS["restart"]}
-"""The market's plays of the old field, kept as the named variant "restart": these records span
-the changes of the default plays."""
+RESTART = {"plays": dataclasses.replace(HAND_SET, second="restart", third="midfield")}
+"""The market's plays of the old field on the hand-set gains, against the hand-set RIYTeam: these
+records span the changes of the default plays and of the tuned defaults."""
 LOSSY = {**RESTART, "comm": CommConfig(loss=0.2, latency=2)}
 CASES = {
-    "riy seed 0 west": ("riy", 0, "west", RESTART),
-    "riy seed 0 east": ("riy", 0, "east", RESTART),
-    "riy seed 1 west": ("riy", 1, "west", RESTART),
-    "riy seed 0 west, lossy late radio": ("riy", 0, "west", LOSSY),
+    "riy seed 0 west": ("riy-hand", 0, "west", RESTART),
+    "riy seed 0 east": ("riy-hand", 0, "east", RESTART),
+    "riy seed 1 west": ("riy-hand", 1, "west", RESTART),
+    "riy seed 0 west, lossy late radio": ("riy-hand", 0, "west", LOSSY),
     "chaser seed 0 west": ("chaser", 0, "west", RESTART),
 }
 

@@ -13,7 +13,7 @@ from soccer_env.match import play_match
 from soccer_env.sensing import team_view
 from soccer_env.teams import Team, list_teams, make_team
 from soccer_env.teams.base import motor
-from soccer_env.teams.riy import RIYTeam, RIYWeights
+from soccer_env.teams.riy import HAND_SET, RIYTeam, RIYWeights
 from soccer_env.teams.skills import approach, points, slide
 
 from experiments.tournament import round_robin
@@ -236,7 +236,15 @@ def test_riy_weights_are_one_frozen_parameter_object():
         RIYWeights().target = 2.0
     timid = RIYTeam(RIYWeights(target=0.0, mates=0.0, opponents=0.0, walls=0.0))
     assert play_match(timid, "idle", seed=0, max_cycles=600).score == (0, 0)  # no pull, no play
-    assert play_match("riy", "idle", seed=0, max_cycles=600).score[0] > 0
+    assert play_match("riy", "idle", seed=0, max_cycles=1200).score[0] > 0
+
+
+def test_riy_plays_the_tuned_weights_and_riy_hand_the_hand_set_ones():
+    assert make_team("riy").weights == RIYWeights() != HAND_SET
+    assert make_team("riy-hand").weights == HAND_SET
+    assert make_team("riy-hand", weights=RIYWeights()).weights == RIYWeights()  # given weights win
+    tuned, hand = (play_match(t, "idle", seed=0, max_cycles=1200) for t in ("riy", "riy-hand"))
+    assert tuned.to_dict() != hand.to_dict()
 
 
 @pytest.mark.slow

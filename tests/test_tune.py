@@ -27,7 +27,7 @@ from experiments.tune import (
     decode,
     encode,
     genome,
-    hand_set,
+    default_gains,
     load_checkpoint,
     tune,
 )
@@ -107,7 +107,7 @@ def test_the_genome_is_every_field_marked_tune_and_the_defaults_come_back_to_the
         )
     defaults = RIYWeights()
     assert decode(genes, encode(genes, defaults)) == {g.name: getattr(defaults, g.name) for g in genes}
-    assert hand_set(TuneConfig()) == {g.name: getattr(defaults, g.name) for g in genes}
+    assert default_gains(TuneConfig()) == {g.name: getattr(defaults, g.name) for g in genes}
     assert all(0 <= x <= 1 for x in encode(genes, defaults))
 
 
@@ -133,15 +133,15 @@ def test_bad_tune_marks_and_unmarked_configs_are_refused():
 
 
 # ---------------------------------------------------------------------- a run
-def test_the_hand_set_team_is_in_the_first_population_and_the_run_folder_is_whole(tuned):
+def test_the_default_team_is_in_the_first_population_and_the_run_folder_is_whole(tuned):
     run, summary = tuned
     config = TuneConfig(**TINY)
     generation, population, hof, logbook = load_checkpoint(run / "checkpoints" / "generation_000.npz", config)
-    assert generation == 0 and decode(config.genome, population[0]) == hand_set(config)
+    assert generation == 0 and decode(config.genome, population[0]) == default_gains(config)
     rows = generations(run)
     assert [r["generation"] for r in rows] == [0, 1, 2]
-    assert rows[0]["hand_set"] == population[0].fitness.values[0]  # the same games, played once
-    assert summary["best_fitness"] >= rows[0]["hand_set"]  # the hall of fame keeps the hand-set one
+    assert rows[0]["defaults"] == population[0].fitness.values[0]  # the same games, played once
+    assert summary["best_fitness"] >= rows[0]["defaults"]  # the hall of fame keeps the defaults
     assert summary["best_fitness"] == rows[-1]["hall_of_fame"] == max(r["hall_of_fame"] for r in rows)
     best = json.loads((run / "best.json").read_text())
     assert best == {"weights": summary["best_gains"]}
@@ -186,7 +186,7 @@ def test_the_same_seed_and_options_replay_the_run_with_1_or_2_workers(tuned, tmp
 def test_a_run_killed_in_a_generation_resumes_to_the_same_result(tuned, tmp_path):
     run, _ = tuned
     out = tmp_path / "run"
-    # generation 0 is 16 games (4 individuals x 2 opponents x 2; the hand-set is individual 0): killed
+    # generation 0 is 16 games (4 individuals x 2 opponents x 2; the defaults are individual 0): killed
     # in generation 1, after its first checkpoint and two of its games
     hooked("tune", "--out", str(out), *ARGS, kill="games=18", tmp_path=tmp_path)
     assert [p.name for p in (out / "checkpoints").iterdir()] == ["generation_000.npz"]
@@ -277,7 +277,7 @@ def test_the_command_prints_the_result(tuned, tmp_path):
     shutil.copytree(run, out)
     shown = command("tune", "--resume", "--out", out)
     assert shown.exit_code == 0, shown.output
-    for text in ("riy tuned: 2 generations", "held out", "hand-set", "attack_swing", "fitness_curve.png"):
+    for text in ("riy tuned: 2 generations", "held out", "default", "attack_swing", "fitness_curve.png"):
         assert text in shown.stdout
     assert math.isfinite(summary["held_out"]["difference"]["mean"])
 

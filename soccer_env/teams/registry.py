@@ -29,6 +29,7 @@ TEAMS = {
     "chaser": "soccer_env.teams.simple:ChaserTeam",
     "random": "soccer_env.teams.random_team:RandomTeam",
     "riy": "soccer_env.teams.riy:RIYTeam",
+    "riy-hand": "soccer_env.teams.riy:HandSetRIYTeam",
     "aikhomog": "soccer_env.teams.aikhomog:AIKHomoG",
     "basic": "soccer_env.teams.basic:BasicTeam",
     "brian": "soccer_env.teams.brian:BrianTeam",

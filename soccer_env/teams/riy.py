@@ -41,69 +41,93 @@ ANGLE = real(ge=0, le=math.pi)
 
 @dataclass(frozen=True)
 class RIYWeights:
-    """The potential field's weights and the task geometry (docs/teams.md gives the reasons);
-    ``tune`` marks what ``marketsoccer tune`` searches, within its bounds."""
+    """The potential field's weights and the task geometry. The defaults are the GA's (the paper's
+    RIYTeam is GA-tuned): ``marketsoccer tune --team riy`` against kechze, schema and dteam,
+    rounded to 4 digits (docs/tuning.md gives the run, the fitness curve and the held-out games);
+    ``HAND_SET`` keeps the weights set by hand before it. ``tune`` marks what the tuner searches,
+    within its bounds."""
 
     target: float = setting(
-        1.0,
-        "Attraction to the task's target, at full strength beyond ``arrive``.",
+        1.394,
+        "Attraction to the task's target, at full strength beyond ``arrive`` (hand-set: 1).",
         real(ge=0, le=10),
         tune=(0.5, 2.0),
     )
     arrive: float = setting(
-        0.1,
-        "Within this of its target the attraction fades linearly, so a player settles there.",
+        0.1663,
+        "Within this of its target the attraction fades linearly, so a player settles there, m.",
         DISTANCE,
         tune=(0.02, 0.4),
     )
     mates: float = setting(
-        0.0036,
-        """Repulsion gain / d^2 from each teammate (d from my centre to its rim): 1, the full
-        attraction, at contact (d = R), so a player never keeps driving into a robot it touches
-        (SoccerBots robots do not slide: such a move is cancelled every step); 0.1 at 19 cm.""",
+        0.004481,
+        """Repulsion gain / d^2 from each teammate (d from my centre to its rim): 1.2 times the
+        full attraction at contact (d = R), so a player never keeps driving into a robot it touches
+        (SoccerBots robots do not slide: such a move is cancelled every step).""",
         GAIN,
         tune=(1e-4, 0.05, "log"),
     )
-    opponents: float = setting(0.0036, "The same from each opponent.", GAIN, tune=(1e-4, 0.05, "log"))
+    opponents: float = setting(
+        0.0006076,
+        "The same from each opponent: a sixth of the teammates', so players drive in among them.",
+        GAIN,
+        tune=(1e-4, 0.05, "log"),
+    )
     walls: float = setting(
-        0.0005,
-        "Repulsion gain / r^2 from each wall: 0.2 at 5 cm from it, nothing much beyond 20 cm.",
+        3.700e-05,
+        "Repulsion gain / r^2 from each wall: 0.015 at 5 cm from it (hand-set: 0.0005, 0.2 at 5 cm).",
         GAIN,
         tune=(1e-5, 0.01, "log"),
     )
     attack_offset: float = setting(
-        0.06,
-        "The attacker's target behind the ball (one robot radius: driving through it pushes).",
+        0.04681,
+        "The attacker's target behind the ball (about a robot radius: driving through it pushes), m.",
         DISTANCE,
         tune=(0.03, 0.12),
     )
     attack_swing: float = setting(
-        math.pi / 2,
-        "The attacker circles the ball when more than this off straight behind it.",
+        1.726,
+        "The attacker circles the ball when more than this off straight behind it, rad.",
         ANGLE,
         tune=(0.5, 2.5),
     )
     support_side: float = setting(
-        0.35, "Supporters stand this far beside the ball ...", DISTANCE, tune=(0.1, 0.6)
+        0.4283, "Supporters stand this far beside the ball ...", DISTANCE, tune=(0.1, 0.6)
     )
     support_back: float = setting(
-        0.15, "... and this far behind it, for the rebound.", DISTANCE, tune=(0.0, 0.4)
+        0.1906, "... and this far behind it, for the rebound, m.", DISTANCE, tune=(0.0, 0.4)
     )
     defend: float = setting(
-        0.45,
+        0.2539,
         "The defender's share of the way from the own goal to the ball.",
         real(ge=0, le=1),
         tune=(0.2, 0.8),
     )
     kick_cone: float = setting(
-        math.radians(20),
-        "The attacker kicks when it can and faces the goal within this.",
+        0.6303,
+        "The attacker kicks when it can and faces the goal within this, rad (36 degrees).",
         ANGLE,
         tune=(0.1, 0.8),
     )
 
     def __post_init__(self) -> None:
         check(self)
+
+
+HAND_SET = RIYWeights(
+    target=1.0,
+    arrive=0.1,
+    mates=0.0036,
+    opponents=0.0036,
+    walls=0.0005,
+    attack_offset=0.06,
+    attack_swing=math.pi / 2,
+    support_side=0.35,
+    support_back=0.15,
+    defend=0.45,
+    kick_cone=math.radians(20),
+)
+"""The weights set by hand before the tuner (docs/teams.md gives their reasons): team ``riy-hand``."""
 
 
 ATTACKER, SUPPORTER, DEFENDER, SECOND_SUPPORTER = range(4)
@@ -120,9 +144,10 @@ class RIYTeam(Team):
 
     gains = ("weights", RIYWeights)
     """What ``marketsoccer tune`` tunes: the keyword argument and its config (a dict works too)."""
+    default = RIYWeights()
 
     def __init__(self, weights: RIYWeights | dict | None = None):
-        self.weights = RIYWeights(**weights) if isinstance(weights, dict) else weights or RIYWeights()
+        self.weights = RIYWeights(**weights) if isinstance(weights, dict) else weights or self.default
 
     def reset(self, field_config: FieldConfig, rng: np.random.Generator) -> None:
         super().reset(field_config, rng)
@@ -174,3 +199,13 @@ class RIYTeam(Team):
             speeds.append(min(abs(force), 1.0))
             kicks.append(kick)
         return commands(headings, speeds, kicks)
+
+
+class HandSetRIYTeam(RIYTeam):
+    """RIYTeam with the weights set by hand before the GA tuned them (``HAND_SET``).
+
+    Kept to show what the tuning changed (docs/tuning.md) and to replay games recorded before it."""
+
+    name = "riy-hand"
+    tags = ()
+    default = HAND_SET
