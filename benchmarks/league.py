@@ -118,7 +118,7 @@ def chance(ours, theirs, rng, resamples: int = RESAMPLES) -> dict:
     draws = []
     for _ in range(resamples):
         x, y = {}, {}
-        for p in set(ours) & set(theirs):
+        for p in sorted(set(ours) & set(theirs)):  # sorted: set order changes with the hash seed
             pool = ours[p] + theirs[p]
             pick = rng.integers(0, len(pool), len(ours[p]) + len(theirs[p]))
             x[p] = [pool[i] for i in pick[: len(ours[p])]]
@@ -131,7 +131,10 @@ def chance(ours, theirs, rng, resamples: int = RESAMPLES) -> dict:
 
 
 def markdown(ours_pairs, theirs_pairs, found: dict, by_chance: dict) -> str:
-    a, b = table(ours_pairs), table(theirs_pairs)
+    """The two leagues' tables on the pairings both played, the measures, every pairing, and then
+    our whole league with the teams the original has not (the market teams, RIYTeam)."""
+    common = sorted(set(ours_pairs) & set(theirs_pairs))
+    a, b = table({p: ours_pairs[p] for p in common}), table({p: theirs_pairs[p] for p in common})
     lines = [
         "| # | team | ours W-T-L | ours GF:GA | ours pts | original # | original W-T-L | original GF:GA | original pts |",
         "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
@@ -161,13 +164,24 @@ def markdown(ours_pairs, theirs_pairs, found: dict, by_chance: dict) -> str:
         "| pairing | ours: goals a game | original | Mann-Whitney p |",
         "| --- | ---: | ---: | ---: |",
     ]
-    for p in sorted(set(ours_pairs) & set(theirs_pairs)):
+    for p in common:
         x, y = np.array(ours_pairs[p], float), np.array(theirs_pairs[p], float)
         dx, dy = x[:, 0] - x[:, 1], y[:, 0] - y[:, 1]
         pv = 1.0 if np.ptp(np.r_[dx, dy]) == 0 else stats.mannwhitneyu(dx, dy).pvalue
         lines.append(
             f"| {p[0]} v {p[1]} | {x[:, 0].mean():.2f}-{x[:, 1].mean():.2f} | {y[:, 0].mean():.2f}-{y[:, 1].mean():.2f} | {pv:.3f} |"
         )
+    everyone = table(ours_pairs)
+    if len(everyone) > len(a):
+        lines += [
+            "",
+            "| # | team (our whole league) | W-T-L | GF:GA | pts |",
+            "| ---: | --- | ---: | ---: | ---: |",
+        ]
+        for i, t in enumerate(order(everyone), 1):
+            r = everyone[t]
+            name = t if t in b else f"{t} (not in the original's)"
+            lines.append(f"| {i} | {name} | {r['W']}-{r['T']}-{r['L']} | {r['GF']}:{r['GA']} | {r['Pts']} |")
     return "\n".join(lines) + "\n"
 
 
@@ -202,7 +216,8 @@ def main() -> None:
     if args.markdown:
         Path(args.markdown).write_text(text)
     print(text)
-    goals_ours = sum(map(sum, itertools.chain(*ours.values()))) / sum(map(len, ours.values()))
+    common = [ours[p] for p in sorted(set(ours) & set(theirs))]
+    goals_ours = sum(map(sum, itertools.chain(*common))) / sum(map(len, common))
     print(json.dumps({**found, "goals_a_game": goals_ours, "chance": by_chance}))
 
 

@@ -83,9 +83,7 @@ class PlaysConfig:
     opponents: float = setting(
         0.004480, "Repulsion gain / d^2 from each opponent.", GAIN, tune=(1e-4, 0.05, "log")
     )
-    walls: float = setting(
-        3.105e-05, "Repulsion gain / r^2 from each wall.", GAIN, tune=(1e-5, 0.01, "log")
-    )
+    walls: float = setting(3.105e-05, "Repulsion gain / r^2 from each wall.", GAIN, tune=(1e-5, 0.01, "log"))
     arrive: float = setting(
         0.2953,
         "Within this of its spot the attraction fades linearly, so a robot settles there, m.",

@@ -625,7 +625,8 @@ def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
     top.axhline(0, color="grey", lw=0.8)
     top.set_ylabel("mean goal difference, 95% band over seeds")
     top.set_title(f"MarketQL: {config.seeds} seeds, {config.algorithm}, trained against {config.opponents}")
-    top.legend(loc="best", fontsize=8)
+    if curve["points"]:  # no curve when eval_games is 0
+        top.legend(loc="best", fontsize=8)
     for k in range(config.seeds):
         path = seed_dir(run, k) / "metrics.jsonl"
         rows = [json.loads(line) for line in path.read_text().splitlines()] if path.exists() else []

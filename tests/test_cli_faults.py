@@ -139,6 +139,51 @@ def test_a_damaged_last_checkpoint_falls_back_to_the_one_before(tmp_path, damage
     np.testing.assert_array_equal(final_weights(out, 3), final_weights(tmp_path / "fresh", 3))
 
 
+@pytest.mark.parametrize("copy", ["other seed", "renamed"])
+def test_a_checkpoint_from_another_run_is_passed_over(tmp_path, copy):
+    """A checkpoint copied in from a run with another seed, or one whose count is not its file
+    name's, is not used: resume warns and goes on from the run's own checkpoint before it."""
+    out = tmp_path / "run"
+    config = interrupted_run(out, games=3, after=2)
+    last = checkpoint_path(out, 0, 2)
+    if copy == "other seed":
+        other = tmp_path / "other"
+        train(one_seed(games=2, seed=7), other)
+        last.write_bytes(checkpoint_path(other, 0, 2).read_bytes())
+        why = "another configuration"
+    else:
+        last.write_bytes(checkpoint_path(out, 0, 1).read_bytes())  # a count of 1 named games_00002
+        why = "not its name's"
+    resumed = command("train", "--resume", "--out", out, "--eval-games", 0, "--json")
+    assert resumed.exit_code == 0, resumed.output
+    assert why in resumed.output and "passed over" in resumed.output
+    train(config, tmp_path / "fresh")
+    np.testing.assert_array_equal(final_weights(out, 3), final_weights(tmp_path / "fresh", 3))
+
+
+def test_a_kill_while_resume_rewrites_the_metrics_loses_no_game(tmp_path, monkeypatch):
+    """Resume trims metrics.jsonl to the last checkpoint's games by writing beside it and renaming:
+    killed in the middle of that write, the file still holds every finished game's line."""
+    import experiments.runfolder as runfolder
+
+    out = tmp_path / "run"
+    interrupted_run(out, games=3, after=2)
+    checkpoint_path(out, 0, 2).unlink()  # so resume goes back to game 1 and trims the file
+    before = metrics(out).read_text()
+    real = runfolder.os.replace
+
+    def killed(*args):
+        raise KeyboardInterrupt  # the kill, between the temporary file's write and its rename
+
+    monkeypatch.setattr(runfolder.os, "replace", killed)
+    with pytest.raises(KeyboardInterrupt):
+        train(None, out, resume=True)
+    assert metrics(out).read_text() == before  # nothing lost: two games' lines, as before
+    monkeypatch.setattr(runfolder.os, "replace", real)
+    train(None, out, resume=True)
+    assert [json.loads(line)["game"] for line in metrics(out).read_text().splitlines()] == [0, 1, 2]
+
+
 def test_a_corrupt_config_is_one_line_naming_it(tmp_path):
     out = tmp_path / "run"
     interrupted_run(out, games=2, after=1)

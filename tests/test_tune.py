@@ -25,9 +25,9 @@ from experiments.tune import (
     Gene,
     TuneConfig,
     decode,
+    default_gains,
     encode,
     genome,
-    default_gains,
     load_checkpoint,
     tune,
 )
