@@ -112,6 +112,16 @@ def test_slide_takes_out_the_part_of_a_heading_into_a_touching_robot():
     assert far[0] == pytest.approx(math.pi / 2)  # beyond a step's travel it does not count
 
 
+def test_rim_vectors_reach_the_near_rims_in_the_sensing_order():
+    robots = np.array([0j, 1 + 0j, 2j, -3 + 0j])
+    out = np.full(4, np.nan + 0j)
+    assert S.rim_vectors(0j, robots, np.array([1, 2, 3, 0]), 0, R, out) == 3  # myself skipped
+    assert out[:3] == pytest.approx([1 - R, (2 - R) * 1j, R - 3])
+    assert np.isnan(out[3])  # nothing written past the count
+    assert S.rim_vectors(1j, robots, np.array([3, 1]), -1, R, out) == 2  # none skipped
+    assert out[:2] == pytest.approx([(-3 - 1j) * (1 - R / math.sqrt(10)), (1 - 1j) * (1 - R / math.sqrt(2))])
+
+
 def test_back_away_from_the_nearest_robot_too_close():
     crowded, away = S.back_away(
         np.array([0j, 1 + 0j]), np.array([0j, 0.1 + 0j, 1 + 0j]), R, np.full(3, 1.4 * R)

@@ -173,7 +173,7 @@ def test_the_compiled_kernel_does_what_its_python_source_says():
         outs = []
         for fn, last in zip((decide, decide.py_func), lasts):
             out = np.empty((5, 3), np.float32)
-            fn(own, opp, ball, sx, alone, draws, last, can_kick, R, t.constants, out)
+            fn(own, opp, ball, sx, alone, draws, last, can_kick, t.order, R, t.constants, out)
             outs.append(out)
         np.testing.assert_allclose(*outs, atol=1e-6)  # rounding apart
         np.testing.assert_allclose(*lasts, atol=1e-12)

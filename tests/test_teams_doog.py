@@ -209,6 +209,7 @@ def test_a_player_standing_still_past_its_limit_drives_the_generators_random_hea
 def test_the_compiled_kernel_does_what_its_python_source_says(cls):
     rng = np.random.default_rng(6)
     t = team(cls)
+    order, c = t.order, t.constants
     memories = [(np.zeros(5, np.complex128), np.zeros(5, np.int64), np.zeros(5, np.bool_)) for _ in range(2)]
     own = rng.uniform([-1.31, -0.7], [1.31, 0.7], (5, 2))
     for _ in range(400):
@@ -221,7 +222,7 @@ def test_the_compiled_kernel_does_what_its_python_source_says(cls):
         outs = []
         for fn, memory in zip((decide, decide.py_func), memories):  # last_pos, stuck, kick_it
             out = np.empty((5, 3), np.float32)
-            fn(own, opp, ball, sx, alone, cls.HETERO, 3, draws, *memory, can_kick, R, t.constants, out)
+            fn(own, opp, ball, sx, alone, cls.HETERO, 3, draws, *memory, can_kick, order, R, c, out)
             outs.append(out)
         np.testing.assert_allclose(*outs, atol=1e-6)  # rounding apart
         for a, b in zip(*memories):

@@ -197,6 +197,6 @@ def test_the_compiled_kernel_does_what_its_python_source_says():
         outs = []
         for fn in (decide, decide.py_func):
             out = np.empty((5, 3), np.float32)
-            fn(own, opp, ball, sx, can_kick, t.table, R, t.constants, out)
+            fn(own, opp, ball, sx, can_kick, t.table, t.order, R, t.constants, out)
             outs.append(out)
         np.testing.assert_allclose(*outs, atol=1e-6)  # rounding apart

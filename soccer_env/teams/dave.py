@@ -30,10 +30,11 @@ from typing import NamedTuple
 import numpy as np
 
 from soccer_env.config import FieldConfig
+from soccer_env.field import TEAM_ORDER
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import angle, motor_row, to_points
+from soccer_env.teams.skills import angle, motor_row, rim_vectors, to_points
 
 GOALIE, OFFENDER = 0, 3
 PI = 3.141
@@ -54,23 +55,6 @@ class Constants(NamedTuple):
     mate_push: float  # pushed off each teammate 3R / r, each opponent R / r (r to its rim) ...
     opp_push: float
     push_scale: float  # ... the sum scaled by 2R
-
-
-@njit
-def sensed_rims(own, opp, i, count, m, R, mates, opps):
-    """Into ``mates`` and ``opps``: the rim points nearest player ``i`` of its teammates and of the
-    opponents (none when ``count``, ``m`` are 0), in the original's (description-file) order."""
-    n, me = own.shape[0], own[i]
-    k = 0
-    for jj in range(n if count else 0):
-        j = (jj + 1) % n
-        if j != i:
-            d = own[j] - me
-            mates[k] = me + d * (1 - R / abs(d))
-            k += 1
-    for jj in range(m):
-        d = opp[(jj + 1) % m] - me
-        opps[jj] = me + d * (1 - R / abs(d))
 
 
 @njit
@@ -164,11 +148,12 @@ def mark_heading(me, ball, man, mates, count, opps, m, c):
 
 
 @njit
-def decide(own_pos, opp_pos, ball_xy, sx, alone, draws, last, can_kick, R, c, out):
+def decide(own_pos, opp_pos, ball_xy, sx, alone, draws, last, can_kick, order, R, c, out):
     """Every player's motor command into out (n, 3) from the view's own-frame arrays, evaluated in
     the absolute frame (``sx`` -1 mirrors the east team's); ``alone``: the first step, when the
     sensors list no robots; ``draws`` (n,) uniform [0, 1) draws, one a player; ``last`` (n, 2) each
-    player's last absolute heading and speed, which a kick keeps (updated here)."""
+    player's last absolute heading and speed, which a kick keeps (updated here); ``order`` the
+    players in the order the robots are sensed."""
     own, opp = to_points(own_pos, sx), to_points(opp_pos, sx)
     ball = complex(sx * ball_xy[0], ball_xy[1])
     goal = complex(sx * c.goal, 0.0)
@@ -182,7 +167,11 @@ def decide(own_pos, opp_pos, ball_xy, sx, alone, draws, last, can_kick, R, c, ou
     handled = np.empty(opp.shape[0], dtype=np.bool_)
     for i in range(n):
         me = own[i]
-        sensed_rims(own, opp, i, count, m, R, mates, opps)
+        if not alone:  # the rim points, as the original rebuilds them: me + its sensed vectors
+            rim_vectors(me, own, order, i, R, mates)
+            rim_vectors(me, opp, order, -1, R, opps)
+            mates[:count] += me
+            opps[:m] += me
         heading, speed, kick = last[i, 0], last[i, 1], False
         if i == OFFENDER:
             heading, speed, kick = offender(me, ball, goal, own_goal, sx, can_kick[i], heading, speed, R, c)
@@ -225,6 +214,7 @@ class DaveHeteroG(Team):
         # the original's robots start with heading 0 and speed 0 asked for
         self.last = np.zeros((n, 2))
         self.draws = np.zeros(n)
+        self.order = np.array(TEAM_ORDER)
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
@@ -239,6 +229,7 @@ class DaveHeteroG(Team):
             self.draws,
             self.last,
             view.can_kick,
+            self.order,
             self.field_config.robot_radius,
             self.constants,
             out,

@@ -33,10 +33,11 @@ from typing import NamedTuple
 import numpy as np
 
 from soccer_env.config import FieldConfig
+from soccer_env.field import TEAM_ORDER
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import TAU, angle, motor_row, set_length, to_points
+from soccer_env.teams.skills import TAU, angle, motor_row, rim_vectors, set_length, to_points
 
 CAGE = 4
 """DoogHeteroG's cage crasher."""
@@ -64,24 +65,6 @@ def closest_to(me, mates, count, spot):
         if abs(mates[k] + me - spot) <= mine:
             return False
     return True
-
-
-@njit
-def rim_vectors(own, opp, i, count, m, R, mates, opps):
-    """Into ``mates`` and ``opps``: the vectors from player ``i`` to the rim points nearest it of its
-    teammates and of the opponents (none when ``count``, ``m`` are 0), in the original's
-    (description-file) order."""
-    n, me = own.shape[0], own[i]
-    k = 0
-    for jj in range(n if count else 0):
-        j = (jj + 1) % n
-        if j != i:
-            d = own[j] - me
-            mates[k] = d * (1 - R / abs(d))
-            k += 1
-    for jj in range(m):
-        d = opp[(jj + 1) % m] - me
-        opps[jj] = d * (1 - R / abs(d))
 
 
 @njit
@@ -165,6 +148,7 @@ def decide(
     stuck,
     kick_it,
     can_kick,
+    order,
     R,
     c,
     out,
@@ -172,7 +156,8 @@ def decide(
     """Every player's motor command into out (n, 3), from the view's own-frame arrays; updates each
     player's memory (``last_pos``, ``stuck``, ``kick_it``); evaluated in the absolute frame, which
     ``sx`` -1 mirrors for the east team; ``alone``: the first step, when the sensors list no robots;
-    ``draws`` (n,) uniform [0, 1) draws, one a player."""
+    ``draws`` (n,) uniform [0, 1) draws, one a player; ``order`` the players in the order the
+    robots are sensed."""
     own, opp = to_points(own_pos, sx), to_points(opp_pos, sx)
     ball = complex(sx * ball_xy[0], ball_xy[1])
     goal = complex(sx * c.goal, 0.0)
@@ -185,7 +170,9 @@ def decide(
     for i in range(n):
         me = own[i]
         seen = (ball - me) + me  # the original rebuilds the ball from its sensed vector
-        rim_vectors(own, opp, i, count, m, R, mates, opps)
+        if not alone:
+            rim_vectors(me, own, order, i, R, mates)
+            rim_vectors(me, opp, order, -1, R, opps)
         if hetero and i == CAGE:
             heading = crash_the_cage(me, goal, mates, count, opps, m)
         elif closest_to(me, mates, count, seen):
@@ -223,6 +210,7 @@ class _Doog(Team):
         self.stuck = np.zeros(n, dtype=np.int64)
         self.kick_it = np.zeros(n, dtype=np.bool_)
         self.draws = np.zeros(n)
+        self.order = np.array(TEAM_ORDER)
 
     def act(self, view: TeamView) -> np.ndarray:
         out = np.empty((len(view.own_pos), 3), dtype=np.float32)
@@ -241,6 +229,7 @@ class _Doog(Team):
             self.stuck,
             self.kick_it,
             view.can_kick,
+            self.order,
             self.field_config.robot_radius,
             self.constants,
             out,

@@ -34,7 +34,7 @@ from soccer_env.field import TEAM_ORDER
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import angle, motor_row, set_length, to_points
+from soccer_env.teams.skills import angle, motor_row, rim_vectors, set_length, to_points
 
 GOALIE, DEFENDER, NORTH, CENTRE, SOUTH = range(5)
 SHUFFLE = 7.0
@@ -84,25 +84,6 @@ def back_away(heading, target_y, mate, opp, c):
                 return math.copysign(math.pi / 2, target_y)
             return heading
     return heading
-
-
-@njit
-def rim_vectors(own, opp, i, alone, m, order, R, mates, opps):
-    """Into ``mates`` and ``opps``: the vectors from player ``i`` to the rim points nearest it of
-    its teammates and of the ``m`` opponents (none when ``alone``), in the order the robots are
-    sensed; returns the teammates' count."""
-    me = own[i]
-    k = 0
-    if not alone:
-        for j in order:
-            if j != i:
-                d = own[j] - me
-                mates[k] = d * (1 - R / abs(d))
-                k += 1
-    for jj in range(m):
-        d = opp[order[jj]] - me
-        opps[jj] = d * (1 - R / abs(d))
-    return k
 
 
 @njit
@@ -171,7 +152,10 @@ def decide(own_pos, opp_pos, ball_xy, sx, alone, can_kick, last, order, L, R, c,
     for i in range(n):
         me = own[i]
         b, g, h, centre = ball - me, goal - me, -goal - me, -me
-        k = rim_vectors(own, opp, i, alone, m, order, R, mates, opps)
+        k = 0
+        if not alone:
+            k = rim_vectors(me, own, order, i, R, mates)
+            rim_vectors(me, opp, order, -1, R, opps)
         to_mate = nearest(b, mates, k) - b  # from the ball to the nearest rim point of each team
         to_opp = nearest(b, opps, m) - b
         closest = min(abs(to_mate), abs(to_opp)) >= abs(b)

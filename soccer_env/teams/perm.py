@@ -28,10 +28,11 @@ from typing import NamedTuple
 import numpy as np
 
 from soccer_env.config import FieldConfig
+from soccer_env.field import TEAM_ORDER
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team, motor
-from soccer_env.teams.skills import angle, motor_row, to_points
+from soccer_env.teams.skills import angle, motor_row, rim_vectors, to_points
 
 N_SPOTS = 5
 KICK, DEFEND, BLOCK, GOALIE, BACK = range(N_SPOTS)
@@ -61,25 +62,6 @@ class Constants(NamedTuple):
     arrived: float  # within R/2 of its spot a player stops
     near: float  # a ball or a robot's rim within 2R ...
     swerve: float  # ... within this angle (raw) of the spot's makes it swerve by as much
-
-
-@njit
-def rim_vectors(own, opp, i, R, team, opps):
-    """Into ``team``: the zero vector (player ``i`` itself), then the vectors from it to the rim
-    points nearest it of its teammates; into ``opps`` the same for the opponents; both in the
-    original's (description-file) order."""
-    n, m, me = own.shape[0], opp.shape[0], own[i]
-    team[0] = 0j
-    k = 1
-    for jj in range(n):
-        j = (jj + 1) % n
-        if j != i:
-            d = own[j] - me
-            team[k] = d * (1 - R / abs(d))
-            k += 1
-    for jj in range(m):
-        d = opp[(jj + 1) % m] - me
-        opps[jj] = d * (1 - R / abs(d))
 
 
 @njit
@@ -134,14 +116,16 @@ def swerve(result, strategy, b, team, opps, c):
 
 
 @njit
-def decide(own_pos, opp_pos, ball_xy, sx, can_kick, table, R, c, out):
+def decide(own_pos, opp_pos, ball_xy, sx, can_kick, table, order, R, c, out):
     """Every player's motor command into out (n, 3), from the view's own-frame arrays, evaluated in
-    the absolute frame (``sx`` -1 mirrors the east team's); ``table`` the assignments."""
+    the absolute frame (``sx`` -1 mirrors the east team's); ``table`` the assignments, ``order`` the
+    players in the order the robots are sensed."""
     own, opp = to_points(own_pos, sx), to_points(opp_pos, sx)
     ball = complex(sx * ball_xy[0], ball_xy[1])
     goal = complex(sx * c.goal, 0.0)
     n, m = own.shape[0], opp.shape[0]
     team = np.empty(n, dtype=np.complex128)  # vectors from me: myself (0), then my teammates
+    team[0] = 0j
     opps = np.empty(m, dtype=np.complex128)
     spots = np.empty(N_SPOTS, dtype=np.complex128)
     cost = np.empty((n, N_SPOTS))
@@ -149,7 +133,8 @@ def decide(own_pos, opp_pos, ball_xy, sx, can_kick, table, R, c, out):
     for i in range(n):
         me = own[i]
         b, to_goal = ball - me, goal - me
-        rim_vectors(own, opp, i, R, team, opps)
+        rim_vectors(me, own, order, i, R, team[1:])
+        rim_vectors(me, opp, order, -1, R, opps)
         five_spots(me, b, goal, back, opps, c, spots)
         strategy = cheapest(team, spots, table, cost)
         result = spots[table[strategy, 0]]
@@ -180,6 +165,7 @@ class PermHomoG(Team):
             swerve=SWERVE,
         )
         self.table = assignments()
+        self.order = np.array(TEAM_ORDER)
 
     def act(self, view: TeamView) -> np.ndarray:
         n = len(view.own_pos)
@@ -196,6 +182,7 @@ class PermHomoG(Team):
             -1.0 if view.side else 1.0,
             view.can_kick,
             self.table,
+            self.order,
             self.field_config.robot_radius,
             self.constants,
             out,

@@ -152,6 +152,20 @@ def toward(v):
 
 # ------------------------------------------------------------------ the classic teams' tests
 @njit
+def rim_vectors(me, robots, order, skip, radius, out):
+    """Into ``out``: the vectors from me to the rim point (nearest me) of each robot, taken in
+    ``order`` and skipping index ``skip`` (-1: none), as the original teams sense them; returns the
+    count."""
+    k = 0
+    for j in order:
+        if j != skip:
+            d = robots[j] - me
+            out[k] = d * (1 - radius / abs(d))
+            k += 1
+    return k
+
+
+@njit
 def rim_points(me, others, skip, radius, out):
     """Into ``out``: the point of each other robot's rim nearest me (skipping index ``skip``), as
     the original teams rebuild it from their sensed rim vectors (me + vector); returns the count."""
@@ -524,6 +538,7 @@ __all__ = [
     "off_angle",
     "points",
     "rim_points",
+    "rim_vectors",
     "set_angle",
     "set_length",
     "slide",
