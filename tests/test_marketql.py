@@ -291,3 +291,26 @@ def test_eval_command_plays_a_marketql_checkpoint(runs):
     assert table["team"] == "marketql" and table["games"] == 2 and table["failed"] == 0
     missing = runner.invoke(app, [*args, "--checkpoint", "no/such.npz"])
     assert missing.exit_code == 2 and "no/such.npz" in missing.output and "Traceback" not in missing.output
+
+
+@pytest.mark.slow
+def test_train_on_a_local_ray_cluster_learns_what_processes_learn(tmp_path):
+    """``train --ray-address auto`` against a Ray cluster started here: the same seed and round
+    size give the same weights as worker processes."""
+    import ray
+
+    common = ["train", "--minutes", str(SHORT), "--games", "2", "--seeds", "1", "--eval-games", "0", "--json"]
+    local = runner.invoke(app, [*common, "--workers", "2", "--out", str(tmp_path / "local")])
+    assert local.exit_code == 0, local.output
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = runner.invoke(app, [*common, "--ray-address", "auto", "--out", str(tmp_path / "ray")])
+    finally:
+        ray.shutdown()
+    assert remote.exit_code == 0, remote.output
+    with (
+        np.load(checkpoint_path(tmp_path / "local", 0, 2)) as a,
+        np.load(checkpoint_path(tmp_path / "ray", 0, 2)) as b,
+    ):
+        assert a["weights"].any()
+        np.testing.assert_array_equal(a["weights"], b["weights"])
