@@ -3,6 +3,7 @@ CMAC Q(lambda) (``marketql.team``), its training (``marketql.train``) and the pa
 end to end (``marketql.reproduce``). It composes ``market`` and ``learners``; ``cli`` is a thin
 layer over it."""
 
-from marketql.team import MarketQLTeam, load_policy, role_summary
+from marketql.roles import role_summary
+from marketql.team import MarketQLTeam, load_policy
 
 __all__ = ["MarketQLTeam", "load_policy", "role_summary"]

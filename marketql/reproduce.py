@@ -36,7 +36,7 @@ from soccer_env.teams import team_spec
 
 from experiments.runner import MAX_MINUTES, run_games, series_specs
 from experiments.stats import difference_ci, permutation_test, summarise
-from marketql.team import ROLE_NAMES, role_summary
+from marketql.roles import ROLE_NAMES, role_summary
 from marketql.train import TrainConfig, evaluate, latest_checkpoint, read_metrics, train
 
 OPPONENTS = {"aikhomog": "AIKHomoG", "riy": "RIYTeam"}

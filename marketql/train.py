@@ -52,6 +52,7 @@ from learners.qlambda import ALGORITHMS
 from market import N_ACTIONS
 from market.config import VARIANTS
 from market.roles import as_action
+from marketql.roles import role_summary
 
 PROBABILITY = real(ge=0, le=1)
 TRAINING_SEEDS = 10_000_000
@@ -551,8 +552,7 @@ def evaluate(
     """Play the learning curve's games (resuming ``evals.jsonl``); write and return ``curve.json``:
     ``points``, per opponent and point, each seed's mean goal difference and their mean with its
     95% CI across seeds; ``market``, MarketTeam's mean on the same games with its CI over them;
-    ``roles``, how the last checkpoints used their roles in those games (marketql.team.role_summary)."""
-    from marketql.team import role_summary
+    ``roles``, how the last checkpoints used their roles in those games (marketql.roles.role_summary)."""
 
     run = Path(run)
     plan = curve_specs(config, run)

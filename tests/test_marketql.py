@@ -20,7 +20,8 @@ from learners import QLambdaAgent, QLambdaConfig, StateLayout, TileCoder, paper_
 from market import Market, MarketConfig
 from market.coordinator import cost_high, market_state
 from market.roles import as_action
-from marketql.team import MarketQLTeam, load_policy, role_summary
+from marketql.roles import role_summary
+from marketql.team import MarketQLTeam, load_policy
 from marketql.train import TrainConfig, agents_for, checkpoint_path, seed_dir, train
 
 runner = CliRunner()
