@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import sys
@@ -235,15 +236,21 @@ def print_standings(standings, names: list[str], total: int, minutes: float, mir
             r.team, *map(str, (r.played, r.won, r.tied, r.lost, r.goals_for, r.goals_against, r.points))
         )
     console.print(table)
-    h2h = Table("", *names, title="head to head: row's goals for-against column")
-    for a in names:
-        cells = (
-            ""
-            if a == b
-            else f"{standings.head_to_head[a][b].goals_for}-{standings.head_to_head[a][b].goals_against}"
-            for b in names
-        )
-        h2h.add_row(a, *cells)
+    goals = {
+        (a, b): f"{standings.head_to_head[a][b].goals_for}-{standings.head_to_head[a][b].goals_against}"
+        for a in names
+        for b in names
+        if a != b
+    }
+    cell = max(map(len, [*names, *goals.values()]))
+    if max(map(len, names)) + len(names) * (cell + 3) <= console.width:
+        h2h = Table("", *names, title="head to head: row's goals for-against column")
+        for a in names:
+            h2h.add_row(a, *("" if a == b else goals[a, b] for b in names))
+    else:  # a grid this wide would be cut to dots: one row a pairing instead
+        h2h = Table("team", "opponent", "goals for-against", title="head to head, a pairing a row")
+        for a, b in itertools.combinations(names, 2):
+            h2h.add_row(a, b, goals[a, b])
     console.print(h2h)
     if mirror:
         own = Table("team", "P", "home W-T-L", "goals a game", title="mirror games (against itself)")

@@ -115,3 +115,30 @@ def test_tournament_json_standings_and_resume(tmp_path):
     assert json.loads(again.stdout) == standings
     bad = runner.invoke(app, ["tournament", "--teams", "chaser"])
     assert bad.exit_code == 2 and "two or more" in bad.output
+
+
+def test_a_head_to_head_too_wide_for_the_terminal_is_printed_a_pairing_a_row():
+    """The grid of a large league would be cut to dots on an 80-column terminal: one row a pairing
+    instead, every goal count readable."""
+    teams = [
+        "idle",
+        "chaser",
+        "gotoball",
+        "junteam",
+        "kechze",
+        "sib",
+        "brian",
+        "femmebots",
+        "dteam",
+        "random",
+    ]
+    out = CliRunner().invoke(
+        app, ["tournament", "--teams", ",".join(teams), "--minutes", "0.05", "--workers", "1"]
+    )
+    assert out.exit_code == 0, out.output
+    assert "a pairing a row" in out.output and "…" not in out.output
+    assert "femmebots" in out.output.split("a pairing a row")[1]  # names whole, not cut
+    small = CliRunner().invoke(
+        app, ["tournament", "--teams", "idle,chaser", "--minutes", "0.05", "--workers", "1"]
+    )
+    assert small.exit_code == 0 and "a pairing a row" not in small.output  # a grid that fits stays one
