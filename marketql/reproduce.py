@@ -37,7 +37,7 @@ from soccer_env.teams import team_spec
 from experiments.runner import MAX_MINUTES, run_games, series_specs
 from experiments.stats import difference_ci, permutation_test, summarise
 from marketql.roles import ROLE_NAMES, role_summary
-from marketql.train import TrainConfig, evaluate, latest_checkpoint, read_metrics, train
+from marketql.train import TrainConfig, evaluate, latest_checkpoint, read_metrics, seed_dir, train
 
 OPPONENTS = {"aikhomog": "AIKHomoG", "riy": "RIYTeam"}
 """Our scripted opponents by the paper's names."""
@@ -124,7 +124,7 @@ class Experiment:
 
     def __init__(self, config: ReproduceConfig, out: Path, stage: Stage, warn: Callable[[str], None]):
         self.config, self.out, self.stage, self.warn = config, Path(out), stage, warn
-        self.resumed = self.failed = 0
+        self.resumed = self.failed = self.resumed_training = 0
 
     def series(self, team: str, opponent: str, name: str, team_kwargs: dict | None = None) -> list:
         """One table row's games (results in spec order, failed games left out)."""
@@ -158,6 +158,9 @@ class Experiment:
         run, config = self.out / "train", self.config.train_config()
         resume = (run / "config.json").exists()
         total = config.games * config.seeds
+        if resume:  # training games an earlier invocation finished (their lines in metrics.jsonl)
+            lines = (seed_dir(run, k) / "metrics.jsonl" for k in range(config.seeds))
+            self.resumed_training = sum(len(p.read_text().splitlines()) for p in lines if p.exists())
         done = [0] * config.seeds
         with self.stage("training MarketQL", total, 0) as step:
 
@@ -195,7 +198,7 @@ def run(
 ) -> dict:
     """The whole experiment (resuming whatever ``out`` already holds); writes ``docs`` and returns
     everything on it as one JSON-able dict."""
-    start = time.perf_counter()
+    start, code = time.perf_counter(), code_version()  # the code that plays, not the one at the end
     out = Path(out)
     config.check_teams()
     claim_folder(out, config)
@@ -215,12 +218,13 @@ def run(
     }
     report = {
         "command": command,
-        "code": code_version(),
+        "code": code,
         "config": asdict(config),
         "run_folder": str(out),
         "train_config": asdict(train_config),
         "checkpoint": checkpoint["checkpoint"],
         "resumed_games": x.resumed,
+        "resumed_training_games": x.resumed_training,
         "failed_games": x.failed,
         "table1": {
             team: {opp: row(rows, PAPER["table1"][opp]) for opp, rows in by.items()}
@@ -336,8 +340,13 @@ def _verdict(sig: dict) -> str:
 def header_section(report: dict) -> list[str]:
     c = report["config"]
     timing = f"{_duration(report['wall_seconds'])} with {c['workers']} workers"
-    if report["resumed_games"]:
-        timing += f" (this invocation; {report['resumed_games']} games were resumed from an earlier, interrupted one)"
+    resumed = [
+        f"{report[key]} {what} were resumed from an earlier, interrupted one"
+        for key, what in (("resumed_games", "games"), ("resumed_training_games", "training games"))
+        if report.get(key)
+    ]
+    if resumed:
+        timing += f" (this invocation; {' and '.join(resumed)})"
     lines = [
         "# Reproducing the paper: MarketTeam and MarketQL",
         "",
