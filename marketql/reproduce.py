@@ -341,12 +341,12 @@ def header_section(report: dict) -> list[str]:
     c = report["config"]
     timing = f"{_duration(report['wall_seconds'])} with {c['workers']} workers"
     resumed = [
-        f"{report[key]} {what} were resumed from an earlier, interrupted one"
+        f"{report[key]} {what}"
         for key, what in (("resumed_games", "games"), ("resumed_training_games", "training games"))
         if report.get(key)
     ]
     if resumed:
-        timing += f" (this invocation; {' and '.join(resumed)})"
+        timing += f" (this invocation; {' and '.join(resumed)} had been played by an earlier one)"
     lines = [
         "# Reproducing the paper: MarketTeam and MarketQL",
         "",

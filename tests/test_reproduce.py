@@ -126,6 +126,6 @@ def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     fresh = reproduce(tmp_path / "fresh", *args)
     assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
     assert (
-        "training games were resumed from an earlier, interrupted one"
+        "training games had been played by an earlier one"
         in (tmp_path / "cut" / "docs" / "results.md").read_text()
     )
