@@ -633,12 +633,14 @@ def plot_learning_curve(run: Path, config: TrainConfig, curve: dict) -> None:
         if rows:
             games = [r["game"] + 1 for r in rows]
             window = max(1, min(10, len(rows)))
-            shared = np.convolve(
+            shared = np.convolve(  # the mean of the last ``window`` games, where there are as many
                 [(r["shared_role_attack"] + r["shared_role_defence"]) / 2 for r in rows],
                 np.ones(window) / window,
-                "same",
+                "valid",
             )
-            bottom.plot(games, shared, lw=1, label=f"seed {k}: two passive players share a role")
+            bottom.plot(
+                games[window - 1 :], shared, lw=1, label=f"seed {k}: two passive players share a role"
+            )
     bottom.set_xlabel("training games")
     bottom.set_ylabel("share of decisions")
     bottom.legend(loc="best", fontsize=7)
