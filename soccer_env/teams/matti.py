@@ -34,7 +34,7 @@ from soccer_env.field import TEAM_ORDER
 from soccer_env.jit import njit
 from soccer_env.sensing import TeamView
 from soccer_env.teams.base import Team
-from soccer_env.teams.skills import TAU, angle, motor_row, set_angle, set_length, to_points
+from soccer_env.teams.skills import TAU, angle, motor_row, rim_vectors, set_angle, set_length, to_points
 
 GOALIE, LEFT_WING, RIGHT_WING = 0, 2, 4
 NOBODY = 9999.0
@@ -174,18 +174,12 @@ def decide(own_pos, opp_pos, ball_xy, headings, sx, alone, can_kick, order, L, R
         heading_now = headings[i] if sx > 0 else math.pi - headings[i]
         # rim vectors in the order the robots are sensed (none on the first step), and the
         # closest teammate (the first of equals)
-        k, mate, mate_r = 0, 0j, math.inf
-        if not alone:
-            for j in order:
-                if j != i:
-                    d = own[j] - me
-                    mates[k] = d * (1 - R / abs(d))
-                    if abs(mates[k]) < mate_r:
-                        mate, mate_r = mates[k], abs(mates[k])
-                    k += 1
-        for jj in range(m):
-            d = opp[order[jj]] - me
-            opps[jj] = d * (1 - R / abs(d))
+        k = 0 if alone else rim_vectors(me, own, order, i, R, mates)
+        rim_vectors(me, opp, order[:m], -1, R, opps)
+        mate, mate_r = 0j, math.inf
+        for j in range(k):
+            if abs(mates[j]) < mate_r:
+                mate, mate_r = mates[j], abs(mates[j])
         # from the ball to the spot behind it
         behind = (
             set_length(b - g, c.behind) if abs(h - b) > c.defence else set_length(h - b, c.behind_defending)
