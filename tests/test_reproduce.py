@@ -122,7 +122,9 @@ def test_an_interrupted_reproduce_resumes_where_it_stopped(tmp_path):
     again = subprocess.run([exe, *cli_args], capture_output=True, text=True, check=True)
     resumed = json.loads(again.stdout)
     assert resumed["resumed_games"] == 8  # Table 1, both teams; training went on from its checkpoint
-    assert resumed["resumed_training_games"] >= 2  # the killed run's games (after the last checkpoint, played again)
+    assert (
+        resumed["resumed_training_games"] >= 2
+    )  # the killed run's games (after the last checkpoint, played again)
     fresh = reproduce(tmp_path / "fresh", *args)
     assert {k: resumed[k] for k in COMPARED} == {k: fresh[k] for k in COMPARED}
     assert (
