@@ -306,7 +306,17 @@ def same_trajectory(a, b):
         np.testing.assert_array_equal(sa, sb)
 
 
-@pytest.mark.parametrize("physics, opponent", [("soccerbots", "aikhomog"), ("rigid", "riy")])
+RIGID_DRIFT = pytest.mark.xfail(
+    strict=True,
+    reason="pymunk keeps solver state a copied space does not carry (viblo/pymunk#181): this game's "
+    "restored branch drifts (the ball's velocity, 76 steps on); docs/env.md, 'Branching a game'",
+)
+
+
+@pytest.mark.parametrize(
+    "physics, opponent",
+    [("soccerbots", "aikhomog"), ("rigid", "riy-hand"), pytest.param("rigid", "riy", marks=RIGID_DRIFT)],
+)
 def test_restoring_a_snapshot_replays_the_same_trajectory(physics, opponent):
     env = soccer_env.parallel_env(
         opponent=opponent, max_cycles=400, field_config=FieldConfig(physics=physics)
