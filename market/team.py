@@ -80,6 +80,7 @@ class MarketRestart(MarketTeam):
 
     name = "market-restart"
     variant = "restart"
+    gains = None  # the tuner's individuals are PlaysConfig's defaults (the paper's plays) plus genes
 
 
 __all__ = ["MarketRestart", "MarketTeam"]

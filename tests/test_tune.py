@@ -241,6 +241,8 @@ def test_contradictions_name_every_option_but_workers():
     [
         (["--team", "nosuch"], "unknown team 'nosuch'"),
         (["--team", "chaser"], "team 'chaser' has no gains to tune"),
+        (["--team", "riy-hand"], "team 'riy-hand' has no gains to tune"),  # a fixed reference
+        (["--team", "market-restart"], "team 'market-restart' has no gains to tune"),
         (["--opponents", "kechze,zz"], "TuneConfig.opponents: unknown team 'zz'"),
         (["--opponents", "kechze,kechze"], "different team names"),
         (["--games", "3"], "TuneConfig.games: expected an even number"),

@@ -69,7 +69,7 @@ class RIYWeights:
     )
     opponents: float = setting(
         0.0006076,
-        "The same from each opponent: a sixth of the teammates', so players drive in among them.",
+        "The same from each opponent: about a seventh of the teammates', so players drive in among them.",
         GAIN,
         tune=(1e-4, 0.05, "log"),
     )
@@ -209,3 +209,4 @@ class HandSetRIYTeam(RIYTeam):
     name = "riy-hand"
     tags = ()
     default = HAND_SET
+    gains = None  # a fixed reference: the tuner starts from a class's defaults, which are riy's
